@@ -21,15 +21,19 @@ target_include_directories(thorlx
 target_link_libraries(thorlx
   PUBLIC ${Simbody_LIBRARIES} Threads::Threads
   PRIVATE PkgConfig::URDFDOM PkgConfig::TINYXML Eigen3::Eigen nlohmann_json::nlohmann_json Ceres::ceres
-          PkgConfig::LCM thorlx_lcm_types)
+          PkgConfig::LCM thorlx_lcm_types ${CMAKE_DL_LIBS})
 target_include_directories(thorlx PUBLIC ${Simbody_INCLUDE_DIR})
 target_compile_options(thorlx PRIVATE -Wall -Wextra)
 set_target_properties(thorlx PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 target_compile_definitions(thorlx PRIVATE THORLX_DATA_DIR="${THORLX_SOURCE_DATA_DIR}"
-                                         THORLX_INSTALL_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/thorlx")
+                                         THORLX_INSTALL_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/thorlx"
+                                         THORLX_PLUGIN_BUILD_DIR="${PROJECT_BINARY_DIR}/plugins"
+                                         THORLX_PLUGIN_INSTALL_DIR="${CMAKE_INSTALL_FULL_LIBDIR}/thorlx/plugins")
 
 install(TARGETS thorlx EXPORT thorlxTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/thorlx DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+
+add_subdirectory(plugins)

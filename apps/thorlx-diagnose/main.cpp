@@ -87,7 +87,7 @@ int main(int argc, char** argv) {
                 publisher->publishProgress({stream_id, "thorlx-diagnose", "step", step++, -1, el, {}, {}, s});
             }
         };
-        const diagnose::Diagnosis d = diagnose::diagnose(model, tests, diagnose::builtinCatalogue(), table, o);
+        const diagnose::Diagnosis d = diagnose::diagnose(model, tests, diagnose::catalogueFor(model), table, o);
 
         fs::create_directories(out);
         std::map<std::string, calibrate::ParameterUpdate> updates;

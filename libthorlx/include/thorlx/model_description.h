@@ -111,6 +111,30 @@ struct ForceElementDescription {
     std::string where() const;  ///< "force element 'name' (line N)"
 };
 
+/// An effect plugin the model file names (thorlx/effect_plugin.h): a shared
+/// library adding force element types.
+struct PluginReference {
+    std::string name;
+    std::string library;  ///< as written: a path (relative to the model file) or a bare name
+    std::string source;
+    int line = 0;
+};
+
+/// A candidate effect the model file declares for a diagnosis, beside the
+/// built-in catalogue (typically an effect of a plugin). Values in SI.
+struct CandidateDescription {
+    std::string name;
+    std::string description;
+    std::string strength;       ///< parameter path, zero in the base model
+    double probe = 0, lower = 0, upper = 0;
+    std::string dimension;      ///< SI unit of the strength (that of its parameter)
+    std::string option;         ///< model option it needs ("" if none)
+    std::string kind;           ///< stiffness, damping, friction, hysteresis, inertia, offset, gain
+    std::string where;
+    std::vector<std::string> lookalikes;
+    int line = 0;
+};
+
 /// The whole model file.
 struct ModelDescription {
     std::string file;         ///< path it was read from
@@ -123,6 +147,8 @@ struct ModelDescription {
     std::vector<LoadCellDescription> load_cells;
     std::vector<ForceElementDescription> forces;
     std::vector<ModelOption> options;
+    std::vector<PluginReference> plugins;
+    std::vector<CandidateDescription> candidates;
     std::map<std::string, Parameter> globals;  ///< model-wide parameters (e.g. ankle_joint_to_lower_cell)
 
     const LinkDescription* findLink(const std::string& name) const;

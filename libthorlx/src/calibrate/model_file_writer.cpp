@@ -59,6 +59,24 @@ void writeModelFileWithUpdates(const std::string& in_file, const std::map<std::s
             throw Error(in_file + ":" + std::to_string(p.line) + ": cannot update parameter '" + path +
                         "': its element must sit on one line with its value and source attributes");
     }
+    // Plugins the file finds beside itself or by a relative path: point the
+    // written file (possibly elsewhere) at the same libraries.
+    namespace fs = std::filesystem;
+    const fs::path in_dir = fs::absolute(in_file).parent_path(), out_dir = fs::absolute(out_file).parent_path();
+    for (const PluginReference& pr : model.plugins) {
+        fs::path lib;
+        if (pr.library.find('/') != std::string::npos) {
+            if (fs::path(pr.library).is_relative()) lib = in_dir / pr.library;
+        } else if (fs::exists(in_dir / ("lib" + pr.library + ".so"))) {
+            lib = in_dir / ("lib" + pr.library + ".so");
+        }
+        if (lib.empty() || in_dir == out_dir) continue;
+        std::string rel = fs::relative(lib, out_dir).string();
+        if (rel.find('/') == std::string::npos) rel = "./" + rel;  // still a path, not a bare name
+        if (!replaceAttribute(lines.at(std::size_t(pr.line - 1)), "library", rel))
+            throw Error(in_file + ":" + std::to_string(pr.line) + ": cannot update plugin '" + pr.name +
+                        "': its element must sit on one line with its library attribute");
+    }
     const std::filesystem::path tmp = out_file + ".tmp";
     {
         std::ofstream out(tmp);

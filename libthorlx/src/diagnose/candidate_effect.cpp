@@ -1,5 +1,7 @@
 #include "thorlx/diagnose/candidate_effect.h"
 
+#include "thorlx/error.h"
+
 namespace thorlx::diagnose {
 
 std::vector<CandidateEffect> builtinCatalogue() {
@@ -42,6 +44,20 @@ std::vector<CandidateEffect> builtinCatalogue() {
         {"achilles_cell_gain", "gain error of the Achilles load cell", "achilles_cell_calibration.gain_error", 0.01, -0.3,
          0.3, "", "gain", "Achilles load cell", {}},
     };
+}
+
+std::vector<CandidateEffect> catalogueFor(const ModelDescription& model) {
+    std::vector<CandidateEffect> all = builtinCatalogue();
+    const std::size_t builtin = all.size();
+    for (const CandidateDescription& c : model.candidates) {
+        for (std::size_t i = 0; i < builtin; ++i)
+            if (all[i].name == c.name)
+                throw Error(model.file + ":" + std::to_string(c.line) + ": candidate '" + c.name +
+                            "' has the name of a built-in candidate: give it another");
+        all.push_back({c.name, c.description, c.strength, c.probe, c.lower, c.upper, c.option, c.kind, c.where,
+                       c.lookalikes});
+    }
+    return all;
 }
 
 }  // namespace thorlx::diagnose

@@ -176,6 +176,37 @@ ForceElementDescription readForce(const FileContext& f, const TiXmlElement* e) {
     return fe;
 }
 
+// A candidate effect for a diagnosis; its strength is checked against the
+// parameters once the whole file is read.
+CandidateDescription readCandidate(const FileContext& f, const TiXmlElement* e) {
+    f.onlyAttributes(e, {"name", "strength", "probe", "lower", "upper", "unit", "kind", "where", "description",
+                         "option", "lookalikes"});
+    CandidateDescription c;
+    c.name = f.attr(e, "name");
+    c.strength = f.attr(e, "strength");
+    const model::SiUnit si = f.unit(e, "unit");
+    c.probe = f.number(e, "probe", f.attr(e, "probe")) * si.factor;
+    c.lower = f.number(e, "lower", f.attr(e, "lower")) * si.factor;
+    c.upper = f.number(e, "upper", f.attr(e, "upper")) * si.factor;
+    c.dimension = si.dimension;
+    if (!(c.lower <= 0 && 0 <= c.upper && c.lower < c.upper))
+        f.fail(e, "attributes 'lower' and 'upper' must bracket zero (the base model), lower < upper");
+    if (c.probe == 0 || c.probe < c.lower || c.probe > c.upper)
+        f.fail(e, "attribute 'probe' must be a non-zero strength within [lower, upper]");
+    c.kind = f.attr(e, "kind");
+    static const char* kinds[] = {"stiffness", "damping", "friction", "hysteresis", "inertia", "offset", "gain"};
+    if (std::none_of(std::begin(kinds), std::end(kinds), [&](const char* k) { return c.kind == k; }))
+        f.fail(e, "attribute 'kind': expected stiffness, damping, friction, hysteresis, inertia, offset or gain, got '" +
+                      c.kind + "'");
+    c.where = f.attr(e, "where");
+    c.description = f.attr(e, "description");
+    c.option = f.attrOr(e, "option", "");
+    std::istringstream is(f.attrOr(e, "lookalikes", ""));
+    for (std::string w; is >> w;) c.lookalikes.push_back(w);
+    c.line = e->Row();
+    return c;
+}
+
 // Line numbers and structural checks for the standard URDF elements, so that
 // errors urdfdom would report without a line (or not at all) name the line.
 void checkUrdfElement(const FileContext& f, const TiXmlElement* e, std::set<std::string>& links,
@@ -295,9 +326,21 @@ ModelDescription readModelFile(const std::string& path) {
             ForceElementDescription fe = readForce(f, e);
             if (!force_names.insert(fe.name).second) f.fail(e, "duplicate force element name");
             md.forces.push_back(fe);
+        } else if (n == "plugin") {
+            f.onlyAttributes(e, {"name", "library", "source"});
+            PluginReference pr{f.attr(e, "name"), f.attr(e, "library"), f.attr(e, "source"), e->Row()};
+            if (pr.library.empty()) f.fail(e, "attribute 'library' is empty: give a path or a library name");
+            for (const auto& other : md.plugins)
+                if (other.name == pr.name) f.fail(e, "duplicate plugin name");
+            md.plugins.push_back(pr);
+        } else if (n == "candidate") {
+            md.candidates.push_back(readCandidate(f, e));
+            for (std::size_t i = 0; i + 1 < md.candidates.size(); ++i)
+                if (md.candidates[i].name == md.candidates.back().name) f.fail(e, "duplicate candidate name");
         } else {
             f.fail(e, "unknown extension element (expected thorlx:model, thorlx:link, thorlx:site, "
-                      "thorlx:load_cell, thorlx:option, thorlx:parameter or thorlx:force)");
+                      "thorlx:load_cell, thorlx:option, thorlx:parameter, thorlx:force, thorlx:plugin or "
+                      "thorlx:candidate)");
         }
     }
     if (md.side.empty()) f.fail(robot, "missing <thorlx:model side=.. root=..>");
@@ -398,6 +441,24 @@ ModelDescription readModelFile(const std::string& path) {
         for (const auto& fn : o.forces)
             if (!md.findForce(fn))
                 throw Error(where(o.line) + "option '" + o.name + "': force element '" + fn + "' does not exist");
+    }
+    for (const auto& c : md.candidates) {
+        const Parameter* p = nullptr;
+        try {
+            p = &md.parameterByPath(c.strength);
+        } catch (const Error&) {
+            throw Error(where(c.line) + "candidate '" + c.name + "': strength '" + c.strength +
+                        "' is not a parameter of this file (expected element.parameter or a model parameter)");
+        }
+        if (p->value != 0)
+            throw Error(where(c.line) + "candidate '" + c.name + "': its strength '" + c.strength + "' is " +
+                        std::to_string(p->file_value) + " " + p->unit + " (line " + std::to_string(p->line) +
+                        "); a candidate must be zero in the base model");
+        if (c.dimension != p->dimension)
+            throw Error(where(c.line) + "candidate '" + c.name + "': its unit is not a unit of its strength '" +
+                        c.strength + "' [" + p->dimension + "]");
+        if (!c.option.empty() && !md.findOption(c.option))
+            throw Error(where(c.line) + "candidate '" + c.name + "': option '" + c.option + "' does not exist");
     }
     for (const auto& lc : md.load_cells) {
         const JointDescription* j = md.findJoint(lc.joint);

@@ -6,7 +6,9 @@
 #include <cmath>
 #include <sstream>
 
+#include "sim/effect_plugin_loader.h"
 #include "sim/leg_impl.h"
+#include "thorlx/effect_plugin.h"
 #include "thorlx/error.h"
 
 namespace thorlx {
@@ -15,7 +17,7 @@ using namespace SimTK;
 
 namespace {
 
-struct ParamSpec { const char* name; const char* dimension; };
+using ParamSpec = EffectParameterSpec;
 
 class ElementReader {
 public:
@@ -23,8 +25,8 @@ public:
 
     [[noreturn]] void fail(const std::string& what) const { leg_.fail(fe_.where() + ": " + what); }
 
-    void expect(std::initializer_list<ParamSpec> params, std::initializer_list<const char*> curves,
-                std::initializer_list<const char*> refs) const {
+    void expect(const std::vector<ParamSpec>& params, const std::vector<std::string>& curves,
+                const std::vector<std::string>& refs) const {
         for (const auto& kv : fe_.params) {
             auto it = std::find_if(params.begin(), params.end(), [&](const ParamSpec& p) { return kv.first == p.name; });
             if (it == params.end())
@@ -37,18 +39,16 @@ public:
         for (const ParamSpec& p : params)
             if (!fe_.params.count(p.name)) fail(std::string("missing parameter '") + p.name + "' [" + p.dimension + "]");
         for (const auto& kv : fe_.curves)
-            if (std::none_of(curves.begin(), curves.end(), [&](const char* c) { return kv.first == c; }))
-                fail("unknown curve '" + kv.first + "'");
-        for (const char* c : curves)
-            if (!fe_.curves.count(c)) fail(std::string("missing curve '") + c + "'");
+            if (std::find(curves.begin(), curves.end(), kv.first) == curves.end()) fail("unknown curve '" + kv.first + "'");
+        for (const std::string& c : curves)
+            if (!fe_.curves.count(c)) fail("missing curve '" + c + "'");
         for (const auto& kv : fe_.refs)
-            if (std::none_of(refs.begin(), refs.end(), [&](const char* r) { return kv.first == r; }))
-                fail("unknown attribute '" + kv.first + "'");
-        for (const char* r : refs)
-            if (!fe_.refs.count(r)) fail(std::string("missing attribute '") + r + "'");
+            if (std::find(refs.begin(), refs.end(), kv.first) == refs.end()) fail("unknown attribute '" + kv.first + "'");
+        for (const std::string& r : refs)
+            if (!fe_.refs.count(r)) fail("missing attribute '" + r + "'");
     }
 
-    double get(const char* name, double lo = -Infinity, double hi = Infinity) const {
+    double get(const std::string& name, double lo = -Infinity, double hi = Infinity) const {
         const Parameter& p = fe_.param(name);
         if (!(p.value >= lo && p.value <= hi)) {
             std::ostringstream os;
@@ -81,9 +81,9 @@ public:
         return it == leg_.moving_joints.end() ? nullptr : &it->second;  // null: locked in this configuration
     }
 
-    /// A revolute or prismatic joint; `type` tells which. Null when locked.
-    const MovingJoint* anyJoint(JointType& type) const {
-        const std::string& name = fe_.ref("joint");
+    /// A revolute or prismatic joint (named by attribute `attribute`); `type` tells which. Null when locked.
+    const MovingJoint* anyJoint(JointType& type, const std::string& attribute = "joint") const {
+        const std::string& name = fe_.ref(attribute);
         const JointDescription* j = leg_.model.findJoint(name);
         if (!j) fail("joint '" + name + "' does not exist");
         if (j->type == JointType::Fixed) fail("joint '" + name + "' is fixed: it has no coordinate to act on");
@@ -92,7 +92,7 @@ public:
         return it == leg_.moving_joints.end() ? nullptr : &it->second;
     }
 
-    const MobilizedBody& site(const char* ref, Transform& X_BS) const {
+    const MobilizedBody& site(const std::string& ref, Transform& X_BS) const {
         const std::string& name = fe_.ref(ref);
         try {
             return leg_.siteOn(name, X_BS);
@@ -100,18 +100,51 @@ public:
             std::string why = e.what();  // drop the model file's name: fail() puts it in front
             const std::string file = leg_.model.file + ": ";
             if (why.compare(0, file.size(), file) == 0) why.erase(0, file.size());
-            fail(std::string("attribute '") + ref + "': " + why);
+            fail("attribute '" + ref + "': " + why);
         }
     }
 
+    const Leg::Impl& leg() const { return leg_; }
+    const ForceElementDescription& element() const { return fe_; }
+
 private:
-    static std::string list(std::initializer_list<ParamSpec> ps) {
+    static std::string list(const std::vector<ParamSpec>& ps) {
         std::string s;
         for (const auto& p : ps) s += std::string(s.empty() ? "" : ", ") + p.name;
         return s;
     }
     const Leg::Impl& leg_;
     const ForceElementDescription& fe_;
+};
+
+// What a plugin's effect sees while it is built: the checks of ElementReader.
+class PluginBuildContext : public EffectBuildContext {
+public:
+    PluginBuildContext(const ElementReader& r, GeneralForceSubsystem& forces, const SimbodyMatterSubsystem& matter,
+                       const ForceElementOptions& o)
+        : r_(r), forces_(forces), matter_(matter), o_(o) {}
+    const ForceElementDescription& element() const override { return r_.element(); }
+    double parameter(const std::string& name, double lo, double hi) const override {
+        if (!r_.element().params.count(name)) r_.fail("the plugin asked for parameter '" + name + "', which it did not declare");
+        return r_.get(name, lo, hi);
+    }
+    const MobilizedBody* jointBody(const std::string& attribute) const override {
+        JointType type;
+        const MovingJoint* j = r_.anyJoint(type, attribute);
+        return j ? &matter_.getMobilizedBody(j->body) : nullptr;
+    }
+    const MobilizedBody& siteBody(const std::string& attribute, Transform& X_BS) const override {
+        return r_.site(attribute, X_BS);
+    }
+    GeneralForceSubsystem& forces() const override { return forces_; }
+    const ForceElementOptions& options() const override { return o_; }
+    [[noreturn]] void fail(const std::string& what) const override { r_.fail(what); }
+
+private:
+    const ElementReader& r_;
+    GeneralForceSubsystem& forces_;
+    const SimbodyMatterSubsystem& matter_;
+    const ForceElementOptions& o_;
 };
 
 }  // namespace
@@ -123,6 +156,7 @@ void Leg::Impl::buildForces() {
         Force::Custom(forces, e);  // Simbody owns the element from here
         elements.push_back(e);
     };
+    const std::map<std::string, const EffectType*> plugin_types = sim::loadEffectPlugins(model);
     for (const ForceElementDescription& fe : model.forces) {
         if (!forceEnabled(fe)) continue;
         ElementReader r(*this, fe);
@@ -231,9 +265,26 @@ void Leg::Impl::buildForces() {
                       {"gain_error", "1"}},
                      {}, {"quantity"});
             r.get("gain_error", -0.5, 0.5);
+        } else if (auto it = plugin_types.find(fe.type); it != plugin_types.end()) {
+            const EffectType& t = *it->second;
+            r.expect(t.parameters, {}, t.attributes);
+            PluginBuildContext context(r, forces, matter, opt);
+            ForceElement* e = nullptr;
+            try {
+                e = t.build(context);
+            } catch (const Error&) {
+                throw;
+            } catch (const std::exception& ex) {
+                r.fail(std::string("the plugin's effect type '") + t.type + "' failed to build: " + ex.what());
+            }
+            if (e) add(e);
         } else {
+            std::string plugins;
+            for (const auto& kv : plugin_types) plugins += ", " + kv.first;
             r.fail("unknown force element type (expected tibia_compliance_spring, ankle_soft_stop, achilles_cable, "
-                   "pad_contact, tibia_skin, joint_friction, joint_spring or sensor_calibration)");
+                   "pad_contact, tibia_skin, joint_friction, joint_spring, sensor_calibration" + plugins +
+                   (model.plugins.empty() ? "; or a type of an effect plugin the file names with <thorlx:plugin>)"
+                                          : " from the file's plugins)"));
         }
     }
     for (const AppliedJointMoment& am : config.applied_moments) {

@@ -2,6 +2,7 @@ list(APPEND THORLX_SOURCES
   src/sim/energy_ledger.cpp
   src/sim/leg.cpp
   src/sim/force_builder.cpp
+  src/sim/effect_plugin_loader.cpp
   src/sim/leg_quantities.cpp
   src/sim/solver_options.cpp
   src/sim/scenario_file.cpp

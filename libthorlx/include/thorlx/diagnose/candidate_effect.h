@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "thorlx/model_description.h"
+
 namespace thorlx::diagnose {
 
 struct CandidateEffect {
@@ -25,5 +27,10 @@ struct CandidateEffect {
 
 /// The built-in catalogue (see docs/diagnose.md for each effect's physics).
 std::vector<CandidateEffect> builtinCatalogue();
+
+/// The built-in catalogue followed by the candidates @p model declares
+/// (<thorlx:candidate>, typically effects of its plugins). Throws an Error
+/// naming the line when a declared candidate reuses a built-in name.
+std::vector<CandidateEffect> catalogueFor(const ModelDescription& model);
 
 }  // namespace thorlx::diagnose

@@ -1,0 +1,52 @@
+// An example effect plugin (thorlx/effect_plugin.h): the viscous damping of the
+// tibia's neoprene bushing. The report replaced the bushing by a viscoelastic
+// spring (tibia_compliance_spring) whose relaxation is its only loss; a real
+// elastomer also dissipates in proportion to its rate of deformation. This
+// effect adds that loss on the joint it names:
+//   f = -c u      (u the joint rate, m/s or rad/s)
+// dissipated power c u^2 >= 0, nothing stored. At c = 0 no element is built,
+// so the leg is the base model bit for bit.
+//
+// Built as libthorlx_bushing_damper.so; a model file uses it with
+//   <thorlx:plugin name="bushing" library="thorlx_bushing_damper" source="..."/>
+//   <thorlx:force type="bushing_damper" name="tibia_bushing_damper" joint="tibia_slider">
+//     <thorlx:param name="damping" value="0" unit="N*s/m" source="..."/>
+//   </thorlx:force>
+
+#include "thorlx/effect_plugin.h"
+
+namespace {
+
+using namespace SimTK;
+
+class BushingDamper : public thorlx::ForceElement {
+public:
+    BushingDamper(std::string name, const MobilizedBody& joint, double damping)
+        : ForceElement(std::move(name)), joint_(joint), c_(damping) {}
+
+    void calcForce(const State& s, Vector_<SpatialVec>&, Vector_<Vec3>&, Vector& mobilityForces) const override {
+        joint_.applyOneMobilityForce(s, 0, -c_ * joint_.getOneU(s, 0), mobilityForces);
+    }
+    Real calcPotentialEnergy(const State&) const override { return 0; }
+    Real calcDissipatedPower(const State& s) const override { return c_ * square(joint_.getOneU(s, 0)); }
+
+private:
+    MobilizedBody joint_;
+    double c_;
+};
+
+}  // namespace
+
+THORLX_EFFECT_PLUGIN(registry) {
+    registry.add({"bushing_damper",
+                  "viscous damping of an elastomer bushing on a joint: f = -c u",
+                  {{"damping", "N*s/m"}},
+                  {"joint"},
+                  [](const thorlx::EffectBuildContext& c) -> thorlx::ForceElement* {
+                      const double damping = c.parameter("damping", 0);
+                      const MobilizedBody* joint = c.jointBody("joint");
+                      // Zero strength, a locked joint or a conservative run: no element at all.
+                      if (damping == 0 || !joint || !c.options().dissipation) return nullptr;
+                      return new BushingDamper(c.element().name, *joint, damping);
+                  }});
+}

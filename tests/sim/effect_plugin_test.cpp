@@ -1,0 +1,193 @@
+// Effects of one's own (thorlx/effect_plugin.h): the example plugin
+// libthorlx_bushing_damper, named by a model file, reduces to the base model at
+// zero strength bit for bit, acts and keeps the energy balance when on, is
+// found by the tools, survives a model file written elsewhere, and every
+// mistake in naming or using it is an error naming the file and line.
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "sim_test_support.h"
+#include "thorlx/calibrate/model_file_writer.h"
+#include "thorlx/error.h"
+#include "thorlx/leg.h"
+
+using namespace thorlx;
+using namespace thorlx::test;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string readText(const std::string& path) {
+    std::ifstream in(path);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+// The bundled left leg with `extra` inserted before </robot>, written to dir/name.
+std::string modelWith(const fs::path& dir, const std::string& extra, const std::string& name = "leg.urdf") {
+    fs::create_directories(dir);
+    std::string text = readText(sourcePath("models/thorlx_left.urdf"));
+    text.insert(text.rfind("</robot>"), extra);
+    const fs::path p = dir / name;
+    std::ofstream(p) << text;
+    return p.string();
+}
+
+std::string damperBlock(double damping, const std::string& library = "thorlx_bushing_damper") {
+    std::ostringstream os;
+    os << "  <thorlx:plugin name=\"bushing\" library=\"" << library << "\" source=\"libthorlx example plugin\"/>\n"
+       << "  <thorlx:force type=\"bushing_damper\" name=\"tibia_bushing_damper\" joint=\"tibia_slider\">\n"
+       << "    <thorlx:param name=\"damping\" value=\"" << damping << "\" unit=\"N*s/m\" source=\"test\"/>\n"
+       << "  </thorlx:force>\n";
+    return os.str();
+}
+
+RunResult run(const ModelDescription& m, const std::string& test, double duration = 0.04) {
+    const Scenario sc = bundledScenario(test);
+    const Leg leg(m, sc.leg);
+    RunOptions o;
+    o.duration = duration;
+    o.output_rate = sc.output_rate;
+    o.solver = sc.solver;
+    return simulate(leg, bundledTable(), o);
+}
+
+std::string buildError(const std::string& model_path) {
+    try {
+        const ModelDescription m = readModelFile(model_path);
+        const Leg leg(m, bundledScenario("ball3").leg);
+    } catch (const Error& e) {
+        return e.what();
+    }
+    return "(no error)";
+}
+
+fs::path tempDir(const std::string& tag) {
+    const fs::path d = fs::temp_directory_path() / ("thorlx_effect_plugin_" + tag);
+    fs::remove_all(d);
+    return d;
+}
+
+}  // namespace
+
+TEST(EffectPlugin, ZeroStrengthIsTheBaseModelBitForBit) {
+    const ModelDescription base = readModelFile(sourcePath("models/thorlx_left.urdf"));
+    const ModelDescription with = readModelFile(modelWith(tempDir("zero"), damperBlock(0)));
+    for (const char* test : {"ball3", "heel1"}) {
+        const RunResult a = run(base, test), b = run(with, test);
+        ASSERT_TRUE(a.completed && b.completed);
+        ASSERT_EQ(a.channels.channels.size(), b.channels.channels.size());
+        for (std::size_t k = 0; k < a.channels.channels.size(); ++k)
+            EXPECT_EQ(a.channels.channels[k].values, b.channels.channels[k].values) << test << " " << a.channels.channels[k].iso_code;
+    }
+}
+
+TEST(EffectPlugin, DampingActsOnTheTibiaAndTheEnergyBalanceCloses) {
+    const ModelDescription base = readModelFile(sourcePath("models/thorlx_left.urdf"));
+    const ModelDescription with = readModelFile(modelWith(tempDir("on"), damperBlock(300)));
+    const RunResult a = run(base, "heel1", 0.12), b = run(with, "heel1", 0.12);
+    ASSERT_TRUE(b.completed) << b.failure;
+    // A damper in parallel with the tibia spring: less compression at the peak (compression < 0).
+    const double ca = -minOf(channelOf(a, "tibia_slider.displacement")), cb = -minOf(channelOf(b, "tibia_slider.displacement"));
+    EXPECT_LT(cb, 0.97 * ca) << "compression " << ca << " -> " << cb;
+    EXPECT_LT(b.energy_error, 1e-3);
+    // Its loss is in the ledger: more dissipated than the base model.
+    EXPECT_GT(maxOf(channelOf(b, "energy.dissipated")), maxOf(channelOf(a, "energy.dissipated")));
+}
+
+TEST(EffectPlugin, TheSimulationToolLoadsIt) {
+    const fs::path dir = tempDir("tool");
+    const std::string model = modelWith(dir, damperBlock(300));
+    std::string sc = readText(sourcePath("data/scenarios/ball3.json"));
+    sc = std::regex_replace(sc, std::regex("\"model\": \"[^\"]*\""), "\"model\": \"" + model + "\"");
+    std::ofstream(dir / "ball3.json") << sc;
+    const std::string cmd = std::string("'") + THORLX_SIM_EXE + "' '" + (dir / "ball3.json").string() + "' --out '" +
+                            (dir / "out").string() + "' >'" + (dir / "log").string() + "' 2>&1";
+    EXPECT_EQ(std::system(cmd.c_str()), 0) << readText((dir / "log").string());
+    EXPECT_TRUE(fs::exists(dir / "out")) << readText((dir / "log").string());
+}
+
+TEST(EffectPlugin, AModelFileWrittenElsewhereStillFindsItsPlugin) {
+    const fs::path dir = tempDir("moved");
+    fs::create_directories(dir / "lib");
+    fs::copy_file(THORLX_BUSHING_PLUGIN_FILE, dir / "lib" / "libthorlx_bushing_damper.so");
+    const std::string in = modelWith(dir / "model", damperBlock(0, "../lib/libthorlx_bushing_damper.so"));
+    fs::create_directories(dir / "out" / "deeper");
+    const std::string out = (dir / "out" / "deeper" / "fitted.urdf").string();
+    calibrate::writeModelFileWithUpdates(in, {{"tibia_bushing_damper.damping", {250, "fitted (test)"}}}, out);
+    const ModelDescription m = readModelFile(out);
+    EXPECT_NEAR(m.parameterByPath("tibia_bushing_damper.damping").value, 250, 1e-9);
+    EXPECT_EQ(m.plugins.at(0).library, "../../lib/libthorlx_bushing_damper.so");
+    EXPECT_NO_THROW(Leg(m, bundledScenario("ball3").leg));
+}
+
+TEST(EffectPlugin, MistakesAreErrorsNamingTheFileAndLine) {
+    const fs::path dir = tempDir("errors");
+    struct Case { std::string block, expect; };
+    const std::vector<Case> cases = {
+        {damperBlock(0, "no_such_effects"), "plugin 'bushing': library 'no_such_effects' not found (looked for"},
+        {damperBlock(0, "./libnot_a_plugin.so"), "cannot load"},
+        {damperBlock(0, THORLX_LIBTHORLX_FILE), "is not a libthorlx effect plugin"},
+        {std::regex_replace(damperBlock(0), std::regex("name=\"damping\""), "name=\"dampin\""),
+         "unknown parameter 'dampin'"},
+        {std::regex_replace(damperBlock(0), std::regex("unit=\"N\\*s/m\""), "unit=\"N/m\""), "is not a unit of N*s/m"},
+        {std::regex_replace(damperBlock(0), std::regex("joint=\"tibia_slider\""), "joint=\"upper_load_cell\""),
+         "is fixed"},
+        {std::regex_replace(damperBlock(0), std::regex("type=\"bushing_damper\""), "type=\"bushing_dampr\""),
+         "unknown force element type (expected tibia_compliance_spring, ankle_soft_stop, achilles_cable, pad_contact, "
+         "tibia_skin, joint_friction, joint_spring, sensor_calibration, bushing_damper from the file's plugins)"},
+        {damperBlock(-5), "outside its valid range"},
+    };
+    fs::create_directories(dir);
+    std::ofstream(dir / "libnot_a_plugin.so") << "not a shared library\n";
+    for (std::size_t i = 0; i < cases.size(); ++i) {
+        const std::string model = modelWith(dir, cases[i].block, "case" + std::to_string(i) + ".urdf");
+        const std::string e = buildError(model);
+        EXPECT_NE(e.find(model + ":"), std::string::npos) << "names the file: " << e;
+        EXPECT_NE(e.find(cases[i].expect), std::string::npos) << "case " << i << ": " << e;
+    }
+}
+
+TEST(EffectPlugin, CandidateDeclarationsAreChecked) {
+    const fs::path dir = tempDir("candidates");
+    const std::string good = "  <thorlx:candidate name=\"tibia_bushing_damping\" strength=\"tibia_bushing_damper.damping\" "
+                             "probe=\"100\" lower=\"0\" upper=\"5000\" unit=\"N*s/m\" kind=\"damping\" where=\"tibia slider\" "
+                             "description=\"bushing damping\"/>\n";
+    const ModelDescription m = readModelFile(modelWith(dir, damperBlock(0) + good, "good.urdf"));
+    ASSERT_EQ(m.candidates.size(), 1u);
+    EXPECT_EQ(m.candidates[0].strength, "tibia_bushing_damper.damping");
+    EXPECT_DOUBLE_EQ(m.candidates[0].probe, 100);
+    struct Case { std::string from, to, expect; };
+    const std::vector<Case> cases = {
+        {"strength=\"tibia_bushing_damper.damping\"", "strength=\"tibia_bushing_damper.dumping\"", "is not a parameter of this file"},
+        {"unit=\"N*s/m\" kind", "unit=\"N/m\" kind", "is not a unit of its strength"},
+        {"kind=\"damping\"", "kind=\"sticky\"", "attribute 'kind': expected stiffness"},
+        {"probe=\"100\"", "probe=\"9000\"", "attribute 'probe' must be a non-zero strength within"},
+        {"lower=\"0\"", "lower=\"10\"", "must bracket zero"},
+    };
+    for (std::size_t i = 0; i < cases.size(); ++i) {
+        const std::string model =
+            modelWith(dir, damperBlock(0) + std::regex_replace(good, std::regex(std::regex_replace(cases[i].from, std::regex("[*]"), "\\*")), cases[i].to),
+                      "case" + std::to_string(i) + ".urdf");
+        std::string e = "(no error)";
+        try { readModelFile(model); } catch (const Error& ex) { e = ex.what(); }
+        EXPECT_NE(e.find(model + ":"), std::string::npos) << e;
+        EXPECT_NE(e.find(cases[i].expect), std::string::npos) << "case " << i << ": " << e;
+    }
+    // A candidate whose strength is not zero in the base model.
+    const std::string nonzero = modelWith(dir, damperBlock(7) + good, "nonzero.urdf");
+    try {
+        readModelFile(nonzero);
+        ADD_FAILURE() << "no error";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("a candidate must be zero in the base model"), std::string::npos) << e.what();
+    }
+}
