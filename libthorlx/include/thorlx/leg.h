@@ -65,6 +65,9 @@ struct LegConfiguration {
     std::map<std::string, double> joint_positions;  ///< initial joint coordinates (rad or m)
     std::map<std::string, double> locked_joints;    ///< joints welded at this coordinate
     std::map<std::string, double> parameters;       ///< overrides by path "element.param", SI
+    /// Force elements added to the model file's (SI values), e.g. the generic probes
+    /// a diagnosis uses to describe a residual; their names must be new.
+    std::vector<ForceElementDescription> extra_forces;
     /// Optional SI dimension of a value above, keyed "parameters.<path>" or
     /// "joints.<joint>" (e.g. "N/m", "rad"): when given, the leg checks it against
     /// the model (a stiffness given in deg is an error, not a silent conversion).

@@ -106,6 +106,55 @@ ResidualDescription describe(const compare::TestComparison& tc) {
     return best;
 }
 
+// A generic signature: a spring, damper or friction on one joint, added to the
+// leg for screening only. It describes a residual no candidate explains.
+struct Signature {
+    std::string kind, where;
+    ForceElementDescription element;
+    double probe = 0;
+};
+
+Parameter siParameter(const std::string& name, double value, const std::string& dimension) {
+    Parameter p;
+    p.name = name;
+    p.value = p.file_value = value;
+    p.unit = p.dimension = dimension;
+    p.source = "diagnosis: generic signature probe";
+    return p;
+}
+
+std::vector<Signature> genericSignatures(const ModelDescription& m) {
+    std::vector<Signature> out;
+    for (const JointDescription& j : m.joints) {
+        if (j.type == JointType::Fixed) continue;
+        const bool rev = j.type == JointType::Revolute;
+        // Probes small against the leg's loads (a few N m / N), as for the candidates.
+        const double k = rev ? 5.0 : 5e4, c = rev ? 0.2 : 50, f = rev ? 0.5 : 20;
+        const std::string where = "joint " + j.name;
+        auto element = [&](const std::string& type, const std::string& what) {
+            ForceElementDescription fe;
+            fe.type = type;
+            fe.name = "signature_" + j.name + "_" + what;
+            fe.refs["joint"] = j.name;
+            return fe;
+        };
+        ForceElementDescription spring = element("joint_spring", "stiffness");
+        spring.params["stiffness"] = siParameter("stiffness", k, rev ? "N*m/rad" : "N/m");
+        spring.params["damping"] = siParameter("damping", 0, rev ? "N*m*s/rad" : "N*s/m");
+        out.push_back({"stiffness-like", where, spring, k});
+        ForceElementDescription damper = element("joint_spring", "damping");
+        damper.params["stiffness"] = siParameter("stiffness", 0, rev ? "N*m/rad" : "N/m");
+        damper.params["damping"] = siParameter("damping", c, rev ? "N*m*s/rad" : "N*s/m");
+        out.push_back({"damping-like", where, damper, c});
+        ForceElementDescription friction = element("joint_friction", "friction");
+        friction.params["coulomb"] = siParameter("coulomb", f, rev ? "N*m" : "N");
+        friction.params["viscous"] = siParameter("viscous", 0, rev ? "N*m*s/rad" : "N*s/m");
+        friction.params["slip_velocity"] = siParameter("slip_velocity", rev ? 0.05 : 0.005, rev ? "rad/s" : "m/s");
+        out.push_back({"friction-like", where, friction, f});
+    }
+    return out;
+}
+
 // Every test compared at these values (rated).
 compare::Comparison compareStep(const Blocks& blocks, const std::vector<double>& values) {
     compare::Comparison c;
@@ -114,6 +163,29 @@ compare::Comparison compareStep(const Blocks& blocks, const std::vector<double>&
     for (auto& j : jobs) c.tests.push_back(j.get());
     compare::computeTotals(c);
     return c;
+}
+
+// An orthonormal basis of the base Jacobian's columns (what the base parameters absorb).
+Eigen::MatrixXd baseBasis(const calibrate::CalibrationResult& fit, int n, int p) {
+    Eigen::Map<const Eigen::MatrixXd> Jb(fit.jacobian_si.data(), n, p);
+    Eigen::HouseholderQR<Eigen::MatrixXd> qr(Jb);
+    return qr.householderQ() * Eigen::MatrixXd::Identity(n, p);
+}
+
+// The test and channel where a signature's correction `delta` is largest.
+std::string strongestChannel(const Blocks& blocks, const Eigen::VectorXd& delta) {
+    std::string best;
+    double best_energy = -1;
+    int off = 0;
+    for (const auto& b : blocks) {
+        const auto segs = b->channelSegments();
+        for (std::size_t ch = 0; ch < segs.size(); ++ch) {
+            const double e = delta.segment(off + segs[ch].first, segs[ch].second).squaredNorm();
+            if (e > best_energy) { best_energy = e; best = b->name() + "/" + b->channels()[ch]; }
+        }
+        off += b->size();
+    }
+    return best;
 }
 
 std::vector<double> startValues(const std::vector<calibrate::CalibrationParameter>& ps) {
@@ -154,13 +226,12 @@ Diagnosis diagnose(const ModelDescription& model, const std::vector<DiagnosisTes
     std::vector<const CandidateEffect*> remaining;
     for (const auto& e : catalogue) remaining.push_back(&e);
     std::map<std::string, CandidateResult> last;
+    bool screened_at_final_base = false;  // the last screening saw the final base model
 
     for (int round = 1; round <= o.max_effects && !remaining.empty(); ++round) {
         const int n = int(r0.size()), p = int(base.size());
-        Eigen::Map<const Eigen::MatrixXd> Jb(fit.jacobian_si.data(), n, p);
         const Eigen::Map<const Eigen::VectorXd> r0v(r0.data(), n);
-        Eigen::HouseholderQR<Eigen::MatrixXd> qr(Jb);
-        const Eigen::MatrixXd Q = qr.householderQ() * Eigen::MatrixXd::Identity(n, p);
+        const Eigen::MatrixXd Q = baseBasis(fit, n, p);
         std::vector<double> base_values;
         for (const auto& b : base) base_values.push_back(b.start);
 
@@ -307,7 +378,10 @@ Diagnosis diagnose(const ModelDescription& model, const std::vector<DiagnosisTes
             if (winner && &c != winner && c.accepted) { c.accepted = false; c.verdict = "passed, but another explained more"; }
             last[c.effect.name] = c;
         }
-        if (!winner) break;
+        if (!winner) {
+            screened_at_final_base = true;
+            break;
+        }
 
         // 5. Accept and continue with the effect as part of the base.
         d.accepted.push_back(winner->effect.name);
@@ -335,19 +409,60 @@ Diagnosis diagnose(const ModelDescription& model, const std::vector<DiagnosisTes
         if (a.accepted != b.accepted) return a.accepted;
         return a.explained_share > b.explained_share;
     });
-    // What remains, in the test with the largest residual.
-    std::vector<double> final_values;
-    for (const auto& b : base) final_values.push_back(b.start);
-    std::size_t worst = 0;
-    double worst_cost = -1;
-    int off = 0;
-    for (std::size_t k = 0; k < base_blocks.size(); ++k) {
-        double c = 0;
-        for (int i = 0; i < base_blocks[k]->size(); ++i) c += r0[off + i] * r0[off + i];
-        if (c > worst_cost) { worst_cost = c; worst = k; }
-        off += base_blocks[k]->size();
+    // What remains: the signature that explains most of the final residual,
+    // among generic springs, dampers and friction on every joint and the
+    // candidates last screened at this base (projected as in the screening).
+    // When none explains much, the residual is regressed on the model's states
+    // in the test where it is largest.
+    std::vector<double> final_values = startValues(base);
+    {
+        const int n = int(r0.size());
+        const Eigen::Map<const Eigen::VectorXd> r0v(r0.data(), n);
+        const Eigen::MatrixXd Q = baseBasis(fit, n, int(base.size()));
+        ResidualDescription best{"", "", 0};
+        for (const Signature& sig : genericSignatures(model)) {
+            Blocks blocks;
+            for (const auto& b : base_blocks) {
+                Scenario sc = b->scenario();
+                sc.leg.extra_forces.push_back(sig.element);
+                blocks.push_back(b->withParameters(base, sc));
+            }
+            const std::vector<double> rp = stacked(blocks, final_values, d.simulations);
+            Eigen::VectorXd S(n);
+            for (int i = 0; i < n; ++i) S(i) = (rp[i] - r0[i]) / sig.probe;
+            const Eigen::VectorXd Sp = S - Q * (Q.transpose() * S);
+            const double ss = Sp.squaredNorm(), sr = Sp.dot(r0v);
+            const double share = (ss > 0 && r0v.squaredNorm() > 0) ? sr * sr / (ss * r0v.squaredNorm()) : 0;
+            if (share > best.share) {
+                const double alpha = -sr / ss;
+                best = {sig.kind,
+                        sig.where + (alpha > 0 ? " (the model lacks it)" : " (the model has too much)") +
+                            ", strongest in " + strongestChannel(base_blocks, alpha * Sp),
+                        share};
+            }
+        }
+        if (screened_at_final_base)
+            for (const auto& [name, c] : last)
+                if (!c.accepted && c.explained_share > best.share && !c.evidence_tests.empty())
+                    best = {c.effect.kind + "-like",
+                            c.effect.where + " (like candidate " + name + (c.unphysical_sign ? ", with the opposite sign" : "") +
+                                "), strongest in " + c.evidence_tests.front(),
+                            c.explained_share};
+        if (best.share >= 0.3) {
+            d.residual_kind = best;
+        } else {
+            std::size_t worst = 0;
+            double worst_cost = -1;
+            int off = 0;
+            for (std::size_t k = 0; k < base_blocks.size(); ++k) {
+                double c = 0;
+                for (int i = 0; i < base_blocks[k]->size(); ++i) c += r0[off + i] * r0[off + i];
+                if (c > worst_cost) { worst_cost = c; worst = k; }
+                off += base_blocks[k]->size();
+            }
+            d.residual_kind = describe(base_blocks[worst]->compareAt(final_values));
+        }
     }
-    d.residual_kind = describe(base_blocks[worst]->compareAt(final_values));
     // The report: the last step, earlier steps as dashed references, the steps as progress.
     d.report = step_reports.back();
     for (std::size_t s = 0; s + 1 < step_reports.size(); ++s)

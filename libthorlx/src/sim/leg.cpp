@@ -216,6 +216,10 @@ Leg::Leg(ModelDescription model, LegConfiguration config) : impl_(new Impl) {
         for (std::size_t i = 1; i < km->time.size(); ++i)
             if (!(km->time[i] > km->time[i - 1])) m.fail("knee motion: times must increase strictly");
     }
+    for (const ForceElementDescription& fe : m.config.extra_forces) {
+        if (m.model.findForce(fe.name)) m.fail("added force element '" + fe.name + "': the model already has one of that name");
+        m.model.forces.push_back(fe);
+    }
     for (const auto& kv : m.config.parameters) {
         Parameter& p = m.model.parameterByPath(kv.first);
         auto d = m.config.dimensions.find("parameters." + kv.first);

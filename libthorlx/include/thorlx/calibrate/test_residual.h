@@ -45,6 +45,7 @@ public:
                  const TestResidualOptions& options = {});
 
     std::string name() const override { return scenario_.name; }
+    const Scenario& scenario() const { return scenario_; }
     int size() const override { return size_; }
     bool evaluate(const std::vector<double>& values_si, double* residuals) const override;
     std::vector<std::pair<int, int>> channelSegments() const override { return segments_; }

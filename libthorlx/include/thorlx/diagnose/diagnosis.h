@@ -13,8 +13,11 @@
 ///      (effective sample size: correlated samples) favours it, a held-out test
 ///      improves, and the strength is identifiable;
 ///   5. repeat greedily until nothing passes.
-/// When nothing passes, the residual is described (stiffness-, damping-,
-/// friction-, hysteresis-, inertia- or offset-like, and where).
+/// What remains is described (stiffness-, damping-, friction-, hysteresis-,
+/// inertia- or offset-like, and where) by the generic signature that explains
+/// most of it: a spring, a damper and Coulomb friction on every joint, screened
+/// like the candidates, and the candidates themselves; when none explains 30 %,
+/// by regressing the residual on the model's own states where it is largest.
 
 #include <memory>
 #include <string>
@@ -66,8 +69,8 @@ struct CandidateResult {
 
 struct ResidualDescription {
     std::string kind;   ///< stiffness-, damping-, friction-, hysteresis-, inertia-, offset-like, or "noise"
-    std::string where;  ///< test and channel
-    double share = 0;   ///< of that channel's residual the description explains (R^2)
+    std::string where;  ///< joint or element, whether the model lacks or overdoes it, and the test/channel
+    double share = 0;   ///< of the residual the description explains (projected share, or R^2 of the regression)
 };
 
 struct DiagnosisStep {

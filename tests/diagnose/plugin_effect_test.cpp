@@ -1,0 +1,73 @@
+// A hidden effect outside the catalogue, written as a plugin (the example
+// libthorlx_bushing_damper: viscous damping of the tibia bushing). Diagnosed
+// with the built-in catalogue alone, the diagnosis cannot name it, but it
+// must say what the residual looks like and where: damping-like, in the tibia
+// load path (the tibia slider's rate). With the plugin's candidate declared in
+// the model file, the same diagnosis accepts it and recovers its strength.
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "diagnose_test_support.h"
+
+using namespace thorlx;
+using namespace thorlx::test;
+namespace fs = std::filesystem;
+
+namespace {
+
+const double kHiddenDamping = 150;  // N s/m: about 400 N at the heel tests' peak compression rate
+
+// The bundled leg with the plugin's damper (at zero) and, optionally, its candidate.
+std::string pluginModel(bool with_candidate) {
+    const fs::path dir = fs::temp_directory_path() / "thorlx_diagnose_plugin_models";
+    fs::create_directories(dir);
+    std::ifstream in(src("models/thorlx_left.urdf"));
+    std::stringstream text;
+    text << in.rdbuf();
+    std::string s = text.str();
+    std::string extra =
+        "  <thorlx:plugin name=\"bushing\" library=\"thorlx_bushing_damper\" source=\"libthorlx example plugin\"/>\n"
+        "  <thorlx:force type=\"bushing_damper\" name=\"tibia_bushing_damper\" joint=\"tibia_slider\">\n"
+        "    <thorlx:param name=\"damping\" value=\"0\" unit=\"N*s/m\" source=\"candidate effect, off\"/>\n"
+        "  </thorlx:force>\n";
+    if (with_candidate)
+        extra += "  <thorlx:candidate name=\"tibia_bushing_damping\" strength=\"tibia_bushing_damper.damping\" "
+                 "probe=\"50\" lower=\"0\" upper=\"3000\" unit=\"N*s/m\" kind=\"damping\" where=\"tibia slider\" "
+                 "description=\"viscous damping of the tibia bushing (plugin)\"/>\n";
+    s.insert(s.rfind("</robot>"), extra);
+    const fs::path p = dir / (with_candidate ? "with_candidate.urdf" : "plugin_only.urdf");
+    std::ofstream(p) << s;
+    return p.string();
+}
+
+HiddenCase bushingCase() {
+    HiddenCase c{perturbedBase(), {"heel1", "heel2", "ball3"}};
+    c.hidden["tibia_bushing_damper.damping"] = kHiddenDamping;
+    c.truth_model = pluginModel(false);
+    c.max_effects = 1;
+    return c;
+}
+
+}  // namespace
+
+TEST(DiagnosePluginEffect, NamesTheKindAndPlaceOfAnEffectOutsideTheCatalogue) {
+    const diagnose::Diagnosis d = runHiddenCase(bushingCase(), "plugin_unknown");
+    EXPECT_TRUE(d.accepted.empty()) << d.accepted.front();  // nothing in the catalogue is it
+    EXPECT_EQ(d.residual_kind.kind, "damping-like");
+    EXPECT_NE(d.residual_kind.where.find("joint tibia_slider (the model lacks it)"), std::string::npos) << d.residual_kind.where;
+    EXPECT_GT(d.residual_kind.share, 0.5);
+}
+
+TEST(DiagnosePluginEffect, AcceptsThePluginEffectOnceItIsACandidate) {
+    HiddenCase c = bushingCase();
+    c.believed_model = pluginModel(true);
+    const diagnose::Diagnosis d = runHiddenCase(c, "plugin_candidate");
+    ASSERT_FALSE(d.accepted.empty()) << "nothing accepted";
+    EXPECT_EQ(d.accepted.front(), "tibia_bushing_damping");
+    EXPECT_NEAR(candidate(d, "tibia_bushing_damping").strength, kHiddenDamping, 0.2 * kHiddenDamping);
+    EXPECT_LT(d.steps.back().cost, 0.5 * d.steps.front().cost);
+}
