@@ -365,6 +365,7 @@
   <thorlx:force type="tibia_skin" name="tibia_skin" top_site="knee_bumper" bottom_site="skin_ankle_cuff">
     <thorlx:param name="stiffness" value="25" unit="N/mm" source="estimate: rubber skin sleeve, E about 5 MPa, 1400 mm^2 section, 300 mm long"/>
     <thorlx:param name="damping" value="150" unit="N*s/m" source="estimate: sliding of the skin on the tibia guard and knee bumper (report Figure 4 sliding interfaces)"/>
+    <thorlx:param name="force_scale" value="1" unit="1" source="estimate: 1 = the sleeve as above; the diagnosis's tibia_skin effect scales it from 0 (no load through the skin)"/>
   </thorlx:force>
   <!-- ===================== catalogue of candidate effects (all at zero strength) =====================
        Each reduces exactly to the base model at zero: a zero-strength element is not even built.

@@ -89,3 +89,18 @@ TEST(Catalogue, EveryEffectChangesTheChannelsWhenSwitchedOn) {
         EXPECT_GT(maxDifference(base, on), 1e-3) << path;
     }
 }
+
+// The tibia_skin effect switches the skin option on and scales the sleeve from 0:
+// at 0 it must be the leg without the skin (the knee is clamped in these tests,
+// so the skin's mass, welded to the knee, moves nothing).
+TEST(Catalogue, TibiaSkinAtZeroScaleIsTheLegWithoutIt) {
+    const ModelDescription m = readModelFile(sourcePath("models/thorlx_left.urdf"));
+    for (const char* test : {"heel1", "ball3"}) {
+        Scenario off = bundledScenario(test);
+        off.leg.options["tibia_skin"] = false;
+        Scenario on = off;
+        on.leg.options["tibia_skin"] = true;
+        EXPECT_TRUE(bitIdentical(runWith(m, off), runWith(m, on, {{"tibia_skin.force_scale", 0}}))) << test;
+        EXPECT_GT(maxDifference(runWith(m, off), runWith(m, on, {{"tibia_skin.force_scale", 0.5}})), 1e-3) << test;
+    }
+}

@@ -33,7 +33,7 @@ std::vector<CandidateEffect> builtinCatalogue() {
         {"dorsi_bottoming", "earlier, stiffer bottoming of the dorsi soft stop", "ankle_dorsi_soft_stop.bottoming_stiffness",
          50, 0, 5000, "", "stiffness", "ankle dorsi axis", {}},
         {"gravity", "gravity along the tibia (knee up)", "gravity_magnitude", 2, 0, 20, "", "offset", "whole leg", {}},
-        {"tibia_skin", "the tibia skin fitted", "tibia_skin.stiffness", 5000, 0, 2e5, "tibia_skin", "stiffness",
+        {"tibia_skin", "the tibia skin fitted (its whole sleeve, scaled)", "tibia_skin.force_scale", 0.1, 0, 3, "tibia_skin", "stiffness",
          "tibia (parallel to the compliance spring)", {}},
         {"lower_cell_offset", "offset of the lower tibia load cell Fz", "lower_cell_fz_calibration.offset", 20, -1000, 1000,
          "", "offset", "lower tibia load cell Fz", {"achilles_preload"}},

@@ -231,14 +231,17 @@ void Leg::Impl::buildForces() {
                 add(new PadContact(fe.name, pad, X_BS.p(), matter.getMobilizedBody(impactor), Vec3(0), UnitVec3(1, 0, 0),
                                    config.impactor->face_diameter / 2, p, opt));
         } else if (fe.type == "tibia_skin") {
-            r.expect({{"stiffness", "N/m"}, {"damping", "N*s/m"}}, {}, {"top_site", "bottom_site"});
+            r.expect({{"stiffness", "N/m"}, {"damping", "N*s/m"}, {"force_scale", "1"}}, {}, {"top_site", "bottom_site"});
+            // force_scale scales the whole sleeve (the diagnosis's tibia_skin effect); at 0
+            // no element is built, so the fitted-but-unloaded skin is the leg without it.
+            const double scale = r.get("force_scale", 0);
             TibiaSkin::Parameters p;
-            p.stiffness = r.get("stiffness", 0);
-            p.damping = r.get("damping", 0);
+            p.stiffness = scale * r.get("stiffness", 0);
+            p.damping = scale * r.get("damping", 0);
             Transform X_A, X_B;
             const MobilizedBody& top = r.site("top_site", X_A);
             const MobilizedBody& bottom = r.site("bottom_site", X_B);
-            add(new TibiaSkin(fe.name, top, X_A.p(), bottom, X_B.p(), p, opt));
+            if (scale != 0) add(new TibiaSkin(fe.name, top, X_A.p(), bottom, X_B.p(), p, opt));
         } else if (fe.type == "joint_friction" || fe.type == "joint_spring") {
             JointType jt;
             const MovingJoint* j = r.anyJoint(jt);
