@@ -4,6 +4,7 @@
 // 1 % noise and CFC 60 as the measurement synthesizer applies them, then a
 // diagnosis of those measurements with the model one believes in.
 
+#include <algorithm>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -26,7 +27,31 @@ struct HiddenCase {
     std::string believed_model = src("models/thorlx_left.urdf");  ///< the diagnosis starts from this one
     std::uint64_t seed = 7;
     int max_effects = 2;
+    std::map<std::string, bool> truth_options;  ///< model options on in the truth only (e.g. tibia_skin)
 };
+
+// A bundled scenario by name, or a short quasi-static certification-like test:
+//   quick_inversion_eversion  the inversion/eversion certification ten times faster (0.3 s)
+//   quick_internal_external   the same moment history about the internal/external axis (+-15 N m)
+inline Scenario testScenario(const std::string& name) {
+    const bool quick = name.rfind("quick_", 0) == 0;
+    Scenario sc = readScenarioFile(src("data/scenarios/" + (quick ? "cert_inversion_eversion" : name) + ".json"));
+    if (quick) {
+        sc.name = name;
+        sc.duration *= 0.1;
+        for (auto& am : sc.leg.applied_moments)
+            for (double& t : am.time) t *= 0.1;
+        if (name == "quick_internal_external") {
+            auto& am = sc.leg.applied_moments.at(0);
+            am.joint = "ankle_ie";
+            for (double& m : am.moment) m *= 0.5;
+        } else if (name != "quick_inversion_eversion") {
+            throw Error("no test scenario " + name);
+        }
+    }
+    sc.solver = calibrate::TestResidualOptions().solver;
+    return sc;
+}
 
 // Base parameters a few percent off, as a real dummy would be.
 inline const std::map<std::string, double>& perturbedBase() {
@@ -43,7 +68,38 @@ inline const std::vector<std::string>& baseParameters() {
     return b;
 }
 
-inline diagnose::Diagnosis runHiddenCase(const HiddenCase& c, const std::string& tag) {
+/// The noise floor: the cost the diagnosis's residual has at the truth itself
+/// (every hidden value and option as in the truth), i.e. what noise alone leaves.
+inline double noiseFloorCost(const HiddenCase& c, const ModelDescription& believed,
+                             const std::vector<diagnose::DiagnosisTest>& tests, const ChannelTable& table) {
+    std::string names;
+    for (const auto& p : baseParameters()) names += (names.empty() ? "" : ",") + p;
+    std::vector<calibrate::CalibrationParameter> params = calibrate::makeParameters(believed, names);
+    for (const auto& [path, value] : c.hidden) {  // the hidden strengths (zero in the file: no default scale)
+        if (std::any_of(params.begin(), params.end(), [&](const auto& p) { return p.path == path; })) continue;
+        calibrate::CalibrationParameter p;
+        p.path = path;
+        p.lower = -1e30;
+        p.upper = 1e30;
+        p.start = value;
+        p.scale = std::abs(value) > 0 ? std::abs(value) : 1;
+        params.push_back(p);
+    }
+    std::vector<double> values;
+    for (const auto& p : params) values.push_back(c.hidden.count(p.path) ? c.hidden.at(p.path) : p.start);
+    double cost = 0;
+    for (const auto& t : tests) {
+        Scenario sc = t.scenario;
+        for (const auto& kv : c.truth_options) sc.leg.options[kv.first] = kv.second;
+        const calibrate::TestResidual block(believed, sc, t.measurement, params, table);
+        std::vector<double> r(std::size_t(block.size()));
+        if (!block.evaluate(values, r.data())) throw Error("noise floor: " + t.scenario.name + " does not run");
+        for (double x : r) cost += 0.5 * x * x;
+    }
+    return cost;
+}
+
+inline diagnose::Diagnosis runHiddenCase(const HiddenCase& c, const std::string& tag, double* noise_floor = nullptr) {
     const ModelDescription believed = readModelFile(c.believed_model);
     const ChannelTable table = readChannelTable(src("data/channels/thorlx_channels.csv"));
     const auto dir = std::filesystem::temp_directory_path() / ("thorlx_diagnose_" + tag);
@@ -51,10 +107,10 @@ inline diagnose::Diagnosis runHiddenCase(const HiddenCase& c, const std::string&
     std::vector<diagnose::DiagnosisTest> tests;
     std::uint64_t seed = c.seed;
     for (const auto& name : c.tests) {
-        Scenario sc = readScenarioFile(src("data/scenarios/" + name + ".json"));
-        sc.solver = calibrate::TestResidualOptions().solver;
+        Scenario sc = testScenario(name);
         Scenario truth = sc;
         truth.model_file = c.truth_model;
+        for (const auto& kv : c.truth_options) truth.leg.options[kv.first] = kv.second;
         for (const auto& kv : c.hidden) truth.leg.parameters[kv.first] = kv.second;
         const RunResult r = runScenario(truth, table);
         if (!r.completed) throw Error(r.failure);
@@ -70,6 +126,7 @@ inline diagnose::Diagnosis runHiddenCase(const HiddenCase& c, const std::string&
     o.base_parameters = baseParameters();
     o.fit.max_iterations = 12;
     o.max_effects = c.max_effects;
+    if (noise_floor) *noise_floor = noiseFloorCost(c, believed, tests, table);
     const diagnose::Diagnosis d = diagnose::diagnose(believed, tests, diagnose::catalogueFor(believed), table, o);
     std::filesystem::remove_all(dir);
     return d;

@@ -2,3 +2,9 @@ thorlx_add_test(test_diagnose_hidden_effects diagnose/diagnose_test.cpp)
 # A hidden effect written as a plugin (libthorlx_bushing_damper), outside the catalogue.
 thorlx_add_test(test_diagnose_plugin_effect diagnose/plugin_effect_test.cpp)
 add_dependencies(test_diagnose_plugin_effect thorlx_bushing_damper)
+# One hidden-effect case per catalogue effect; each writes its row of the confusion
+# matrix (scripts/confusion_matrix.py turns the rows into docs/diagnose_confusion.md).
+thorlx_add_test(test_diagnose_hidden_effect_matrix diagnose/hidden_effect_matrix_test.cpp)
+target_link_libraries(test_diagnose_hidden_effect_matrix PRIVATE nlohmann_json::nlohmann_json)
+target_compile_definitions(test_diagnose_hidden_effect_matrix PRIVATE
+  THORLX_CONFUSION_DIR="${PROJECT_BINARY_DIR}/artifacts/confusion")

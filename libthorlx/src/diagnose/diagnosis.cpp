@@ -300,6 +300,8 @@ Diagnosis diagnose(const ModelDescription& model, const std::vector<DiagnosisTes
             const double sa = a.unphysical_sign ? -1 : a.explained_share, sb = b.unphysical_sign ? -1 : b.explained_share;
             return sa > sb;
         });
+        d.screening_order.emplace_back();
+        for (const auto& c : screened) d.screening_order.back().push_back(c.effect.name);
         std::string line = "round " + std::to_string(round) + " screening:";
         for (std::size_t i = 0; i < std::min<std::size_t>(5, screened.size()); ++i)
             line += " " + screened[i].effect.name + " " + std::to_string(int(std::round(100 * screened[i].explained_share))) + "%";

@@ -82,6 +82,8 @@ struct DiagnosisStep {
 struct Diagnosis {
     std::vector<std::string> accepted;        ///< effect names, in order of acceptance
     std::vector<CandidateResult> candidates;  ///< last screening of every candidate, best first
+    /// Per greedy round, the candidates in screening order (best score first).
+    std::vector<std::vector<std::string>> screening_order;
     ResidualDescription residual_kind;        ///< what remains
     std::vector<DiagnosisStep> steps;
     /// The final model against the measurements, rated; each earlier step's
