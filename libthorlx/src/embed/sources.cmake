@@ -24,3 +24,6 @@ install(TARGETS thorlx_plugin EXPORT thorlxTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# The FMI 2.0 co-simulation FMU (thorlx_leg.fmu) over LegInstance.
+include(${CMAKE_CURRENT_LIST_DIR}/fmu/fmu.cmake)
