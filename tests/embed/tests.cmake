@@ -22,3 +22,5 @@ endif()
 # Benchmark, not a test: build it and run it by hand (docs/embedding.md, Cost).
 add_executable(embed_benchmark embed/embed_benchmark.cpp)
 target_link_libraries(embed_benchmark PRIVATE thorlx_plugin)
+# The FMI 2.0 FMU.
+include(embed/fmu/tests.cmake)
