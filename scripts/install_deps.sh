@@ -12,6 +12,7 @@ PACKAGES=(
   libeigen3-dev libgtest-dev
   nlohmann-json3-dev   # scenario files and summaries
   python3
+  python3-venv         # the FMU test (ctest fmu_fmpy) installs FMPy from PyPI into a venv of the build tree
   python3-plotly       # plotly.js, inlined into the HTML comparison report (/usr/share/python3-plotly/plotly.js)
   chromium             # headless browser that tests the HTML comparison report
 )
