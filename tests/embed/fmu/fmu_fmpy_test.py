@@ -2,7 +2,8 @@
 """thorlx_leg.fmu in FMPy, an FMI importer independent of libthorlx (ctest fmu_fmpy).
 
 1. FMPy's validation (schema, names, ModelStructure, start values, units) finds no
-   problem, both through the API and through the command line `fmpy validate`.
+   problem, both through the API and through the command line `fmpy validate`; the
+   unpacked binary finds its libthorlx beside it (ldd).
 2. The model description declares the inputs, parameters and outputs of
    docs/embedding.md with their units.
 3. simulate_fmu with the host example's coupling as input signals (the knee on a
@@ -19,6 +20,7 @@ import argparse
 import csv
 import math
 import os
+import shutil
 import subprocess
 import sys
 import time
@@ -113,6 +115,16 @@ def main():
     print(cli.stdout.strip())
     check(cli.returncode == 0 and 'No problems found' in cli.stdout, '`fmpy validate` exits 0: no problems found')
     dump(a.fmu)
+
+    # The binary loads on its own from the unpacked FMU: libthorlx comes from beside it.
+    unzipdir = fmpy.extract(a.fmu)
+    so = os.path.join(unzipdir, 'binaries', 'linux64', 'thorlx_leg.so')
+    ldd = subprocess.run(['ldd', so], capture_output=True, text=True)
+    lib = [line.split('=>')[1].split()[0] for line in ldd.stdout.splitlines() if 'libthorlx.so' in line and '=>' in line]
+    check(ldd.returncode == 0 and 'not found' not in ldd.stdout, 'ldd resolves every library of thorlx_leg.so')
+    check(len(lib) == 1 and os.path.dirname(os.path.realpath(lib[0])) == os.path.dirname(os.path.realpath(so)),
+          f'libthorlx is the copy inside the unpacked FMU ({lib})')
+    shutil.rmtree(unzipdir, ignore_errors=True)
 
     # 2. The declared interface.
     md = read_model_description(a.fmu, validate=True)

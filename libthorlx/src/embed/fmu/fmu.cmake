@@ -44,3 +44,4 @@ add_custom_command(OUTPUT ${THORLX_FMU_FILE}
   COMMENT "Packaging the FMU thorlx_leg.fmu"
   VERBATIM)
 add_custom_target(thorlx_fmu_package ALL DEPENDS ${THORLX_FMU_FILE})
+install(FILES ${THORLX_FMU_FILE} DESTINATION ${CMAKE_INSTALL_DATADIR}/thorlx/fmu)
