@@ -31,3 +31,7 @@ if(TARGET thorlx_fmu_package)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/embed/fmu/run_fmpy_test.cmake)
   set_tests_properties(fmu_fmpy PROPERTIES TIMEOUT 900)
 endif()
+
+# docs/embedding.md's variables table is the FMU's own (thorlx-fmu-describe --markdown).
+add_test(NAME fmu.docs COMMAND thorlx-fmu-describe --check-doc ${PROJECT_SOURCE_DIR}/data/channels/thorlx_channels.csv
+                               ${PROJECT_SOURCE_DIR}/docs/embedding.md)

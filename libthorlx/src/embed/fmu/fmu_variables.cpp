@@ -53,7 +53,7 @@ std::vector<Variable> build() {
             x.component = k;
             x.unit = unit;
             if (c == Causality::Input) x.start = "0";
-            x.description = what + " (" + (k == 0 ? "X" : k == 1 ? "Y" : "Z") + ", Ground, J211: X forward, Z down)";
+            x.description = what + " (" + (k == 0 ? "X" : k == 1 ? "Y" : "Z") + " in Ground)";
             add(x);
         }
     };

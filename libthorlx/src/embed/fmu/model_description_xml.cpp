@@ -54,15 +54,14 @@ std::string causalityName(Causality c) {
     return "local";
 }
 
-}  // namespace
+struct Row {
+    const Variable* v;
+    std::string unit, description;
+};
 
-std::string writeModelDescription(const ChannelTable& table, const std::string& version) {
-    struct Row {
-        const Variable* v;
-        std::string unit, description;
-    };
+// Every variable with its unit and description (Quantity outputs: from the channel table).
+std::vector<Row> describedVariables(const ChannelTable& table) {
     std::vector<Row> rows;
-    std::set<std::string> units;
     for (const Variable& v : variables()) {
         Row r{&v, v.unit, v.description};
         if (v.role == Role::Quantity) {
@@ -77,14 +76,35 @@ std::string writeModelDescription(const ChannelTable& table, const std::string& 
             r.description = c->name + " [" + code + (s != std::string::npos ? ", RI for a right leg" : "") + "]; " +
                             c->polarity + "; " + c->frame;
         }
-        if (!r.unit.empty()) {
-            if (!knownUnits().count(r.unit))
-                throw Error("thorlx-fmu-describe: unit '" + r.unit + "' of '" + v.name +
-                            "' has no SI base-unit definition (model_description_xml.cpp, knownUnits)");
-            units.insert(r.unit);
-        }
+        if (!r.unit.empty() && !knownUnits().count(r.unit))
+            throw Error("thorlx-fmu-describe: unit '" + r.unit + "' of '" + v.name +
+                        "' has no SI base-unit definition (model_description_xml.cpp, knownUnits)");
         rows.push_back(r);
     }
+    return rows;
+}
+
+}  // namespace
+
+std::string writeVariablesMarkdown(const ChannelTable& table) {
+    std::ostringstream md;
+    md << "| name | causality | type | unit | start | description |\n|---|---|---|---|---|---|\n";
+    for (const Row& r : describedVariables(table)) {
+        const Variable& v = *r.v;
+        std::string d = r.description;
+        for (std::size_t i = 0; (i = d.find('|', i)) != std::string::npos; i += 2) d.replace(i, 1, "\\|");
+        md << "| `" << v.name << "` | " << causalityName(v.causality) << " | "
+           << (v.type == Type::Real ? "Real" : "String") << " | " << (r.unit.empty() ? "" : "`" + r.unit + "`") << " | "
+           << (v.causality == Causality::Output ? "" : "`" + v.start + "`") << " | " << d << " |\n";
+    }
+    return md.str();
+}
+
+std::string writeModelDescription(const ChannelTable& table, const std::string& version) {
+    const std::vector<Row> rows = describedVariables(table);
+    std::set<std::string> units;
+    for (const Row& r : rows)
+        if (!r.unit.empty()) units.insert(r.unit);
 
     std::ostringstream x;
     x << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"

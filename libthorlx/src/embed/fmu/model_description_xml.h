@@ -14,4 +14,8 @@ namespace thorlx::fmu {
 /// express in SI base units.
 std::string writeModelDescription(const ChannelTable& table, const std::string& version);
 
+/// The variables as a Markdown table (docs/embedding.md carries it between the markers
+/// <!-- fmu-variables begin --> and <!-- fmu-variables end -->; ctest fmu.docs checks it).
+std::string writeVariablesMarkdown(const ChannelTable& table);
+
 }  // namespace thorlx::fmu
