@@ -332,4 +332,43 @@ TEST_F(FmuApi, AHangingLegPutsItsWeightOnTheKneeAndResetRepeatsTheRun) {
     api.freeInstance(c);
 }
 
+// The leg's own clock starts at fmi2SetupExperiment's startTime: a run from t = 5 s is the
+// run from 0 shifted (the same inputs), up to the rounding of the shifted times.
+TEST_F(FmuApi, AStartTimeShiftsTheRunAndNothingElse) {
+    const fmi2ValueReference x_in = valueReference("knee.x"), vx = valueReference("knee.vx");
+    const fmi2ValueReference fz_in = valueReference("foot_load.Fz");
+    const fmi2ValueReference fz = valueReference("lower_load_cell.Fz");
+    std::vector<std::vector<double>> runs;
+    for (double t0 : {0.0, 5.0}) {
+        fmi2Component c = make();
+        ASSERT_NE(c, nullptr);
+        ASSERT_EQ(api.setupExperiment(c, fmi2False, 0, t0, fmi2False, 0), fmi2OK);
+        ASSERT_EQ(api.enterInit(c), fmi2OK);
+        const double v = 2.0;
+        ASSERT_EQ(api.setReal(c, &vx, 1, &v), fmi2OK);
+        ASSERT_EQ(api.exitInit(c), fmi2OK) << log.all();
+        std::vector<double> out;
+        const double h = 1e-4;
+        for (int k = 0; k < 100; ++k) {
+            const double push = k >= 20 ? -1000.0 : 0.0, x = v * k * h;  // the knee at 2 m/s, in the leg's time
+            ASSERT_EQ(api.setReal(c, &fz_in, 1, &push), fmi2OK);
+            ASSERT_EQ(api.setReal(c, &x_in, 1, &x), fmi2OK);
+            ASSERT_EQ(api.doStep(c, t0 + k * h, h, fmi2True), fmi2OK) << log.all();
+            double f = 0;
+            ASSERT_EQ(api.getReal(c, &fz, 1, &f), fmi2OK);
+            out.push_back(f);
+        }
+        runs.push_back(out);
+        api.freeInstance(c);
+    }
+    double peak = 0, worst = 0;
+    for (std::size_t i = 0; i < runs[0].size(); ++i) {
+        peak = std::max(peak, std::abs(runs[0][i]));
+        worst = std::max(worst, std::abs(runs[0][i] - runs[1][i]));
+    }
+    std::printf("lower Fz peak %.3f N; run from 5 s vs from 0: largest difference %.3g N\n", peak, worst);
+    EXPECT_GT(peak, 100.0);  // the push loads the tibia
+    EXPECT_LE(worst, 1e-9 * peak) << "peak " << peak << " N";
+}
+
 }  // namespace
