@@ -72,7 +72,10 @@ compare::TestComparison TestResidual::run(const std::vector<double>& values, boo
     const RunResult r = simulate(leg, table_, o);
     if (!r.completed) throw Error("test " + scenario_.name + ": " + r.failure);
     compare::CompareOptions co;
-    if (!codes_.empty()) co.t0 = time_shift_;  // after the baseline: hold time zero
+    // After the baseline, hold time zero. A test without an impactor is driven by a
+    // load history in the lab's own clock (the scenario's times): no onset to find,
+    // and an onset would move with the very effects being fitted (friction delays it).
+    if (!codes_.empty() || !scenario_.leg.impactor) co.t0 = time_shift_;
     co.rate = rate;
     return compare::compareTest(measurement_, compare::simulationFromRun(scenario_.name, scenario_.file, r), co);
 }
