@@ -42,8 +42,11 @@ def main():
         out.append(f"| {r['hidden']} | {', '.join(r['tests'])} | {r['true_strength']:.4g} | {r['first']} | {r['rank']} | "
                    f"{err} | {r['cost_base']:.4g} → {r['cost_final']:.4g} | {r['noise_floor']:.4g} | {ratio:.2f} | {r['wall_s']:.0f} |")
     diag = sum(r["first"] == r["hidden"] for r in rows)
-    out += ["", f"{diag} of {len(rows)} hidden effects accepted first as themselves; the others are named in the "
-            "table with the documented look-alike the diagnosis took (see the look-alike pairs in diagnose.md)."]
+    summary = f"{diag} of {len(rows)} hidden effects accepted first as themselves"
+    if diag < len(rows):
+        summary += "; the others show the effect the diagnosis took first (a documented look-alike, see diagnose.md)"
+    out += ["", summary + ". Noise floor: the cost at the truth itself (every hidden value as in the truth); "
+            "final / floor below 1 is the fit absorbing part of the noise with its extra parameter."]
     print("\n".join(out))
 
 
