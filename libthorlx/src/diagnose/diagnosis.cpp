@@ -101,7 +101,9 @@ ResidualDescription describe(const compare::TestComparison& tc) {
             }
         }
     }
-    if (best.share < 0.3) best.kind = "unexplained (none of stiffness, damping, friction, hysteresis, inertia, offset fits; " +
+    // One smooth feature fits low-passed noise by chance to R^2 ~ 0.3-0.4 (measured on
+    // the bundled data at its noise floor): below 0.5 the residual has no shape to name.
+    if (best.share < 0.5) best.kind = "unexplained (none of stiffness, damping, friction, hysteresis, inertia, offset fits; " +
                                       std::string("looks like noise or a shape the features miss)");
     return best;
 }
