@@ -2,11 +2,11 @@
 
 #include <dlfcn.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
 #include <mutex>
-#include <set>
 #include <sstream>
 #include <vector>
 
@@ -17,11 +17,6 @@ namespace thorlx::sim {
 namespace fs = std::filesystem;
 
 namespace {
-
-// The built-in types (force_builder.cpp): a plugin may not redefine them.
-const std::set<std::string> kBuiltinTypes = {"tibia_compliance_spring", "ankle_soft_stop", "achilles_cable",
-                                             "pad_contact", "tibia_skin", "joint_friction", "joint_spring",
-                                             "sensor_calibration"};
 
 std::vector<fs::path> searchDirectories(const ModelDescription& model) {
     std::vector<fs::path> dirs;
@@ -108,7 +103,8 @@ std::map<std::string, const EffectType*> loadEffectPlugins(const ModelDescriptio
             throw Error(where + "library '" + ref.library + "' not found (looked for " + looked +
                         "; set THORLX_PLUGIN_PATH to add directories)");
         for (const EffectType& t : load(file, where).types()) {
-            if (kBuiltinTypes.count(t.type))
+            const auto& builtin = builtinForceElementTypes();
+            if (std::find(builtin.begin(), builtin.end(), t.type) != builtin.end())
                 throw Error(where + "effect type '" + t.type + "' is a built-in type: give it another name");
             if (owner.count(t.type))
                 throw Error(where + "effect type '" + t.type + "' is also registered by plugin '" + owner[t.type] + "'");

@@ -3,11 +3,16 @@
 
 #include <map>
 #include <string>
+#include <vector>
 
 #include "thorlx/effect_plugin.h"
 #include "thorlx/model_description.h"
 
 namespace thorlx::sim {
+
+/// The force element types libthorlx builds itself (force_builder.cpp), in the
+/// order its error messages list them; a plugin may not redefine them.
+const std::vector<std::string>& builtinForceElementTypes();
 
 /// The types every plugin of @p model registers, by type name. A library is
 /// loaded once per process and never unloaded (the elements Simbody owns run

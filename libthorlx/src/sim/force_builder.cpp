@@ -149,6 +149,15 @@ private:
 
 }  // namespace
 
+namespace sim {
+const std::vector<std::string>& builtinForceElementTypes() {
+    static const std::vector<std::string> types = {"tibia_compliance_spring", "ankle_soft_stop", "achilles_cable",
+                                                   "pad_contact", "tibia_skin", "joint_friction", "joint_spring",
+                                                   "sensor_calibration"};
+    return types;
+}
+}  // namespace sim
+
 void Leg::Impl::buildForces() {
     ForceElementOptions opt;
     opt.dissipation = config.dissipation;
@@ -282,10 +291,10 @@ void Leg::Impl::buildForces() {
             }
             if (e) add(e);
         } else {
-            std::string plugins;
-            for (const auto& kv : plugin_types) plugins += ", " + kv.first;
-            r.fail("unknown force element type (expected tibia_compliance_spring, ankle_soft_stop, achilles_cable, "
-                   "pad_contact, tibia_skin, joint_friction, joint_spring, sensor_calibration" + plugins +
+            std::string types;
+            for (const std::string& t : sim::builtinForceElementTypes()) types += (types.empty() ? "" : ", ") + t;
+            for (const auto& kv : plugin_types) types += ", " + kv.first;
+            r.fail("unknown force element type (expected " + types +
                    (model.plugins.empty() ? "; or a type of an effect plugin the file names with <thorlx:plugin>)"
                                           : " from the file's plugins)"));
         }
