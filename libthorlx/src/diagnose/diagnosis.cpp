@@ -133,26 +133,24 @@ std::vector<Signature> genericSignatures(const ModelDescription& m) {
         // Probes small against the leg's loads (a few N m / N), as for the candidates.
         const double k = rev ? 5.0 : 5e4, c = rev ? 0.2 : 50, f = rev ? 0.5 : 20;
         const std::string where = "joint " + j.name;
-        auto element = [&](const std::string& type, const std::string& what) {
+        const std::string stiffness = rev ? "N*m/rad" : "N/m", damping = rev ? "N*m*s/rad" : "N*s/m";
+        auto add = [&](const std::string& kind, const std::string& type, const std::string& what,
+                       std::vector<Parameter> params, double probe) {
             ForceElementDescription fe;
             fe.type = type;
             fe.name = "signature_" + j.name + "_" + what;
             fe.refs["joint"] = j.name;
-            return fe;
+            for (Parameter& p : params) fe.params[p.name] = p;
+            out.push_back({kind, where, fe, probe});
         };
-        ForceElementDescription spring = element("joint_spring", "stiffness");
-        spring.params["stiffness"] = siParameter("stiffness", k, rev ? "N*m/rad" : "N/m");
-        spring.params["damping"] = siParameter("damping", 0, rev ? "N*m*s/rad" : "N*s/m");
-        out.push_back({"stiffness-like", where, spring, k});
-        ForceElementDescription damper = element("joint_spring", "damping");
-        damper.params["stiffness"] = siParameter("stiffness", 0, rev ? "N*m/rad" : "N/m");
-        damper.params["damping"] = siParameter("damping", c, rev ? "N*m*s/rad" : "N*s/m");
-        out.push_back({"damping-like", where, damper, c});
-        ForceElementDescription friction = element("joint_friction", "friction");
-        friction.params["coulomb"] = siParameter("coulomb", f, rev ? "N*m" : "N");
-        friction.params["viscous"] = siParameter("viscous", 0, rev ? "N*m*s/rad" : "N*s/m");
-        friction.params["slip_velocity"] = siParameter("slip_velocity", rev ? 0.05 : 0.005, rev ? "rad/s" : "m/s");
-        out.push_back({"friction-like", where, friction, f});
+        add("stiffness-like", "joint_spring", "stiffness",
+            {siParameter("stiffness", k, stiffness), siParameter("damping", 0, damping)}, k);
+        add("damping-like", "joint_spring", "damping",
+            {siParameter("stiffness", 0, stiffness), siParameter("damping", c, damping)}, c);
+        add("friction-like", "joint_friction", "friction",
+            {siParameter("coulomb", f, rev ? "N*m" : "N"), siParameter("viscous", 0, damping),
+             siParameter("slip_velocity", rev ? 0.05 : 0.005, rev ? "rad/s" : "m/s")},
+            f);
     }
     return out;
 }
@@ -172,6 +170,26 @@ Eigen::MatrixXd baseBasis(const calibrate::CalibrationResult& fit, int n, int p)
     Eigen::Map<const Eigen::MatrixXd> Jb(fit.jacobian_si.data(), n, p);
     Eigen::HouseholderQR<Eigen::MatrixXd> qr(Jb);
     return qr.householderQ() * Eigen::MatrixXd::Identity(n, p);
+}
+
+// A secant sensitivity S = (r(probe) - r0) / probe, projected orthogonal to the
+// base Jacobian (basis Q): S_perp, the share of |r0|^2 the best multiple of
+// S_perp cancels, and that multiple (the strength that best cancels r0).
+struct Projection {
+    Eigen::VectorXd S, Sp;
+    double share = 0, strength = 0;
+};
+
+Projection project(const std::vector<double>& rp, const std::vector<double>& r0, double probe, const Eigen::MatrixXd& Q) {
+    const int n = int(r0.size());
+    const Eigen::Map<const Eigen::VectorXd> r0v(r0.data(), n), rpv(rp.data(), n);
+    Projection p;
+    p.S = (rpv - r0v) / probe;
+    p.Sp = p.S - Q * (Q.transpose() * p.S);
+    const double ss = p.Sp.squaredNorm(), sr = p.Sp.dot(r0v);
+    p.strength = ss > 0 ? -sr / ss : 0;
+    p.share = (ss > 0 && r0v.squaredNorm() > 0) ? sr * sr / (ss * r0v.squaredNorm()) : 0;
+    return p;
 }
 
 // The test and channel where a signature's correction `delta` is largest.
@@ -232,7 +250,6 @@ Diagnosis diagnose(const ModelDescription& model, const std::vector<DiagnosisTes
 
     for (int round = 1; round <= o.max_effects && !remaining.empty(); ++round) {
         const int n = int(r0.size()), p = int(base.size());
-        const Eigen::Map<const Eigen::VectorXd> r0v(r0.data(), n);
         const Eigen::MatrixXd Q = baseBasis(fit, n, p);
         std::vector<double> base_values;
         for (const auto& b : base) base_values.push_back(b.start);
@@ -253,16 +270,13 @@ Diagnosis diagnose(const ModelDescription& model, const std::vector<DiagnosisTes
                     blocks.push_back(base_blocks[k]->withParameters(params, withOption(tests[k].scenario, *e)));
                 std::vector<double> v = base_values;
                 v.push_back(e->probe);
-                const std::vector<double> rp = stacked(blocks, v, d.simulations);
-                Eigen::VectorXd S(n);
-                for (int i = 0; i < n; ++i) S(i) = (rp[i] - r0[i]) / e->probe;
-                const Eigen::VectorXd Sp = S - Q * (Q.transpose() * S);
-                c.survival = S.norm() > 0 ? Sp.norm() / S.norm() : 0;
-                c.unseen = S.norm() == 0;
+                const Projection pr = project(stacked(blocks, v, d.simulations), r0, e->probe, Q);
+                const Eigen::VectorXd& Sp = pr.Sp;
+                c.survival = pr.S.norm() > 0 ? Sp.norm() / pr.S.norm() : 0;
+                c.unseen = pr.S.norm() == 0;
                 c.confounded = !c.unseen && c.survival < o.confounded_survival;
-                const double ss = Sp.squaredNorm(), sr = Sp.dot(r0v);
-                const double alpha = ss > 0 ? -sr / ss : 0;  // strength that best cancels r0
-                c.explained_share = (ss > 0 && r0v.squaredNorm() > 0) ? sr * sr / (ss * r0v.squaredNorm()) : 0;
+                const double alpha = pr.strength, ss = Sp.squaredNorm();
+                c.explained_share = pr.share;
                 c.strength = alpha;
                 c.unphysical_sign = alpha < e->lower || alpha > e->upper;
                 sperp[e->name] = Sp;
@@ -420,9 +434,7 @@ Diagnosis diagnose(const ModelDescription& model, const std::vector<DiagnosisTes
     // in the test where it is largest.
     std::vector<double> final_values = startValues(base);
     {
-        const int n = int(r0.size());
-        const Eigen::Map<const Eigen::VectorXd> r0v(r0.data(), n);
-        const Eigen::MatrixXd Q = baseBasis(fit, n, int(base.size()));
+        const Eigen::MatrixXd Q = baseBasis(fit, int(r0.size()), int(base.size()));
         ResidualDescription best{"", "", 0};
         for (const Signature& sig : genericSignatures(model)) {
             Blocks blocks;
@@ -431,19 +443,12 @@ Diagnosis diagnose(const ModelDescription& model, const std::vector<DiagnosisTes
                 sc.leg.extra_forces.push_back(sig.element);
                 blocks.push_back(b->withParameters(base, sc));
             }
-            const std::vector<double> rp = stacked(blocks, final_values, d.simulations);
-            Eigen::VectorXd S(n);
-            for (int i = 0; i < n; ++i) S(i) = (rp[i] - r0[i]) / sig.probe;
-            const Eigen::VectorXd Sp = S - Q * (Q.transpose() * S);
-            const double ss = Sp.squaredNorm(), sr = Sp.dot(r0v);
-            const double share = (ss > 0 && r0v.squaredNorm() > 0) ? sr * sr / (ss * r0v.squaredNorm()) : 0;
-            if (share > best.share) {
-                const double alpha = -sr / ss;
+            const Projection pr = project(stacked(blocks, final_values, d.simulations), r0, sig.probe, Q);
+            if (pr.share > best.share)
                 best = {sig.kind,
-                        sig.where + (alpha > 0 ? " (the model lacks it)" : " (the model has too much)") +
-                            ", strongest in " + strongestChannel(base_blocks, alpha * Sp),
-                        share};
-            }
+                        sig.where + (pr.strength > 0 ? " (the model lacks it)" : " (the model has too much)") +
+                            ", strongest in " + strongestChannel(base_blocks, pr.strength * pr.Sp),
+                        pr.share};
         }
         if (screened_at_final_base)
             for (const auto& [name, c] : last)
