@@ -70,6 +70,13 @@ std::string buildError(const std::string& model_path) {
     return "(no error)";
 }
 
+// `text` with its first `from` replaced by `to` (the test's own blocks always contain it).
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+    const auto at = text.find(from);
+    if (at == std::string::npos) throw std::runtime_error("test setup: '" + from + "' not in the block");
+    return text.replace(at, from.size(), to);
+}
+
 fs::path tempDir(const std::string& tag) {
     const fs::path d = fs::temp_directory_path() / ("thorlx_effect_plugin_" + tag);
     fs::remove_all(d);
@@ -136,12 +143,10 @@ TEST(EffectPlugin, MistakesAreErrorsNamingTheFileAndLine) {
         {damperBlock(0, "no_such_effects"), "plugin 'bushing': library 'no_such_effects' not found (looked for"},
         {damperBlock(0, "./libnot_a_plugin.so"), "cannot load"},
         {damperBlock(0, THORLX_LIBTHORLX_FILE), "is not a libthorlx effect plugin"},
-        {std::regex_replace(damperBlock(0), std::regex("name=\"damping\""), "name=\"dampin\""),
-         "unknown parameter 'dampin'"},
-        {std::regex_replace(damperBlock(0), std::regex("unit=\"N\\*s/m\""), "unit=\"N/m\""), "is not a unit of N*s/m"},
-        {std::regex_replace(damperBlock(0), std::regex("joint=\"tibia_slider\""), "joint=\"upper_load_cell\""),
-         "is fixed"},
-        {std::regex_replace(damperBlock(0), std::regex("type=\"bushing_damper\""), "type=\"bushing_dampr\""),
+        {replaced(damperBlock(0), "name=\"damping\"", "name=\"dampin\""), "unknown parameter 'dampin'"},
+        {replaced(damperBlock(0), "unit=\"N*s/m\"", "unit=\"N/m\""), "is not a unit of N*s/m"},
+        {replaced(damperBlock(0), "joint=\"tibia_slider\"", "joint=\"upper_load_cell\""), "is fixed"},
+        {replaced(damperBlock(0), "type=\"bushing_damper\"", "type=\"bushing_dampr\""),
          "unknown force element type (expected tibia_compliance_spring, ankle_soft_stop, achilles_cable, pad_contact, "
          "tibia_skin, joint_friction, joint_spring, sensor_calibration, bushing_damper from the file's plugins)"},
         {damperBlock(-5), "outside its valid range"},
@@ -175,8 +180,7 @@ TEST(EffectPlugin, CandidateDeclarationsAreChecked) {
     };
     for (std::size_t i = 0; i < cases.size(); ++i) {
         const std::string model =
-            modelWith(dir, damperBlock(0) + std::regex_replace(good, std::regex(std::regex_replace(cases[i].from, std::regex("[*]"), "\\*")), cases[i].to),
-                      "case" + std::to_string(i) + ".urdf");
+            modelWith(dir, damperBlock(0) + replaced(good, cases[i].from, cases[i].to), "case" + std::to_string(i) + ".urdf");
         std::string e = "(no error)";
         try { readModelFile(model); } catch (const Error& ex) { e = ex.what(); }
         EXPECT_NE(e.find(model + ":"), std::string::npos) << e;
