@@ -184,10 +184,17 @@ TEST(StreamPublisher, MemqInOneProcessDeliversEveryFrameExactly) {
     ASSERT_TRUE(r.completed);
     ProgressReport p{"calibrate-0000abcd", "test", "iteration", 3, 0.5, 1.25, {"cost", "iso_total"}, {2.5, 0.9}, "hi"};
     pub.publishProgress(p);
-    // Let the sender thread pass the progress message on, then take everything in.
+    // Let the sender thread pass the progress message on, then take everything in
+    // until the progress message (sent last) has arrived: under load the queue's
+    // wake-up may lag the sender's count, so one drain is not enough.
     stream_test::waitFor([&] { return pub.stats().messages_sent >= 1204; }, 5.0);
-    while (bus->handle(0) > 0) {
-    }
+    stream_test::waitFor(
+        [&] {
+            while (bus->handle(0) > 0) {
+            }
+            return !decoder.progress().empty();
+        },
+        5.0);
     const PublisherStats st = pub.stats();
     EXPECT_EQ(st.frames_offered, 1201);
     EXPECT_EQ(st.frames_sent, 1201);
