@@ -10,14 +10,26 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-# Debian builds Simbody without NDEBUG (CMAKE_BUILD_TYPE=None). Simbody's headers
-# hold inline code whose layout depends on NDEBUG, so every file that includes
-# them must agree with the library: never define NDEBUG here (a mismatch crashes
-# inside SimTK::State).
+# Which Simbody, and with it whether NDEBUG is defined. Simbody's headers hold inline
+# code whose layout depends on NDEBUG, so every file that includes them must agree with
+# the library (a mismatch crashes inside SimTK::State): the project follows Simbody.
+#   release: Debian's Simbody source built Release by scripts/build_simbody_release.sh
+#            into a per-machine cache (NDEBUG, about 2x faster); the default.
+#   debian:  Debian's binary libsimbody-dev, built without NDEBUG (its assertions run).
+set(THORLX_SIMBODY "release" CACHE STRING "Simbody to build against: release (cached Release build of Debian's source) or debian (the binary package)")
+set_property(CACHE THORLX_SIMBODY PROPERTY STRINGS release debian)
+if(NOT THORLX_SIMBODY MATCHES "^(release|debian)$")
+  message(FATAL_ERROR "THORLX_SIMBODY must be 'release' or 'debian', got '${THORLX_SIMBODY}'")
+endif()
 foreach(cfg RELEASE RELWITHDEBINFO MINSIZEREL)
   string(REPLACE "-DNDEBUG" "" CMAKE_CXX_FLAGS_${cfg} "${CMAKE_CXX_FLAGS_${cfg}}")
   string(REPLACE "-DNDEBUG" "" CMAKE_C_FLAGS_${cfg} "${CMAKE_C_FLAGS_${cfg}}")
 endforeach()
+if(THORLX_SIMBODY STREQUAL "release")
+  add_compile_definitions(NDEBUG)  # every build type: Simbody's (and Eigen's) assertions off
+  # Installed libraries and tools find the cached Simbody, not Debian's binary of the same soname.
+  set(CMAKE_INSTALL_RPATH_USE_LINK_PATH ON)
+endif()
 
 include(GNUInstallDirs)
 include(cmake/ThorlxDependencies.cmake)
@@ -62,6 +74,11 @@ write_basic_package_version_file("${PROJECT_BINARY_DIR}/thorlxConfigVersion.cmak
 install(FILES "${PROJECT_BINARY_DIR}/thorlxConfig.cmake" "${PROJECT_BINARY_DIR}/thorlxConfigVersion.cmake"
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/thorlx)
 install(EXPORT thorlxTargets NAMESPACE thorlx:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/thorlx)
+# pkg-config users get the same Simbody and NDEBUG setting as the library.
+if(THORLX_SIMBODY STREQUAL "release")
+  set(THORLX_PC_NDEBUG "-DNDEBUG")
+  set(THORLX_PC_SIMBODY_LIBS "-L${THORLX_SIMBODY_PREFIX}/lib -Wl,-rpath,${THORLX_SIMBODY_PREFIX}/lib")
+endif()
 configure_file(cmake/thorlx.pc.in "${PROJECT_BINARY_DIR}/thorlx.pc" @ONLY)
 install(FILES "${PROJECT_BINARY_DIR}/thorlx.pc" DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 install(DIRECTORY models data DESTINATION ${CMAKE_INSTALL_DATADIR}/thorlx)

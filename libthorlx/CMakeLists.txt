@@ -23,6 +23,10 @@ target_link_libraries(thorlx
   PRIVATE PkgConfig::URDFDOM PkgConfig::TINYXML Eigen3::Eigen nlohmann_json::nlohmann_json Ceres::ceres
           PkgConfig::LCM thorlx_lcm_types ${CMAKE_DL_LIBS})
 target_include_directories(thorlx PUBLIC ${Simbody_INCLUDE_DIR})
+if(THORLX_SIMBODY STREQUAL "release")
+  # Code that includes Simbody's headers must agree with its NDEBUG (CMakeLists.txt): consumers too.
+  target_compile_definitions(thorlx INTERFACE NDEBUG)
+endif()
 target_compile_options(thorlx PRIVATE -Wall -Wextra)
 set_target_properties(thorlx PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 target_compile_definitions(thorlx PRIVATE THORLX_DATA_DIR="${THORLX_SOURCE_DATA_DIR}"

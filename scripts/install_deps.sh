@@ -1,5 +1,7 @@
 #!/usr/bin/env bash
-# Installs the Debian packages libthorlx builds against, only those missing.
+# Installs the Debian packages libthorlx builds against, only those missing, then the
+# Release build of Simbody (scripts/build_simbody_release.sh: Debian's own source built
+# once per machine into a cache; skipped with THORLX_SIMBODY=debian).
 # Non-interactive; safe to run repeatedly. Needs root (or sudo) when something is missing.
 set -euo pipefail
 PACKAGES=(
@@ -13,6 +15,7 @@ PACKAGES=(
   nlohmann-json3-dev   # scenario files and summaries
   python3
   python3-venv         # the FMU test (ctest fmu_fmpy) installs FMPy from PyPI into a venv of the build tree
+  dpkg-dev             # apt-get source: Simbody's Debian source package for the Release build
   python3-plotly       # plotly.js, inlined into the HTML comparison report (/usr/share/python3-plotly/plotly.js)
   chromium             # headless browser that tests the HTML comparison report
 )
@@ -22,11 +25,16 @@ for p in "${PACKAGES[@]}"; do
 done
 if [ ${#missing[@]} -eq 0 ]; then
   echo "install_deps: all ${#PACKAGES[@]} packages present"
-  exit 0
+else
+  echo "install_deps: installing ${missing[*]}"
+  SUDO=""
+  [ "$(id -u)" -ne 0 ] && SUDO="sudo"
+  export DEBIAN_FRONTEND=noninteractive
+  $SUDO apt-get update -q
+  $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
 fi
-echo "install_deps: installing ${missing[*]}"
-SUDO=""
-[ "$(id -u)" -ne 0 ] && SUDO="sudo"
-export DEBIAN_FRONTEND=noninteractive
-$SUDO apt-get update -q
-$SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
+case "${THORLX_SIMBODY:-release}" in
+  release) bash "$(dirname "$0")/build_simbody_release.sh" >/dev/null ;;
+  debian) echo "install_deps: THORLX_SIMBODY=debian: Debian's binary Simbody (no Release build)" ;;
+  *) echo "install_deps: THORLX_SIMBODY must be 'release' or 'debian', got '$THORLX_SIMBODY'" >&2; exit 2 ;;
+esac

@@ -3,6 +3,6 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install_deps.sh
-cmake --preset release -DTHORLX_BUILD_TESTS=ON
+cmake --preset release -DTHORLX_SIMBODY="${THORLX_SIMBODY:-release}" -DTHORLX_BUILD_TESTS=ON
 cmake --build --preset release -j"$(nproc)"
 ctest --preset release -j"$(nproc)"

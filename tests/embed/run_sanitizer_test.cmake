@@ -1,10 +1,12 @@
 # ctest driver: configure a build of its own with THORLX_SANITIZE=address,undefined,
 # build the embedding tests in it and run them. The build directory is kept, so a
 # second run only rebuilds what changed.
-# Inputs: -DSOURCE_DIR=... -DWORK_DIR=... -DGENERATOR=...
+# Inputs: -DSOURCE_DIR=... -DWORK_DIR=... -DGENERATOR=... -DSIMBODY=release|debian -DSIMBODY_PREFIX=...
+# (the same Simbody as the main build)
 if(NOT EXISTS "${WORK_DIR}/CMakeCache.txt")
   execute_process(COMMAND ${CMAKE_COMMAND} -S "${SOURCE_DIR}" -B "${WORK_DIR}" -G "${GENERATOR}"
                           -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTHORLX_SANITIZE=address,undefined
+                          -DTHORLX_SIMBODY=${SIMBODY} -DTHORLX_SIMBODY_PREFIX=${SIMBODY_PREFIX}
                   RESULT_VARIABLE rc)
   if(rc)
     message(FATAL_ERROR "configuring the sanitizer build failed (${rc})")

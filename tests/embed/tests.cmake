@@ -16,7 +16,8 @@ endif()
 if(NOT THORLX_SANITIZE)
   add_test(NAME embed_sanitizers
            COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${PROJECT_BINARY_DIR}/sanitize
-                   -DGENERATOR=${CMAKE_GENERATOR} -P ${CMAKE_CURRENT_SOURCE_DIR}/embed/run_sanitizer_test.cmake)
+                   -DGENERATOR=${CMAKE_GENERATOR}
+                   -DSIMBODY=${THORLX_SIMBODY} -DSIMBODY_PREFIX=${THORLX_SIMBODY_PREFIX} -P ${CMAKE_CURRENT_SOURCE_DIR}/embed/run_sanitizer_test.cmake)
   set_tests_properties(embed_sanitizers PROPERTIES TIMEOUT 3600 LABELS sanitizers)
 endif()
 # Benchmark, not a test: build it and run it by hand (docs/embedding.md, Cost).
