@@ -40,6 +40,9 @@ void runThroughPlugin(const std::string& scenario, const SolverOptions* solver, 
 void expectSameChannels(const std::string& scenario, const SolverOptions* solver, int every, double tolerance) {
     Scenario sc = readScenarioFile(embedSource("data/scenarios/" + scenario + ".json"));
     if (solver) sc.solver = *solver;
+    // An embedded leg steps to every output time (its host may change the knee and the
+    // loads at any of them), as thorlx-sim does without dense output.
+    sc.solver.dense_output = false;
     const RunResult ref = runScenario(sc, table());
     ASSERT_TRUE(ref.completed) << ref.failure;
 

@@ -12,3 +12,5 @@ add_dependencies(test_sim_effect_plugin thorlx_bushing_damper thorlx-sim)
 target_link_libraries(test_sim_effect_plugin PRIVATE thorlx::thorlx)
 target_compile_definitions(test_sim_effect_plugin PRIVATE THORLX_SIM_EXE="$<TARGET_FILE:thorlx-sim>"
   THORLX_BUSHING_PLUGIN_FILE="$<TARGET_FILE:thorlx_bushing_damper>" THORLX_LIBTHORLX_FILE="$<TARGET_FILE:thorlx>")
+# The ten tests against reference channels from before dense output (Debian's Simbody).
+thorlx_add_test(test_sim_reference_channels sim/reference_channels_test.cpp)

@@ -39,6 +39,12 @@ struct RunOptions {
     int publish_every = 1;
     /// The stream's run id (empty: stream::makeRunId of the scenario) and scenario name.
     std::string run_id, scenario;
+    /// ISO codes of the channels to record; empty: every channel of the table the leg has.
+    /// A loop that needs a few channels (a calibration's residual) skips the others' probes.
+    std::vector<std::string> only_channels;
+    /// Account for energy at every sample (RunResult::energy_error); false skips it
+    /// (a loop that evaluates residuals, not a run anyone reads the balance of).
+    bool check_energy = true;
 };
 
 struct RunResult {
@@ -50,7 +56,7 @@ struct RunResult {
     long realizations = 0;      ///< derivative evaluations (realize to Acceleration)
     double wall_s = 0;          ///< wall time of the integration and sampling, s
     double energy_reference = 0;  ///< J: initial kinetic energy, else the largest |external work|
-    double energy_error = 0;    ///< max |balance error| over the run / energy_reference
+    double energy_error = 0;    ///< max |balance error| over the run / energy_reference (NaN: not checked)
 };
 
 /// Runs a built leg from its initial state.

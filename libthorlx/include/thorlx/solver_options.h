@@ -24,6 +24,17 @@ struct SolverOptions {
     double fixed_step = 0;
     /// Largest step an adaptive integrator may take, s; 0 = no limit beyond the output interval.
     double max_step = 0;
+    /// Output samples: true lets the integrator's steps grow past the output interval
+    /// (an adaptive step as the accuracy allows, or a fixed step longer than it) and
+    /// interpolates each sample between the step ends (cubic Hermite in the state, then
+    /// realized to accelerations); false steps exactly to every output time, so an
+    /// adaptive step is at most the output interval and a longer fixed step is cut to it.
+    bool dense_output = true;
+
+    /// Whether a run with this output interval (s) interpolates its samples.
+    bool usesDenseOutput(double output_interval) const {
+        return dense_output && (fixed_step == 0 || fixed_step > output_interval);
+    }
 
     /// Empty when valid, else the reason (naming the field).
     std::string validate() const;

@@ -17,6 +17,7 @@ AchillesCable::AchillesCable(std::string name, GeneralForceSubsystem& forces, co
 
 void AchillesCable::realizeTopology(State& s) const {
     z_ = s.allocateZ(forces_.getMySubsystemIndex(), Vector(1, 0.0));
+    path_cache_ = s.allocateLazyCacheEntry(forces_.getMySubsystemIndex(), Stage::Position, new Value<Snapshot>());
 }
 
 Real AchillesCable::getHysteresisForce(const State& s) const { return s.getZ(forces_.getMySubsystemIndex())[z_]; }
@@ -30,16 +31,21 @@ Real AchillesCable::hysteresisRate(Real e, Real edot, Real h) const {
 }
 
 void AchillesCable::realizeAcceleration(const State& s) const {
-    const Snapshot snap = path(s);
+    const Snapshot& snap = path(s);
     s.updZDot(forces_.getMySubsystemIndex())[z_] =
         hysteresisRate(snap.path.length - p_.free_length, rate(s, snap), getHysteresisForce(s));
 }
 
-AchillesCable::Snapshot AchillesCable::path(const State& s) const {
-    // The heel post expressed in the tibia frame: the path depends only on it.
-    const Vec3 p_GH = foot_.findStationLocationInGround(s, p_FH_);
-    const Vec3 p_TH = tibia_.findStationAtGroundPoint(s, p_GH);
-    return {calcPulleyPath(pulley_, p_TH, p_TQ_), p_TH};
+const AchillesCable::Snapshot& AchillesCable::path(const State& s) const {
+    const SubsystemIndex sub = forces_.getMySubsystemIndex();
+    if (!s.isCacheValueRealized(sub, path_cache_)) {
+        // The heel post expressed in the tibia frame: the path depends only on it.
+        const Vec3 p_GH = foot_.findStationLocationInGround(s, p_FH_);
+        const Vec3 p_TH = tibia_.findStationAtGroundPoint(s, p_GH);
+        Value<Snapshot>::updDowncast(s.updCacheEntry(sub, path_cache_)) = Snapshot{calcPulleyPath(pulley_, p_TH, p_TQ_), p_TH};
+        s.markCacheValueRealized(sub, path_cache_);
+    }
+    return Value<Snapshot>::downcast(s.getCacheEntry(sub, path_cache_));
 }
 
 Real AchillesCable::rate(const State& s, const Snapshot& snap) const {
@@ -66,12 +72,12 @@ Real AchillesCable::tension(Real e, Real edot, Real h) const {
 }
 
 Real AchillesCable::getTension(const State& s) const {
-    const Snapshot snap = path(s);
+    const Snapshot& snap = path(s);
     return tension(snap.path.length - p_.free_length, rate(s, snap), getHysteresisForce(s));
 }
 
 void AchillesCable::calcForce(const State& s, Vector_<SpatialVec>& bodyForces, Vector_<Vec3>&, Vector&) const {
-    const Snapshot snap = path(s);
+    const Snapshot& snap = path(s);
     const Real edot = rate(s, snap);
     const Real T = tension(snap.path.length - p_.free_length, edot, getHysteresisForce(s));
     if (T == 0) return;
@@ -96,7 +102,7 @@ Real AchillesCable::heelTension(Real T, Real edot, Real wrap) const {
 }
 
 Real AchillesCable::calcDissipatedPower(const State& s) const {
-    const Snapshot snap = path(s);
+    const Snapshot& snap = path(s);
     const Real e = snap.path.length - p_.free_length, edot = rate(s, snap), h = getHysteresisForce(s);
     // Work into the cable (at the heel) minus the rate of what it stores (elastic and hysteretic).
     const Real Vh_rate = p_.hysteresis_force > 0 ? h * hysteresisRate(e, edot, h) / p_.hysteresis_stiffness : 0;

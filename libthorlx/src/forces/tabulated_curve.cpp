@@ -31,6 +31,7 @@ TabulatedCurve::TabulatedCurve(std::vector<double> x, std::vector<double> y)
         // Exact integral of the Hermite cubic over a whole piece.
         cum_[i + 1] = cum_[i] + h * (y_[i] + y_[i + 1]) / 2 + h * h * (m_[i] - m_[i + 1]) / 12;
     }
+    at_zero_ = integralFromFirst(0.0);
 }
 
 namespace {
@@ -95,7 +96,7 @@ double TabulatedCurve::integralFromFirst(double x) const {
     return cum_[i] + integratePiece(p, (x - x_[i]) / p.h);
 }
 
-double TabulatedCurve::integralFromZero(double x) const { return integralFromFirst(x) - integralFromFirst(0.0); }
+double TabulatedCurve::integralFromZero(double x) const { return integralFromFirst(x) - at_zero_; }
 
 bool TabulatedCurve::isNonDecreasing() const {
     for (std::size_t i = 0; i + 1 < y_.size(); ++i)

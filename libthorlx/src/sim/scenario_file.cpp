@@ -212,11 +212,12 @@ Scenario readScenarioFile(const std::string& path) {
     }
     if (j.contains("solver")) {
         const json& so = j["solver"];
-        r.keys(so, "solver", {"integrator", "accuracy", "fixed_step_s", "max_step_s"});
+        r.keys(so, "solver", {"integrator", "accuracy", "fixed_step_s", "max_step_s", "dense_output"});
         if (so.contains("integrator")) sc.solver.integrator = r.string(so["integrator"], "solver.integrator");
         if (so.contains("accuracy")) sc.solver.accuracy = r.number(so["accuracy"], "solver.accuracy");
         if (so.contains("fixed_step_s")) sc.solver.fixed_step = r.number(so["fixed_step_s"], "solver.fixed_step_s");
         if (so.contains("max_step_s")) sc.solver.max_step = r.number(so["max_step_s"], "solver.max_step_s");
+        if (so.contains("dense_output")) sc.solver.dense_output = r.boolean(so["dense_output"], "solver.dense_output");
         const std::string why = sc.solver.validate();
         if (!why.empty()) throw Error(path + ": " + why);
     }

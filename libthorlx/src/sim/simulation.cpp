@@ -1,9 +1,11 @@
 #include "thorlx/simulation.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <memory>
 
+#include "sim/dense_output.h"
 #include "thorlx/error.h"
 #include "thorlx/stream/channel_publisher.h"
 
@@ -19,15 +21,24 @@ RunResult simulate(const Leg& leg, const ChannelTable& table, const RunOptions& 
     const std::string side = leg.getModel().side;
     std::vector<ChannelSpec> specs;
     std::vector<std::string> quantities;
+    auto wanted = [&](const ChannelSpec& c) {
+        return o.only_channels.empty() ||
+               std::find(o.only_channels.begin(), o.only_channels.end(), c.iso_code) != o.only_channels.end();
+    };
     for (const ChannelSpec& c : table.forSide(side))
-        if (leg.hasQuantity(c.quantity)) {
+        if (leg.hasQuantity(c.quantity) && wanted(c)) {
             specs.push_back(c);
             quantities.push_back(c.quantity);
         }
-    // The energy balance rides along with the channels: one evaluation per sample.
+    for (const std::string& code : o.only_channels)
+        if (std::none_of(specs.begin(), specs.end(), [&](const ChannelSpec& c) { return c.iso_code == code; }))
+            throw Error("simulate: no channel " + code + " in the channel table for this leg (only_channels)");
+    // The energy balance rides along with the channels, on the same realized states.
     std::vector<std::string> sampled = quantities;
-    sampled.push_back("energy.balance_error");
-    sampled.push_back("energy.external_work");
+    if (o.check_energy) {
+        sampled.push_back("energy.balance_error");
+        sampled.push_back("energy.external_work");
+    }
     const Leg::Sampler sampler = leg.makeSampler(sampled);
 
     const double dt = 1.0 / o.output_rate;
@@ -44,11 +55,19 @@ RunResult simulate(const Leg& leg, const ChannelTable& table, const RunOptions& 
 
     const MultibodySystem& sys = leg.getSystem();
     std::unique_ptr<Integrator> integ = makeIntegrator(sys, o.solver);
-    // Step exactly to each output time: sampled states are integrated, not
-    // interpolated, so accelerations and the energy balance stay at full accuracy.
-    // (Simbody's interpolation copies a whole State per report: slower than stepping.)
-    integ->setAllowInterpolation(false);
-    if (o.solver.fixed_step == 0 && o.solver.max_step == 0) integ->setMaximumStepSize(dt);
+    const bool dense = o.solver.usesDenseOutput(dt);
+    if (dense) {
+        // Steps as long as the accuracy allows; every output sample is interpolated
+        // between the two step ends around it (DenseOutput, cubic Hermite in the
+        // state, then realized to accelerations).
+        integ->setReturnEveryInternalStep(true);
+        integ->setAllowInterpolation(false);
+    } else {
+        // Step exactly to each output time: sampled states are integrated, not
+        // interpolated (Simbody's own interpolation copies a whole State per report).
+        integ->setAllowInterpolation(false);
+        if (o.solver.fixed_step == 0 && o.solver.max_step == 0) integ->setMaximumStepSize(dt);
+    }
     integ->initialize(leg.getInitialState());
 
     std::vector<double> row(sampled.size());
@@ -62,32 +81,57 @@ RunResult simulate(const Leg& leg, const ChannelTable& table, const RunOptions& 
         o.publisher->beginRun(stream::makeRunHeader(res.channels, quantities, n, o.publish_every,
                                                     o.run_id.empty() ? stream::makeRunId(o.scenario) : o.run_id,
                                                     o.scenario, leg.getModel().file));
+    // One output sample: the state at t realized to Acceleration (the realization an
+    // integrated sample needs is the integrator's next first stage, so it is not extra).
+    auto record = [&](long i, double t, const State& s) {
+        sys.realize(s, Stage::Acceleration);
+        sampler.sample(s, row.data());
+        for (std::size_t k = 0; k < specs.size(); ++k) {
+            if (!std::isfinite(row[k]))
+                throw Error("channel " + specs[k].iso_code + " (" + specs[k].quantity + ") became non-finite at t = " +
+                            std::to_string(t) + " s");
+            res.channels.channels[k].values.push_back(row[k]);
+        }
+        if (o.publisher && i % o.publish_every == 0) o.publisher->publishFrame(next_frame++, i, t, row.data(), specs.size());
+        if (o.check_energy) {
+            max_balance = std::max(max_balance, std::abs(row[specs.size()]));
+            max_work = std::max(max_work, std::abs(row[specs.size() + 1]));
+        }
+        if (o.progress && (i >= next_progress || i == n - 1)) {
+            o.progress({t, o.duration, long(integ->getNumStepsTaken())});
+            next_progress = i + std::max(1L, n / 100);
+        }
+    };
     try {
-        for (long i = 0; i < n; ++i) {
-            const double t = i * dt;
-            if (i > 0) {
+        if (dense) {
+            const double t_end = (n - 1) * dt;
+            integ->setFinalTime(t_end);
+            sim::DenseOutput between(sys);
+            between.begin(integ->getState());
+            record(0, 0.0, integ->getState());
+            long i = 1;
+            while (i < n) {
+                const Integrator::SuccessfulStepStatus st = integ->stepTo(t_end, Infinity);
+                const State& s = integ->getState();
+                const double t1 = s.getTime();
+                // Samples strictly inside the step are interpolated; one at its end is the step's own state.
+                for (; i < n && i * dt < t1 - 1e-12 * dt; ++i) record(i, i * dt, between.at(s, i * dt));
+                if (i < n && std::abs(i * dt - t1) <= 1e-12 * dt) record(i, i * dt, s), ++i;
+                else sys.realize(s, Stage::Acceleration);  // the derivatives the next interpolation needs
+                between.advance(s);
+                if (st == Integrator::EndOfSimulation && i < n)
+                    throw Error("the integrator ended the simulation early at t = " + std::to_string(t1) + " s");
+            }
+        } else {
+            record(0, 0.0, integ->getState());
+            for (long i = 1; i < n; ++i) {
+                const double t = i * dt;
                 Integrator::SuccessfulStepStatus st;
                 do st = integ->stepTo(t, Infinity);
                 while (st != Integrator::ReachedReportTime && st != Integrator::EndOfSimulation && integ->getTime() < t);
                 if (st == Integrator::EndOfSimulation && integ->getTime() < t - 1e-12)
                     throw Error("the integrator ended the simulation early at t = " + std::to_string(integ->getTime()) + " s");
-            }
-            const State& s = integ->getState();
-            sys.realize(s, Stage::Acceleration);
-            sampler.sample(s, row.data());
-            for (std::size_t k = 0; k < specs.size(); ++k) {
-                if (!std::isfinite(row[k]))
-                    throw Error("channel " + specs[k].iso_code + " (" + specs[k].quantity + ") became non-finite at t = " +
-                                std::to_string(t) + " s");
-                res.channels.channels[k].values.push_back(row[k]);
-            }
-            if (o.publisher && i % o.publish_every == 0)
-                o.publisher->publishFrame(next_frame++, i, t, row.data(), specs.size());
-            max_balance = std::max(max_balance, std::abs(row[specs.size()]));
-            max_work = std::max(max_work, std::abs(row[specs.size() + 1]));
-            if (o.progress && (i >= next_progress || i == n - 1)) {
-                o.progress({t, o.duration, long(integ->getNumStepsTaken())});
-                next_progress = i + std::max(1L, n / 100);
+                record(i, t, integ->getState());
             }
         }
         res.completed = true;
@@ -101,7 +145,7 @@ RunResult simulate(const Leg& leg, const ChannelTable& table, const RunOptions& 
     res.steps = integ->getNumStepsTaken();
     res.realizations = integ->getNumRealizations();
     res.energy_reference = ke0 > 0 ? ke0 : (max_work > 0 ? max_work : 1.0);
-    res.energy_error = max_balance / res.energy_reference;
+    res.energy_error = o.check_energy ? max_balance / res.energy_reference : std::nan("");
     return res;
 }
 

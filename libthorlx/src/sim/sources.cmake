@@ -8,6 +8,7 @@ list(APPEND THORLX_SOURCES
   src/sim/scenario_file.cpp
   src/sim/channel_table.cpp
   src/sim/simulation.cpp
+  src/sim/dense_output.cpp
   src/sim/synthetic_measurement.cpp
   src/sim/knee_motion_prescription.cpp
   src/sim/host_knee_mount.cpp)

@@ -77,13 +77,16 @@ public:
 
 private:
     struct Snapshot { PulleyPath path; SimTK::Vec3 p_TH; };
-    Snapshot path(const SimTK::State& s) const;
+    /// The path of this state's positions, computed once per state (a lazy cache
+    /// entry of Stage::Position: force, rates, energies and channels all need it).
+    const Snapshot& path(const SimTK::State& s) const;
     SimTK::Real rate(const SimTK::State& s, const Snapshot& snap) const;
     SimTK::Real tension(SimTK::Real e, SimTK::Real edot, SimTK::Real h) const;
     SimTK::Real hysteresisRate(SimTK::Real e, SimTK::Real edot, SimTK::Real h) const;
     SimTK::Real heelTension(SimTK::Real T, SimTK::Real edot, SimTK::Real wrap) const;
     const SimTK::GeneralForceSubsystem& forces_;
     mutable SimTK::ZIndex z_;  // the hysteresis force h, set at topology realization
+    mutable SimTK::CacheEntryIndex path_cache_;  // Snapshot, allocated at topology realization
     SimTK::MobilizedBody foot_, tibia_;
     SimTK::Vec3 p_FH_, p_TQ_;
     PulleyPathGeometry pulley_;

@@ -31,6 +31,7 @@ private:
     double integralFromFirst(double x) const;  // from x_[0]
     std::vector<double> x_, y_, m_;  // m_: slopes at the points
     std::vector<double> cum_;        // integral from x_[0] to x_[i]
+    double at_zero_ = 0;             // integralFromFirst(0), the stress-free end of every energy
 };
 
 }  // namespace thorlx

@@ -1,0 +1,92 @@
+// The ten correlation tests against reference channels from before the speed work
+// (tests/sim/reference_channels/: Debian's Simbody 3.7 binary, every run stepping
+// exactly to each 0.1 ms output time; every 10th sample kept, 9 significant digits,
+// written by scripts/make_reference_channels.py).
+//
+// - Stepped output (solver.dense_output = false) must give the reference channels to
+//   the digits stored, whichever Simbody this build uses: the Release build of
+//   Debian's source and the binary package integrate alike.
+// - Dense output (the default) must stay within the solver's tolerance of them:
+//   every channel within kDenseTolerance of its peak, the energy balance within
+//   1e-4 of the impact energy. docs/model.md#speed gives the largest differences
+//   measured per channel class.
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "sim_test_support.h"
+#include "thorlx/io/channel_csv.h"
+
+using namespace thorlx;
+using namespace thorlx::test;
+
+namespace {
+
+constexpr int kDecimation = 10;             // reference rows: every 10th output sample
+constexpr double kStoredDigits = 2e-8;      // 9 significant digits, relative to the channel's peak
+constexpr double kDenseTolerance = 2e-3;    // of the channel's peak (largest measured: 7.4e-4)
+const std::string kBalanceCode = "11ENRG00ERTHEN00";
+
+struct Worst {
+    double share = 0;  // |difference| / allowed
+    std::string where;
+};
+
+// Largest |run - reference| of every channel over the reference's rows, as a share
+// of what is allowed: relative * peak (the balance error: balance_share * reference energy).
+Worst compare(const RunResult& r, const ChannelSet& ref, double relative, double balance_share) {
+    Worst w;
+    EXPECT_EQ(r.channels.sampleCount(), (ref.sampleCount() - 1) * kDecimation + 1);
+    for (const Channel& c : ref.channels) {
+        const Channel* run = r.channels.find(c.iso_code);
+        if (!run) {
+            ADD_FAILURE() << r.channels.test_name << ": the run has no channel " << c.iso_code;
+            continue;
+        }
+        double peak = 0, diff = 0;
+        for (std::size_t i = 0; i < c.values.size(); ++i) {
+            peak = std::max(peak, std::abs(c.values[i]));
+            diff = std::max(diff, std::abs(run->values[i * kDecimation] - c.values[i]));
+        }
+        const double allowed = c.iso_code == kBalanceCode ? balance_share * r.energy_reference
+                                                          : relative * peak + 1e-12;
+        if (diff / allowed > w.share) w = {diff / allowed, c.iso_code + " |d| = " + std::to_string(diff) +
+                                                               ", peak " + std::to_string(peak)};
+    }
+    return w;
+}
+
+RunResult run(const std::string& test, bool dense) {
+    Scenario sc = bundledScenario(test);
+    sc.solver.dense_output = dense;
+    RunResult r = runScenario(sc, bundledTable());
+    EXPECT_TRUE(r.completed) << r.failure;
+    return r;
+}
+
+ChannelSet reference(const std::string& test) {
+    return io::readChannelCsv(sourcePath("tests/sim/reference_channels/" + test + ".csv"));
+}
+
+}  // namespace
+
+class ReferenceChannels : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(ReferenceChannels, SteppedOutputGivesTheReferenceToItsStoredDigits) {
+    const RunResult r = run(GetParam(), false);
+    const Worst w = compare(r, reference(GetParam()), kStoredDigits, kStoredDigits);
+    EXPECT_LE(w.share, 1.0) << GetParam() << ": " << w.where;
+}
+
+TEST_P(ReferenceChannels, DenseOutputStaysWithinTheSolverTolerance) {
+    const RunResult dense = run(GetParam(), true);
+    const Worst w = compare(dense, reference(GetParam()), kDenseTolerance, 1e-4);
+    EXPECT_LE(w.share, 1.0) << GetParam() << ": " << w.where;
+    EXPECT_LT(dense.energy_error, 1e-4);
+    // And it is what makes the run cheap: far fewer evaluations than stepping to every sample.
+    const RunResult stepped = run(GetParam(), false);
+    EXPECT_LT(dense.realizations * 3, stepped.realizations) << dense.realizations << " vs " << stepped.realizations;
+}
+
+INSTANTIATE_TEST_SUITE_P(CorrelationTests, ReferenceChannels, ::testing::ValuesIn(kCorrelationTests));
