@@ -141,9 +141,9 @@ void printCorrelation(const calibrate::CalibrationResult& r) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    std::string model_path, params_arg, out, scenario_dir = dataRoot() + "/data/scenarios", lcm_url;
+    std::string model_path, out, scenario_dir = dataRoot() + "/data/scenarios", lcm_url;
     bool lcm = false;
-    std::vector<std::string> measurement_dirs;
+    std::vector<std::string> measurement_dirs, param_paths;
     std::map<std::string, std::pair<double, double>> bounds;
     calibrate::TestResidualOptions tro;
     calibrate::CalibrationOptions co;
@@ -155,7 +155,10 @@ int main(int argc, char** argv) {
                 return argv[++i];
             };
             if (a == "--model") model_path = next();
-            else if (a == "--params") params_arg = next();
+            else if (a == "--params") {
+                std::stringstream list(next());  // NAME[,NAME...]: the paths, split here once
+                for (std::string path; std::getline(list, path, ',');) param_paths.push_back(path);
+            }
             else if (a == "--out") out = next();
             else if (a == "--scenarios") scenario_dir = next();
             else if (a == "--measurements") {
@@ -179,7 +182,7 @@ int main(int argc, char** argv) {
             else if (a == "-h" || a == "--help") { usage(); return 0; }
             else throw Error("unknown option " + a);
         }
-        if (model_path.empty() || params_arg.empty() || out.empty() || measurement_dirs.empty()) { usage(); return 1; }
+        if (model_path.empty() || param_paths.empty() || out.empty() || measurement_dirs.empty()) { usage(); return 1; }
 
         std::unique_ptr<stream::LcmChannelPublisher> publisher;
         const std::string stream_id = stream::makeRunId("calibrate");
@@ -190,7 +193,7 @@ int main(int argc, char** argv) {
             publisher = std::make_unique<stream::LcmChannelPublisher>(po);
         }
         const ModelDescription model = readModelFile(model_path);
-        const std::vector<calibrate::CalibrationParameter> params = calibrate::makeParameters(model, params_arg, bounds);
+        const std::vector<calibrate::CalibrationParameter> params = calibrate::makeParameters(model, param_paths, bounds);
         const ChannelTable table = readChannelTable(defaultChannelTablePath());
 
         std::vector<std::unique_ptr<calibrate::TestResidual>> tests;

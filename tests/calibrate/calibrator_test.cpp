@@ -91,7 +91,7 @@ TEST(Calibrator, StopsOnRequestKeepingTheBestSoFar) {
 
 TEST(CalibrationParameters, ComeFromTheModelFileWithDefaultBoundsAndScale) {
     const ModelDescription m = readModelFile(std::string(THORLX_SOURCE_DIR) + "/models/thorlx_left.urdf");
-    const auto ps = makeParameters(m, "tibia_compliance_spring.K0,ankle_dorsi_soft_stop.moment_scale");
+    const auto ps = makeParameters(m, {"tibia_compliance_spring.K0", "ankle_dorsi_soft_stop.moment_scale"});
     ASSERT_EQ(ps.size(), 2u);
     EXPECT_DOUBLE_EQ(ps[0].start, 1e6);
     EXPECT_DOUBLE_EQ(ps[0].scale, 1e6);
@@ -103,20 +103,20 @@ TEST(CalibrationParameters, ComeFromTheModelFileWithDefaultBoundsAndScale) {
 TEST(CalibrationParameters, BadNamesAndBoundsAreClearErrors) {
     const ModelDescription m = readModelFile(std::string(THORLX_SOURCE_DIR) + "/models/thorlx_left.urdf");
     try {
-        makeParameters(m, "tibia_compliance_spring.K9");
+        makeParameters(m, {"tibia_compliance_spring.K9"});
         FAIL();
     } catch (const Error& e) {
         EXPECT_NE(std::string(e.what()).find("unknown parameter 'tibia_compliance_spring.K9'"), std::string::npos) << e.what();
         EXPECT_NE(std::string(e.what()).find("tibia_compliance_spring.K0"), std::string::npos) << e.what();
     }
     try {
-        makeParameters(m, "tibia_compliance_spring.K0", {{"tibia_compliance_spring.K0", {2e6, 3e6}}});
+        makeParameters(m, {"tibia_compliance_spring.K0"}, {{"tibia_compliance_spring.K0", {2e6, 3e6}}});
         FAIL();
     } catch (const Error& e) {
         EXPECT_NE(std::string(e.what()).find("contain its start value"), std::string::npos) << e.what();
     }
-    EXPECT_THROW(makeParameters(m, "achilles_cable.preload"), Error);  // starts at 0: needs bounds
-    EXPECT_NO_THROW(makeParameters(m, "achilles_cable.preload", {{"achilles_cable.preload", {0, 200}}}));
+    EXPECT_THROW(makeParameters(m, {"achilles_cable.preload"}), Error);  // starts at 0: needs bounds
+    EXPECT_NO_THROW(makeParameters(m, {"achilles_cable.preload"}, {{"achilles_cable.preload", {0, 200}}}));
 }
 
 TEST(ModelFileWriter, ChangesOnlyTheFittedValuesAndTheirSource) {
@@ -156,7 +156,7 @@ TEST(TestResidual, ATestWithNoChannelInCommonIsAClearError) {
     io::writeIsoMme(foreign, dir.string(), {});
     try {
         calibrate::TestResidual tr(m, readScenarioFile(src + "/data/scenarios/heel1.json"),
-                                   compare::readMeasurementSet(dir.string()), makeParameters(m, "tibia_compliance_spring.K0"),
+                                   compare::readMeasurementSet(dir.string()), makeParameters(m, {"tibia_compliance_spring.K0"}),
                                    table);
         FAIL() << "expected an error";
     } catch (const Error& e) {
@@ -165,4 +165,36 @@ TEST(TestResidual, ATestWithNoChannelInCommonIsAClearError) {
         EXPECT_TRUE(w.find("match") != std::string::npos || w.find("in common") != std::string::npos) << w;
     }
     std::filesystem::remove_all(dir.parent_path());
+}
+
+// Prepared once, evaluated many: the residual from the kept measured side equals, bit for
+// bit, the one a full comparison of both sides gives, at other parameter values and with
+// another configuration of the same test (a candidate effect switched on).
+TEST(TestResidual, ThePreparedResidualIsExactlyThatOfAFullComparison) {
+    const std::string src = THORLX_SOURCE_DIR;
+    const ModelDescription m = readModelFile(src + "/models/thorlx_left.urdf");
+    const ChannelTable table = readChannelTable(src + "/data/channels/thorlx_channels.csv");
+    for (const char* test : {"heel1", "ball3"}) {
+        const calibrate::TestResidual tr(m, readScenarioFile(src + "/data/scenarios/" + std::string(test) + ".json"),
+                                         compare::readMeasurementSet(src + "/data/measurements/" + test),
+                                         makeParameters(m, {"heel_pad.stiffness", "ankle_dorsi_soft_stop.moment_scale"}), table);
+        ASSERT_GT(tr.size(), 1000);
+        const std::vector<double> at = {1.3 * m.parameterByPath("heel_pad.stiffness").value,
+                                        0.8 * m.parameterByPath("ankle_dorsi_soft_stop.moment_scale").value};
+        std::vector<double> prepared(tr.size()), full(tr.size());
+        ASSERT_TRUE(tr.evaluate(at, prepared.data()));
+        ASSERT_TRUE(tr.evaluateByFullComparison(at, full.data()));
+        EXPECT_EQ(prepared, full) << test;
+        double norm = 0;
+        for (double r : prepared) norm += r * r;
+        EXPECT_GT(norm, 0) << test;  // not a trivially equal pair of zeros
+
+        Scenario with_friction = tr.scenario();
+        with_friction.leg.parameters["ankle_dorsi_friction.coulomb"] = 0.5;
+        const auto other = tr.withParameters(makeParameters(m, {"heel_pad.stiffness", "ankle_dorsi_soft_stop.moment_scale"}),
+                                             with_friction);
+        ASSERT_TRUE(other->evaluate(at, prepared.data()));
+        ASSERT_TRUE(other->evaluateByFullComparison(at, full.data()));
+        EXPECT_EQ(prepared, full) << test << " with dorsi friction";
+    }
 }

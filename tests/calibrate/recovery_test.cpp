@@ -27,10 +27,10 @@ std::string src(const std::string& rel) { return std::string(THORLX_SOURCE_DIR) 
 TEST(CalibrationRecovery, NinePerturbedParametersComeBack) {
     const ModelDescription model = readModelFile(src("models/thorlx_left.urdf"));
     const ChannelTable table = readChannelTable(src("data/channels/thorlx_channels.csv"));
-    const std::string names =
-        "tibia_compliance_spring.K0,tibia_compliance_spring.Kinf,heel_pad.stiffness,ball_of_foot_skin.stiffness,"
-        "ankle_dorsi_soft_stop.moment_scale,achilles_cable.force_scale,achilles_cable.damping,heel_pad.damping,"
-        "ankle_eversion_soft_stop.moment_scale";
+    const std::vector<std::string> names = {
+        "tibia_compliance_spring.K0", "tibia_compliance_spring.Kinf", "heel_pad.stiffness", "ball_of_foot_skin.stiffness",
+        "ankle_dorsi_soft_stop.moment_scale", "achilles_cable.force_scale", "achilles_cable.damping", "heel_pad.damping",
+        "ankle_eversion_soft_stop.moment_scale"};
     std::vector<calibrate::CalibrationParameter> params = calibrate::makeParameters(model, names);
     // The truth: each parameter off by a random factor within +-30 % (fixed seed).
     std::mt19937 rng(20261212);

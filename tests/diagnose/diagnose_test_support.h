@@ -72,9 +72,7 @@ inline const std::vector<std::string>& baseParameters() {
 /// (every hidden value and option as in the truth), i.e. what noise alone leaves.
 inline double noiseFloorCost(const HiddenCase& c, const ModelDescription& believed,
                              const std::vector<diagnose::DiagnosisTest>& tests, const ChannelTable& table) {
-    std::string names;
-    for (const auto& p : baseParameters()) names += (names.empty() ? "" : ",") + p;
-    std::vector<calibrate::CalibrationParameter> params = calibrate::makeParameters(believed, names);
+    std::vector<calibrate::CalibrationParameter> params = calibrate::makeParameters(believed, baseParameters());
     for (const auto& [path, value] : c.hidden) {  // the hidden strengths (zero in the file: no default scale)
         if (std::any_of(params.begin(), params.end(), [&](const auto& p) { return p.path == path; })) continue;
         calibrate::CalibrationParameter p;

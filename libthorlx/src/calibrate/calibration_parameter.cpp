@@ -8,13 +8,12 @@
 
 namespace thorlx::calibrate {
 
-std::vector<CalibrationParameter> makeParameters(const ModelDescription& model, const std::string& names,
+std::vector<CalibrationParameter> makeParameters(const ModelDescription& model, const std::vector<std::string>& paths,
                                                  const std::map<std::string, std::pair<double, double>>& bounds) {
     std::vector<CalibrationParameter> out;
     std::set<std::string> seen;
-    std::stringstream ss(names);
-    for (std::string name; std::getline(ss, name, ',');) {
-        if (name.empty()) continue;
+    for (const std::string& name : paths) {
+        if (name.empty()) throw Error("--params: an empty parameter path (expected element.param)");
         if (!seen.insert(name).second) throw Error("--params: '" + name + "' is named twice");
         const Parameter* p = nullptr;
         try {

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "thorlx/compare/channel_matching.h"
+#include "thorlx/compare/processing.h"
 #include "thorlx/compare/simulation_data.h"
 #include "thorlx/compare/test_comparison.h"
 #include "thorlx/error.h"
@@ -40,10 +41,19 @@ TestResidual::TestResidual(const ModelDescription& model, Scenario scenario, com
         for (const auto& [code, cw] : options_.channel_weights)
             if (compare::matchKey(code) == compare::matchKey(c.iso_code)) w = cw;
         if (w == 0) continue;
+        PreparedChannel pc;
+        pc.measured_code = c.iso_code;
+        pc.sim_code = c.sim_code;
+        pc.cfc = c.cfc;  // compareTest filters the simulated curve whenever the class is > 0
+        pc.base = signal::TimeBase{c.t0, c.dt, c.test.size()};
+        pc.test = c.test;
+        pc.weight = w / peak;
+        pc.offset = size_;
         codes_.push_back(c.iso_code);
-        weights_.push_back(w / peak);
+        sim_codes_.push_back(c.sim_code);
         segments_.push_back({size_, int(c.test.size())});
         size_ += int(c.test.size());
+        prepared_.push_back(std::move(pc));
     }
     if (size_ == 0)
         throw Error("test " + scenario_.name + " (" + measurement_.file +
@@ -52,8 +62,8 @@ TestResidual::TestResidual(const ModelDescription& model, Scenario scenario, com
 
 TestResidual::TestResidual(const TestResidual& l, std::vector<CalibrationParameter> params, Scenario scenario)
     : model_(l.model_), scenario_(std::move(scenario)), measurement_(l.measurement_), params_(std::move(params)),
-      table_(l.table_), options_(l.options_), time_shift_(l.time_shift_), codes_(l.codes_), weights_(l.weights_),
-      segments_(l.segments_), size_(l.size_), baseline_(l.baseline_) {
+      table_(l.table_), options_(l.options_), time_shift_(l.time_shift_), prepared_(l.prepared_), codes_(l.codes_),
+      sim_codes_(l.sim_codes_), segments_(l.segments_), size_(l.size_), baseline_(l.baseline_) {
     scenario_.solver = options_.solver;
 }
 
@@ -61,7 +71,7 @@ std::unique_ptr<TestResidual> TestResidual::withParameters(std::vector<Calibrati
     return std::unique_ptr<TestResidual>(new TestResidual(*this, std::move(params), std::move(sc)));
 }
 
-compare::TestComparison TestResidual::run(const std::vector<double>& values, bool rate) const {
+RunResult TestResidual::simulateAt(const std::vector<double>& values, const std::vector<std::string>& only) const {
     LegConfiguration cfg = scenario_.leg;
     for (std::size_t i = 0; i < params_.size(); ++i) cfg.parameters[params_[i].path] = values[i];
     const Leg leg(model_, cfg);
@@ -69,8 +79,15 @@ compare::TestComparison TestResidual::run(const std::vector<double>& values, boo
     o.duration = scenario_.duration;
     o.output_rate = scenario_.output_rate;
     o.solver = scenario_.solver;
-    const RunResult r = simulate(leg, table_, o);
+    o.only_channels = only;
+    o.check_energy = only.empty();  // residual evaluations: the channels only
+    RunResult r = simulate(leg, table_, o);
     if (!r.completed) throw Error("test " + scenario_.name + ": " + r.failure);
+    return r;
+}
+
+compare::TestComparison TestResidual::run(const std::vector<double>& values, bool rate) const {
+    const RunResult r = simulateAt(values, {});
     compare::CompareOptions co;
     // After the baseline, hold time zero. A test without an impactor is driven by a
     // load history in the lab's own clock (the scenario's times): no onset to find,
@@ -83,13 +100,31 @@ compare::TestComparison TestResidual::run(const std::vector<double>& values, boo
 compare::TestComparison TestResidual::compareAt(const std::vector<double>& values) const { return run(values, true); }
 
 bool TestResidual::evaluate(const std::vector<double>& values, double* residuals) const {
+    const RunResult r = simulateAt(values, sim_codes_);
+    const ChannelSet& S = r.channels;
+    std::vector<double> t(S.sampleCount());
+    for (std::size_t i = 0; i < t.size(); ++i) t[i] = S.timeAt(i);
+    for (const PreparedChannel& pc : prepared_) {
+        const Channel* ch = S.find(pc.sim_code);
+        if (!ch) return false;
+        // The simulated side exactly as compareTest processes it.
+        const std::string where = "simulation '" + scenario_.name + "', channel " + pc.sim_code;
+        const compare::Curve sim = compare::filterOnOwnBase(compare::Curve{t, ch->values}, pc.cfc, where);
+        const std::vector<double> x = signal::resampleLinear(sim.t, sim.x, pc.base);
+        double* out = residuals + pc.offset;
+        for (std::size_t i = 0; i < x.size(); ++i) out[i] = pc.weight * (x[i] - pc.test[i]);
+    }
+    return true;
+}
+
+bool TestResidual::evaluateByFullComparison(const std::vector<double>& values, double* residuals) const {
     const compare::TestComparison tc = run(values, false);
-    for (std::size_t k = 0; k < codes_.size(); ++k) {
+    for (const PreparedChannel& pc : prepared_) {
         auto it = std::find_if(tc.channels.begin(), tc.channels.end(),
-                               [&](const compare::ChannelComparison& c) { return c.iso_code == codes_[k]; });
-        if (it == tc.channels.end() || int(it->test.size()) != segments_[k].second) return false;
-        double* r = residuals + segments_[k].first;
-        for (std::size_t i = 0; i < it->test.size(); ++i) r[i] = weights_[k] * (it->sim[i] - it->test[i]);
+                               [&](const compare::ChannelComparison& c) { return c.iso_code == pc.measured_code; });
+        if (it == tc.channels.end() || it->test.size() != pc.test.size()) return false;
+        double* out = residuals + pc.offset;
+        for (std::size_t i = 0; i < it->test.size(); ++i) out[i] = pc.weight * (it->sim[i] - it->test[i]);
     }
     return true;
 }

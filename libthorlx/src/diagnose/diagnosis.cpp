@@ -223,9 +223,7 @@ Diagnosis diagnose(const ModelDescription& model, const std::vector<DiagnosisTes
     if (tests.empty()) throw Error("diagnose: no measured tests");
     Diagnosis d;
 
-    std::string names;
-    for (const auto& n : o.base_parameters) names += (names.empty() ? "" : ",") + n;
-    std::vector<calibrate::CalibrationParameter> base = calibrate::makeParameters(model, names);
+    std::vector<calibrate::CalibrationParameter> base = calibrate::makeParameters(model, o.base_parameters);
 
     // Every candidate reuses the base blocks' layout (channels, time zero, weights),
     // so residual vectors compare entry by entry.

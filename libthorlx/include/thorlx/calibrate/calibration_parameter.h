@@ -21,13 +21,13 @@ struct CalibrationParameter {
     std::string unit;        ///< SI dimension, for reports
 };
 
-/// Builds the parameters named in `names` (comma-separated list) from the model:
+/// Builds the parameters at `paths` ("element.param", in order) from the model:
 /// start = the file's value; bounds from `bounds` (path -> [lower, upper], SI) or,
 /// by default, [start/2, 2 start] for a positive start ([2 start, start/2] for a
 /// negative one) and [-1, 1] x scale for a zero start; scale = |start|, or the
 /// width of the bounds when start is 0. Throws thorlx::Error for an unknown name
 /// (listing the file's parameters), a duplicate, or bounds that exclude the start.
-std::vector<CalibrationParameter> makeParameters(const ModelDescription& model, const std::string& names,
+std::vector<CalibrationParameter> makeParameters(const ModelDescription& model, const std::vector<std::string>& paths,
                                                  const std::map<std::string, std::pair<double, double>>& bounds = {});
 
 }  // namespace thorlx::calibrate

@@ -14,6 +14,16 @@
 /// common base and the normalisation, so the residual is a smooth function of
 /// the parameters. The simulation runs with a fixed step (SolverOptions) for
 /// the same reason.
+///
+/// Prepared once, evaluated many times: the measured side (matching, filtering,
+/// time shift, resampling to the common base) is processed at the baseline and
+/// kept; an evaluation runs the leg recording only the residual's channels and
+/// processes just the simulated side, exactly as compareTest does (the residual
+/// is bit for bit the one of a full comparison: tests/calibrate/calibrator_test.cpp).
+/// The leg itself is built anew per evaluation from the parsed model: 0.2-0.3 ms
+/// against a 120 ms run of 10-25 ms (docs/model.md#speed), and a fresh build is
+/// the one way every parameter (masses, curves, a zero strength that removes an
+/// element) is exactly what a model file with those values gives.
 
 #include <map>
 #include <memory>
@@ -26,6 +36,8 @@
 #include "thorlx/compare/measurement_set.h"
 #include "thorlx/model_description.h"
 #include "thorlx/scenario.h"
+#include "thorlx/signal/resample.h"
+#include "thorlx/simulation.h"
 
 namespace thorlx::calibrate {
 
@@ -61,8 +73,22 @@ public:
     /// Codes of the channels in the residual, in order.
     const std::vector<std::string>& channels() const { return codes_; }
 
+    /// The residual as a full comparison gives it (compareTest on both sides, nothing
+    /// kept from the baseline but time zero): what evaluate() must equal bit for bit.
+    bool evaluateByFullComparison(const std::vector<double>& values_si, double* residuals) const;
+
 private:
+    /// One channel of the residual: the measured side on the common base, processed once.
+    struct PreparedChannel {
+        std::string measured_code, sim_code;
+        int cfc = 0;                 // the class the simulated curve is filtered with (0: none)
+        signal::TimeBase base;       // the common base of the baseline comparison
+        std::vector<double> test;    // measured values on it
+        double weight = 0;           // w / max|measurement|
+        int offset = 0;              // into the residual vector
+    };
     TestResidual(const TestResidual& layout, std::vector<CalibrationParameter> params, Scenario scenario);
+    RunResult simulateAt(const std::vector<double>& values_si, const std::vector<std::string>& only_channels) const;
     compare::TestComparison run(const std::vector<double>& values_si, bool rate) const;
     ModelDescription model_;
     Scenario scenario_;
@@ -71,8 +97,9 @@ private:
     const ChannelTable& table_;
     TestResidualOptions options_;
     double time_shift_ = 0;
-    std::vector<std::string> codes_;
-    std::vector<double> weights_;   // w / max|measurement| per channel
+    std::vector<PreparedChannel> prepared_;
+    std::vector<std::string> codes_;      // measured codes, in residual order
+    std::vector<std::string> sim_codes_;  // the simulated channels they need
     std::vector<std::pair<int, int>> segments_;
     int size_ = 0;
     compare::TestComparison baseline_;
