@@ -1,6 +1,8 @@
 // The calibrator on problems with known answers, and its parameter handling.
 
+#include <algorithm>
 #include <cmath>
+#include <mutex>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -197,4 +199,55 @@ TEST(TestResidual, ThePreparedResidualIsExactlyThatOfAFullComparison) {
         ASSERT_TRUE(other->evaluateByFullComparison(at, full.data()));
         EXPECT_EQ(prepared, full) << test << " with dorsi friction";
     }
+}
+
+namespace {
+// A toy block that records every point it is evaluated at.
+class RecordingBlock : public ToyBlock {
+public:
+    using ToyBlock::ToyBlock;
+    bool evaluate(const std::vector<double>& v, double* r) const override {
+        std::lock_guard<std::mutex> lock(m_);
+        points_.push_back(v);
+        return ToyBlock::evaluate(v, r);
+    }
+    std::vector<std::vector<double>> points() const { return points_; }
+
+private:
+    mutable std::mutex m_;
+    mutable std::vector<std::vector<double>> points_;
+};
+}  // namespace
+
+// Forward differences in the iterations reach the optimum central ones reach, with
+// fewer simulations, and the final Jacobian (the standard errors) is central either
+// way. With bounds, Ceres asks for the points of a Jacobian twice (its projected search
+// accepts a point, then the minimizer differentiates there again): the calibrator
+// answers the repeats from what it computed, so no point is simulated twice within the
+// span of two Jacobians.
+TEST(Calibrator, ForwardIterationsReachTheCentralOptimumSimulatingNoPointTwice) {
+    auto model = [](const std::vector<double>& v, double t) { return v[0] * std::exp(-v[1] * t) + 0.1 * v[1]; };
+    CalibrationResult res[2];
+    std::size_t points[2];
+    for (int k = 0; k < 2; ++k) {
+        RecordingBlock block(model, {2.0, 0.8}, 0.02);
+        CalibrationOptions o;
+        o.iteration_differences = k == 0 ? Differences::kForward : Differences::kCentral;
+        res[k] = fitParameters({{"a", 1.0, 0.5, 3.0, 1.0, "1"}, {"b", 0.5, 0.1, 2.0, 0.5, "1"}}, {&block}, o);
+        ASSERT_TRUE(res[k].covariance_ok) << res[k].termination;
+        const auto seen = block.points();
+        points[k] = seen.size();
+        EXPECT_EQ(long(points[k]), res[k].evaluations);
+        const std::size_t window = 2 * (2 + 1);
+        for (std::size_t i = 0; i < seen.size(); ++i)
+            for (std::size_t j = i + 1; j < std::min(seen.size(), i + window); ++j)
+                EXPECT_NE(seen[i], seen[j]) << "simulated twice: evaluations " << i << " and " << j;
+    }
+    for (int i = 0; i < 2; ++i) {
+        EXPECT_NEAR(res[0].params[i].value, res[1].params[i].value, 1e-5 * res[1].params[i].value);
+        EXPECT_NEAR(res[0].params[i].stderr_si, res[1].params[i].stderr_si, 1e-3 * res[1].params[i].stderr_si);
+    }
+    EXPECT_NEAR(res[0].params[0].value, 2.0, 0.05);
+    EXPECT_NEAR(res[0].cost_after, res[1].cost_after, 1e-8 * res[1].cost_after);
+    EXPECT_LT(points[0], points[1]);
 }

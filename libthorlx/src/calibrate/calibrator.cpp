@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <mutex>
+#include <type_traits>
 
 #include <Eigen/Dense>
 #include <ceres/ceres.h>
@@ -16,21 +18,55 @@ namespace {
 
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
 
+// The latest evaluations of one block. With bounds, Ceres' trust region searches along
+// the projected step and evaluates the Jacobian at the point it accepts (centre and one
+// perturbation per parameter); then the minimizer evaluates the Jacobian there again,
+// and the final central Jacobian starts where the iterations stopped. Each repeat is a
+// copy of a residual already computed, not a simulation: the block is deterministic.
+// A block is evaluated by one thread at a time; the mutex only guards the ring.
+struct RecentEvaluations {
+    struct Entry {
+        std::vector<double> x, residuals;
+        bool ok = false;
+    };
+    std::mutex mutex;
+    std::vector<Entry> ring;  // the last ring.size() distinct points
+    std::size_t next = 0;
+};
+
 // Ceres sees scaled parameters; this functor maps them to SI and runs the block.
 struct BlockFunctor {
     const ResidualBlock* block;
     const std::vector<CalibrationParameter>* params;
     std::atomic<long>* evaluations;
+    RecentEvaluations* recent;
 
     bool operator()(double const* const* x, double* residuals) const {
-        std::vector<double> v(params->size());
-        for (std::size_t i = 0; i < v.size(); ++i) v[i] = x[0][i] * (*params)[i].scale;
-        ++*evaluations;
-        try {
-            return block->evaluate(v, residuals);
-        } catch (const std::exception&) {
-            return false;  // e.g. a probe outside a parameter's valid range: Ceres steps back
+        const std::size_t n = params->size(), m = std::size_t(block->size());
+        {
+            std::lock_guard<std::mutex> lock(recent->mutex);
+            for (const RecentEvaluations::Entry& e : recent->ring)
+                if (e.x.size() == n && std::equal(e.x.begin(), e.x.end(), x[0])) {
+                    std::copy(e.residuals.begin(), e.residuals.end(), residuals);
+                    return e.ok;
+                }
         }
+        std::vector<double> v(n);
+        for (std::size_t i = 0; i < n; ++i) v[i] = x[0][i] * (*params)[i].scale;
+        ++*evaluations;
+        bool ok = false;
+        try {
+            ok = block->evaluate(v, residuals);
+        } catch (const std::exception&) {
+            ok = false;  // e.g. a probe outside a parameter's valid range: Ceres steps back
+        }
+        std::lock_guard<std::mutex> lock(recent->mutex);
+        RecentEvaluations::Entry& e = recent->ring[recent->next];
+        recent->next = (recent->next + 1) % recent->ring.size();
+        e.x.assign(x[0], x[0] + n);
+        e.residuals.assign(residuals, residuals + m);
+        e.ok = ok;
+        return ok;
     }
 };
 
@@ -90,25 +126,41 @@ CalibrationResult fitParameters(const std::vector<CalibrationParameter>& params,
     for (int i = 0; i < p; ++i) x[i] = params[i].start / params[i].scale;
 
     std::atomic<long> evaluations{0};
-    ceres::Problem problem;
-    ceres::NumericDiffOptions nd;
-    nd.relative_step_size = o.relative_step;
-    for (const ResidualBlock* b : blocks) {
-        auto* cost = new ceres::DynamicNumericDiffCostFunction<BlockFunctor, ceres::CENTRAL>(
-            new BlockFunctor{b, &params, &evaluations}, ceres::TAKE_OWNERSHIP, nd);
-        cost->AddParameterBlock(p);
-        cost->SetNumResiduals(b->size());
-        ceres::LossFunction* loss = nullptr;
-        if (o.loss == "huber") loss = new ceres::HuberLoss(o.loss_scale);
-        else if (o.loss == "cauchy") loss = new ceres::CauchyLoss(o.loss_scale);
-        else if (o.loss != "none") throw Error("calibrate: unknown loss '" + o.loss + "' (none, huber, cauchy)");
-        problem.AddResidualBlock(cost, loss, x.data());
-    }
-    for (int i = 0; i < p; ++i) {
-        const double a = params[i].lower / params[i].scale, b = params[i].upper / params[i].scale;
-        problem.SetParameterLowerBound(x.data(), i, std::min(a, b));
-        problem.SetParameterUpperBound(x.data(), i, std::max(a, b));
-    }
+    std::vector<RecentEvaluations> recent(blocks.size());
+    for (RecentEvaluations& r : recent) r.ring.resize(2 * (std::size_t(p) + 1));  // two Jacobians' points
+    // Two problems over the same x: the iterations differentiate forward (p + 1
+    // simulations per test and Jacobian) or centrally (2p + 1), as chosen; the Jacobian
+    // at the optimum, which the standard errors and a diagnosis's projections rest on,
+    // is always central.
+    auto makeProblem = [&](auto method_tag, ceres::Problem& problem) {
+        constexpr ceres::NumericDiffMethodType method = decltype(method_tag)::value;
+        ceres::NumericDiffOptions nd;
+        nd.relative_step_size = o.relative_step;
+        for (std::size_t k = 0; k < blocks.size(); ++k) {
+            const ResidualBlock* b = blocks[k];
+            auto* cost = new ceres::DynamicNumericDiffCostFunction<BlockFunctor, method>(
+                new BlockFunctor{b, &params, &evaluations, &recent[k]}, ceres::TAKE_OWNERSHIP, nd);
+            cost->AddParameterBlock(p);
+            cost->SetNumResiduals(b->size());
+            ceres::LossFunction* loss = nullptr;
+            if (o.loss == "huber") loss = new ceres::HuberLoss(o.loss_scale);
+            else if (o.loss == "cauchy") loss = new ceres::CauchyLoss(o.loss_scale);
+            else if (o.loss != "none") throw Error("calibrate: unknown loss '" + o.loss + "' (none, huber, cauchy)");
+            problem.AddResidualBlock(cost, loss, x.data());
+        }
+        for (int i = 0; i < p; ++i) {
+            const double a = params[i].lower / params[i].scale, b = params[i].upper / params[i].scale;
+            problem.SetParameterLowerBound(x.data(), i, std::min(a, b));
+            problem.SetParameterUpperBound(x.data(), i, std::max(a, b));
+        }
+    };
+    using Central = std::integral_constant<ceres::NumericDiffMethodType, ceres::CENTRAL>;
+    using Forward = std::integral_constant<ceres::NumericDiffMethodType, ceres::FORWARD>;
+    ceres::Problem central_problem, forward_problem;
+    makeProblem(Central{}, central_problem);
+    const bool forward = o.iteration_differences == Differences::kForward;
+    if (forward) makeProblem(Forward{}, forward_problem);
+    ceres::Problem& problem = forward ? forward_problem : central_problem;
 
     CalibrationResult res;
     ceres::Problem::EvaluateOptions eo;
@@ -140,7 +192,7 @@ CalibrationResult fitParameters(const std::vector<CalibrationParameter>& params,
     double cost1 = 0;
     std::vector<double> r;
     ceres::CRSMatrix jac;
-    const bool ok = problem.Evaluate(eo, &cost1, &r, nullptr, &jac);
+    const bool ok = central_problem.Evaluate(eo, &cost1, &r, nullptr, &jac);
     const int n = int(r.size());
     Eigen::MatrixXd J = Eigen::MatrixXd::Zero(n, p);
     if (ok)

@@ -362,6 +362,10 @@ Diagnosis diagnose(const ModelDescription& model, const std::vector<DiagnosisTes
                     }
                 calibrate::CalibrationOptions ho = o.fit;
                 ho.progress = nullptr;
+                // Central differences: this one-parameter fit (the base held where it absorbed
+                // part of the effect) ends in a flat valley, often without converging; the
+                // verdict rests on where it ends, and forward steps end it elsewhere.
+                ho.iteration_differences = calibrate::Differences::kCentral;
                 const calibrate::CalibrationResult hf = calibrate::fitParameters(strength_only, view(others_full), ho);
                 d.simulations += hf.evaluations;
                 std::vector<double> vb = base_values, vh = base_values;

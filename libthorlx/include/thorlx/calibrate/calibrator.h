@@ -3,8 +3,9 @@
 /// Fitting model parameters to measured tests with Ceres (Levenberg-Marquardt),
 /// a simulation in the loop, and honest uncertainty.
 ///
-/// One residual block per test, evaluated in parallel; central numeric
-/// differences on the scaled parameters x = value / scale. Simulations in the
+/// One residual block per test, evaluated in parallel; numeric differences on
+/// the scaled parameters x = value / scale (forward in the iterations, central at
+/// the optimum: CalibrationOptions::iteration_differences). Simulations in the
 /// loop must be smooth in the parameters: use a fixed integrator step (or an
 /// accuracy far tighter than the difference step).
 ///
@@ -43,12 +44,23 @@ public:
     virtual std::vector<std::pair<int, int>> channelSegments() const { return {{0, size()}}; }
 };
 
+/// How the iterations differentiate the residual numerically.
+enum class Differences {
+    kForward,  ///< (r(x + h) - r(x)) / h: p + 1 simulations per test and Jacobian
+    kCentral,  ///< (r(x + h) - r(x - h)) / 2h: 2p + 1, a second-order derivative error
+};
+
 struct CalibrationOptions {
     int max_iterations = 25;
     int threads = 2;                     ///< residual blocks evaluated in parallel
     std::string loss = "none";           ///< "none", "huber", "cauchy" (on each test's block)
     double loss_scale = 1.0;
-    double relative_step = 1e-3;         ///< central-difference step on x (x ~ 1)
+    double relative_step = 1e-3;         ///< difference step on x (x ~ 1)
+    /// The iterations' Jacobians. Forward halves the simulations per iteration and leads
+    /// Levenberg-Marquardt to the same optimum (the cost, not the Jacobian, defines it);
+    /// the Jacobian at the optimum (standard errors, CalibrationResult::jacobian_si) is
+    /// always central.
+    Differences iteration_differences = Differences::kForward;
     double function_tolerance = 1e-7;
     double collinearity_limit = 20;
     double max_relative_stderr = 0.5;
