@@ -63,3 +63,15 @@ TEST(TabulatedCurve, DetectsDecreasingData) {
     EXPECT_TRUE(stop().isNonDecreasing());
     EXPECT_FALSE(TabulatedCurve({0, 1, 2}, {0, 2, 1}).isNonDecreasing());
 }
+
+// A state gone bad (NaN, say from a host throwing the knee at 1e300 m/s) gives NaN, the
+// integrator's signal to fail the step, never an index computed from it (Simbody Release
+// builds do not check their states for NaN before the force elements see them).
+TEST(TabulatedCurve, ANaNArgumentGivesNaN) {
+    const TabulatedCurve c({0.0, 1.0, 2.0}, {0.0, 1.0, 4.0});
+    const double nan = std::nan("");
+    EXPECT_TRUE(std::isnan(c.value(nan)));
+    EXPECT_TRUE(std::isnan(c.slope(nan)));
+    EXPECT_TRUE(std::isnan(c.curvature(nan)));
+    EXPECT_TRUE(std::isnan(c.integralFromZero(nan)));
+}

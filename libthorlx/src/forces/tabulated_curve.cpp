@@ -56,6 +56,7 @@ double integratePiece(const Piece& p, double t) {
 
 double TabulatedCurve::value(double x) const {
     const std::size_t n = x_.size();
+    if (std::isnan(x)) return x;  // a state gone bad: propagate, never index with it
     if (x <= x_[0]) return y_[0] + m_[0] * (x - x_[0]);
     if (x >= x_[n - 1]) return y_[n - 1] + m_[n - 1] * (x - x_[n - 1]);
     const std::size_t i = std::upper_bound(x_.begin(), x_.end(), x) - x_.begin() - 1;
@@ -65,6 +66,7 @@ double TabulatedCurve::value(double x) const {
 
 double TabulatedCurve::slope(double x) const {
     const std::size_t n = x_.size();
+    if (std::isnan(x)) return x;
     if (x <= x_[0]) return m_[0];
     if (x >= x_[n - 1]) return m_[n - 1];
     const std::size_t i = std::upper_bound(x_.begin(), x_.end(), x) - x_.begin() - 1;
@@ -74,6 +76,7 @@ double TabulatedCurve::slope(double x) const {
 
 double TabulatedCurve::curvature(double x) const {
     const std::size_t n = x_.size();
+    if (std::isnan(x)) return x;
     if (x <= x_[0] || x >= x_[n - 1]) return 0;
     const std::size_t i = std::upper_bound(x_.begin(), x_.end(), x) - x_.begin() - 1;
     const double h = x_[i + 1] - x_[i], t = (x - x_[i]) / h;
@@ -83,6 +86,7 @@ double TabulatedCurve::curvature(double x) const {
 
 double TabulatedCurve::integralFromFirst(double x) const {
     const std::size_t n = x_.size();
+    if (std::isnan(x)) return x;
     if (x <= x_[0]) {
         const double dx = x - x_[0];
         return y_[0] * dx + m_[0] * dx * dx / 2;
