@@ -18,7 +18,9 @@ if(NOT THORLX_SANITIZE)
            COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${PROJECT_BINARY_DIR}/sanitize
                    -DGENERATOR=${CMAKE_GENERATOR}
                    -DSIMBODY=${THORLX_SIMBODY} -DSIMBODY_PREFIX=${THORLX_SIMBODY_PREFIX} -P ${CMAKE_CURRENT_SOURCE_DIR}/embed/run_sanitizer_test.cmake)
-  set_tests_properties(embed_sanitizers PROPERTIES TIMEOUT 3600 LABELS sanitizers)
+  # COST: without earlier timings (a fresh clone) ctest would start it last, alone; its
+  # several minutes of building are better spent beside the other tests.
+  set_tests_properties(embed_sanitizers PROPERTIES TIMEOUT 3600 LABELS sanitizers COST 10000)
 endif()
 # Benchmark, not a test: build it and run it by hand (docs/embedding.md, Cost).
 add_executable(embed_benchmark embed/embed_benchmark.cpp)
