@@ -51,7 +51,6 @@ TestResidual::TestResidual(const ModelDescription& model, Scenario scenario, com
         pc.offset = size_;
         codes_.push_back(c.iso_code);
         sim_codes_.push_back(c.sim_code);
-        segments_.push_back({size_, int(c.test.size())});
         size_ += int(c.test.size());
         prepared_.push_back(std::move(pc));
     }
@@ -63,7 +62,7 @@ TestResidual::TestResidual(const ModelDescription& model, Scenario scenario, com
 TestResidual::TestResidual(const TestResidual& l, std::vector<CalibrationParameter> params, Scenario scenario)
     : model_(l.model_), scenario_(std::move(scenario)), measurement_(l.measurement_), params_(std::move(params)),
       table_(l.table_), options_(l.options_), time_shift_(l.time_shift_), prepared_(l.prepared_), codes_(l.codes_),
-      sim_codes_(l.sim_codes_), segments_(l.segments_), size_(l.size_), baseline_(l.baseline_) {
+      sim_codes_(l.sim_codes_), size_(l.size_), baseline_(l.baseline_) {
     scenario_.solver = options_.solver;
 }
 
@@ -95,6 +94,12 @@ compare::TestComparison TestResidual::run(const std::vector<double>& values, boo
     if (!codes_.empty() || !scenario_.leg.impactor) co.t0 = time_shift_;
     co.rate = rate;
     return compare::compareTest(measurement_, compare::simulationFromRun(scenario_.name, scenario_.file, r), co);
+}
+
+std::vector<std::pair<int, int>> TestResidual::channelSegments() const {
+    std::vector<std::pair<int, int>> out;
+    for (const PreparedChannel& pc : prepared_) out.push_back({pc.offset, int(pc.test.size())});
+    return out;
 }
 
 compare::TestComparison TestResidual::compareAt(const std::vector<double>& values) const { return run(values, true); }

@@ -3,6 +3,7 @@
 // builder (force_builder.cpp) and the quantity table (leg_quantities.cpp).
 
 #include <functional>
+#include <limits>
 #include <map>
 #include <memory>
 #include <string>
@@ -66,9 +67,19 @@ struct Leg::Impl {
     double initial_energy = 0;
     SimTK::Vec3 gravity{0};  // what the accelerometers subtract
 
-    // Measurements: each probe reads a state realized to Acceleration and the
-    // mobilizer reactions (in Ground, at each body's M frame) computed once for it.
-    using Probe = std::function<double(const SimTK::State&, const SimTK::Vector_<SimTK::SpatialVec>&)>;
+    // Measurements: each probe reads a state realized to Acceleration and the work
+    // several probes share, done at most once per state (SampleInputs).
+    struct SampleInputs {
+        explicit SampleInputs(const SimTK::MultibodySystem& sys) : system(sys) {}
+        const SimTK::MultibodySystem& system;
+        SimTK::Vector_<SimTK::SpatialVec> reactions;  // mobilizer reactions, in Ground at each body's M frame
+        double kinetic(const SimTK::State& s) const;    // J, computed on first use
+        double potential(const SimTK::State& s) const;  // J, computed on first use
+    private:
+        mutable double kinetic_ = std::numeric_limits<double>::quiet_NaN();
+        mutable double potential_ = std::numeric_limits<double>::quiet_NaN();
+    };
+    using Probe = std::function<double(const SimTK::State&, const SampleInputs&)>;
     std::vector<std::string> quantity_names;
     std::vector<Probe> probes;
     std::vector<bool> probe_needs_reactions;

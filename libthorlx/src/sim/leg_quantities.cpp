@@ -8,6 +8,7 @@
 // the zero-moment state.
 
 #include <algorithm>
+#include <cmath>
 
 #include "sim/leg_impl.h"
 #include "thorlx/error.h"
@@ -31,15 +32,15 @@ void Leg::Impl::buildQuantities() {
     const SimbodyMatterSubsystem& m = matter;
 
     for (const LoadCellPlacement& lc : load_cells) {
-        auto wrench = [this, lc](const State& s, const Vector_<SpatialVec>& R) {
+        auto wrench = [this, lc](const State& s, const SampleInputs& in) {
             const Rotation R_GF = matter.getMobilizedBody(lc.parent).getBodyRotation(s) * lc.X_PF.R();
-            const SpatialVec& W = R[lc.child];  // by parent on child, at M, in G
+            const SpatialVec& W = in.reactions[lc.child];  // by parent on child, at M, in G
             return SpatialVec(~R_GF * -W[0], ~R_GF * -W[1]);
         };
         const std::string p = lc.name + "_load_cell.";
         for (int k = 0; k < 3; ++k) {
-            addQuantity(p + "F" + char('x' + k), [wrench, k](const State& s, const Vector_<SpatialVec>& R) { return wrench(s, R)[1][k]; }, true);
-            addQuantity(p + "M" + char('x' + k), [wrench, k](const State& s, const Vector_<SpatialVec>& R) { return wrench(s, R)[0][k]; }, true);
+            addQuantity(p + "F" + char('x' + k), [wrench, k](const State& s, const SampleInputs& in) { return wrench(s, in)[1][k]; }, true);
+            addQuantity(p + "M" + char('x' + k), [wrench, k](const State& s, const SampleInputs& in) { return wrench(s, in)[0][k]; }, true);
         }
     }
 
@@ -52,7 +53,7 @@ void Leg::Impl::buildQuantities() {
         const MobilizedBody& b = siteOn(site.name, X_BS);
         const Vec3 g = gravity;
         for (int k = 0; k < 3; ++k)
-            addQuantity(site.name + ".A" + char('x' + k), [&b, X_BS, g, k](const State& s, const Vector_<SpatialVec>&) {
+            addQuantity(site.name + ".A" + char('x' + k), [&b, X_BS, g, k](const State& s, const SampleInputs&) {
                 const Vec3 a_G = b.findStationAccelerationInGround(s, X_BS.p()) - g;
                 return (~(b.getBodyRotation(s) * X_BS.R()) * a_G)[k];
             });
@@ -66,18 +67,18 @@ void Leg::Impl::buildQuantities() {
         auto mj = moving_joints.find(j.name);
         if (mj != moving_joints.end()) {
             const MobilizedBody& b = m.getMobilizedBody(mj->second.body);
-            addQuantity(qn, [&b](const State& s, const Vector_<SpatialVec>&) { return b.getOneQ(s, 0); });
-            addQuantity(un, [&b](const State& s, const Vector_<SpatialVec>&) { return b.getOneU(s, 0); });
+            addQuantity(qn, [&b](const State& s, const SampleInputs&) { return b.getOneQ(s, 0); });
+            addQuantity(un, [&b](const State& s, const SampleInputs&) { return b.getOneU(s, 0); });
         } else {
             const double q = locked_joints.at(j.name);
-            addQuantity(qn, [q](const State&, const Vector_<SpatialVec>&) { return q; });
-            addQuantity(un, [](const State&, const Vector_<SpatialVec>&) { return 0.0; });
+            addQuantity(qn, [q](const State&, const SampleInputs&) { return q; });
+            addQuantity(un, [](const State&, const SampleInputs&) { return 0.0; });
         }
     }
 
     for (const ForceElement* e : elements) {
         const std::string p = e->name() + ".";
-        using R = const Vector_<SpatialVec>&;
+        using R = const SampleInputs&;
         if (auto* t = dynamic_cast<const TibiaComplianceSpring*>(e)) {
             addQuantity(p + "force", [t](const State& s, R) { return t->getSpringForce(s); });
         } else if (auto* a = dynamic_cast<const AnkleSoftStop*>(e)) {
@@ -95,7 +96,7 @@ void Leg::Impl::buildQuantities() {
         }
     }
     for (const AppliedMoment* am : applied)
-        addQuantity(am->name() + ".moment", [am](const State& s, const Vector_<SpatialVec>&) { return am->getMoment(s); });
+        addQuantity(am->name() + ".moment", [am](const State& s, const SampleInputs&) { return am->getMoment(s); });
 
     // Instrument errors (catalogue effect "sensor_calibration"): reading =
     // (1 + gain_error) x + offset, applied before anything is derived from it.
@@ -106,7 +107,7 @@ void Leg::Impl::buildQuantities() {
         const double g = 1 + fe.value("gain_error"), off = fe.value("offset");
         if (g == 1 && off == 0) continue;  // zero strength: the reading is untouched, bit for bit
         Probe raw = probes[i];
-        probes[i] = [raw, g, off](const State& s, const Vector_<SpatialVec>& R) { return g * raw(s, R) + off; };
+        probes[i] = [raw, g, off](const State& s, const SampleInputs& in) { return g * raw(s, in) + off; };
     }
 
     // The report's dorsi moment from the lower cell: M = -My - Fx H, with H the
@@ -117,32 +118,32 @@ void Leg::Impl::buildQuantities() {
     if (my >= 0 && model.globals.count("lower_cell_to_dorsi_axis_z")) {
         const double H = model.global("lower_cell_to_dorsi_axis_z").value;
         Probe pMy = probes[my], pFx = probes[fx];
-        addQuantity("ankle_dorsi.moment_from_lower_load_cell", [pMy, pFx, H](const State& s, const Vector_<SpatialVec>& R) {
-            return -pMy(s, R) - pFx(s, R) * H;
+        addQuantity("ankle_dorsi.moment_from_lower_load_cell", [pMy, pFx, H](const State& s, const SampleInputs& in) {
+            return -pMy(s, in) - pFx(s, in) * H;
         }, true);
     }
 
     if (impactor.isValid()) {
         const MobilizedBody& b = m.getMobilizedBody(impactor);
         const double q0 = b.getOneQ(initial_state, 0);
-        addQuantity("impactor.acceleration", [&b](const State& s, const Vector_<SpatialVec>&) { return b.getOneUDot(s, 0); });
-        addQuantity("impactor.velocity", [&b](const State& s, const Vector_<SpatialVec>&) { return b.getOneU(s, 0); });
-        addQuantity("impactor.displacement", [&b, q0](const State& s, const Vector_<SpatialVec>&) { return b.getOneQ(s, 0) - q0; });
+        addQuantity("impactor.acceleration", [&b](const State& s, const SampleInputs&) { return b.getOneUDot(s, 0); });
+        addQuantity("impactor.velocity", [&b](const State& s, const SampleInputs&) { return b.getOneU(s, 0); });
+        addQuantity("impactor.displacement", [&b, q0](const State& s, const SampleInputs&) { return b.getOneQ(s, 0) - q0; });
     }
 
+    // Kinetic and stored energy once per state: the channels and the balance share them.
     const double E0 = initial_energy;
-    addQuantity("energy.kinetic", [this](const State& s, const Vector_<SpatialVec>&) { return system.calcKineticEnergy(s); });
-    addQuantity("energy.stored", [this](const State& s, const Vector_<SpatialVec>&) { return system.calcPotentialEnergy(s); });
-    addQuantity("energy.dissipated", [this](const State& s, const Vector_<SpatialVec>&) { return ledger->getTotalDissipatedEnergy(s); });
-    addQuantity("energy.external_work", [this](const State& s, const Vector_<SpatialVec>&) { return ledger->getExternalWork(s); });
-    addQuantity("energy.balance_error", [this, E0](const State& s, const Vector_<SpatialVec>&) {
-        return system.calcKineticEnergy(s) + system.calcPotentialEnergy(s) + ledger->getTotalDissipatedEnergy(s) - E0 -
-               ledger->getExternalWork(s);
+    addQuantity("energy.kinetic", [](const State& s, const SampleInputs& in) { return in.kinetic(s); });
+    addQuantity("energy.stored", [](const State& s, const SampleInputs& in) { return in.potential(s); });
+    addQuantity("energy.dissipated", [this](const State& s, const SampleInputs&) { return ledger->getTotalDissipatedEnergy(s); });
+    addQuantity("energy.external_work", [this](const State& s, const SampleInputs&) { return ledger->getExternalWork(s); });
+    addQuantity("energy.balance_error", [this, E0](const State& s, const SampleInputs& in) {
+        return in.kinetic(s) + in.potential(s) + ledger->getTotalDissipatedEnergy(s) - E0 - ledger->getExternalWork(s);
     });
     for (std::size_t i = 0; i < elements.size(); ++i) {
         const ForceElement* e = elements[i];
-        addQuantity("energy.stored." + e->name(), [e](const State& s, const Vector_<SpatialVec>&) { return e->calcPotentialEnergy(s); });
-        addQuantity("energy.dissipated." + e->name(), [this, i](const State& s, const Vector_<SpatialVec>&) {
+        addQuantity("energy.stored." + e->name(), [e](const State& s, const SampleInputs&) { return e->calcPotentialEnergy(s); });
+        addQuantity("energy.dissipated." + e->name(), [this, i](const State& s, const SampleInputs&) {
             return ledger->getDissipatedEnergy(s, i);
         });
     }
@@ -166,10 +167,20 @@ Leg::Sampler Leg::makeSampler(const std::vector<std::string>& names) const {
     return smp;
 }
 
+double Leg::Impl::SampleInputs::kinetic(const State& s) const {
+    if (std::isnan(kinetic_)) kinetic_ = system.calcKineticEnergy(s);
+    return kinetic_;
+}
+
+double Leg::Impl::SampleInputs::potential(const State& s) const {
+    if (std::isnan(potential_)) potential_ = system.calcPotentialEnergy(s);
+    return potential_;
+}
+
 void Leg::Sampler::sample(const State& s, double* out) const {
-    Vector_<SpatialVec> reactions;
-    if (needs_reactions_) leg_->getMatter().calcMobilizerReactionForces(s, reactions);
-    for (std::size_t k = 0; k < index_.size(); ++k) out[k] = leg_->impl_->probes[index_[k]](s, reactions);
+    Impl::SampleInputs in(leg_->impl_->system);
+    if (needs_reactions_) leg_->getMatter().calcMobilizerReactionForces(s, in.reactions);
+    for (std::size_t k = 0; k < index_.size(); ++k) out[k] = leg_->impl_->probes[index_[k]](s, in);
 }
 
 double Leg::calcQuantity(const State& s, const std::string& name) const {

@@ -60,7 +60,7 @@ public:
     const Scenario& scenario() const { return scenario_; }
     int size() const override { return size_; }
     bool evaluate(const std::vector<double>& values_si, double* residuals) const override;
-    std::vector<std::pair<int, int>> channelSegments() const override { return segments_; }
+    std::vector<std::pair<int, int>> channelSegments() const override;
 
     /// The same test (same channels, time zero, weights: residuals comparable
     /// entry by entry) with another parameter list and scenario (e.g. a candidate
@@ -100,7 +100,6 @@ private:
     std::vector<PreparedChannel> prepared_;
     std::vector<std::string> codes_;      // measured codes, in residual order
     std::vector<std::string> sim_codes_;  // the simulated channels they need
-    std::vector<std::pair<int, int>> segments_;
     int size_ = 0;
     compare::TestComparison baseline_;
 };
