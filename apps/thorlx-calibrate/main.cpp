@@ -174,7 +174,7 @@ int main(int argc, char** argv) {
                 const auto eq = w.find('=');
                 if (eq == std::string::npos) throw Error("--channel-weight expects CODE=WEIGHT, got '" + w + "'");
                 tro.channel_weights[w.substr(0, eq)] = std::stod(w.substr(eq + 1));
-            } else if (a == "--loss") co.loss = next();
+            } else if (a == "--loss") co.loss = calibrate::parseLoss(next());
             else if (a == "--loss-scale") co.loss_scale = std::stod(next());
             else if (a == "--max-iterations") co.max_iterations = std::stoi(next());
             else if (a == "--threads") co.threads = std::stoi(next());

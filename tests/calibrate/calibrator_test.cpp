@@ -251,3 +251,17 @@ TEST(Calibrator, ForwardIterationsReachTheCentralOptimumSimulatingNoPointTwice) 
     EXPECT_NEAR(res[0].cost_after, res[1].cost_after, 1e-8 * res[1].cost_after);
     EXPECT_LT(points[0], points[1]);
 }
+
+TEST(Calibrator, LossNamesAreParsedOnceAndAMisspeltOneIsAClearError) {
+    EXPECT_EQ(parseLoss("none"), Loss::kNone);
+    EXPECT_EQ(parseLoss("huber"), Loss::kHuber);
+    EXPECT_EQ(parseLoss("cauchy"), Loss::kCauchy);
+    try {
+        parseLoss("hubber");
+        FAIL() << "expected an error";
+    } catch (const Error& e) {
+        const std::string w = e.what();
+        EXPECT_NE(w.find("'hubber'"), std::string::npos) << w;
+        EXPECT_NE(w.find("huber"), std::string::npos) << w;
+    }
+}

@@ -116,6 +116,13 @@ double effectiveSamples(const std::vector<double>& r, const std::vector<const Re
 
 }  // namespace
 
+Loss parseLoss(const std::string& name) {
+    if (name == "none") return Loss::kNone;
+    if (name == "huber") return Loss::kHuber;
+    if (name == "cauchy") return Loss::kCauchy;
+    throw Error("--loss: unknown loss '" + name + "' (expected none, huber or cauchy)");
+}
+
 CalibrationResult fitParameters(const std::vector<CalibrationParameter>& params,
                             const std::vector<const ResidualBlock*>& blocks, const CalibrationOptions& o) {
     if (params.empty()) throw Error("calibrate: no parameters");
@@ -143,9 +150,8 @@ CalibrationResult fitParameters(const std::vector<CalibrationParameter>& params,
             cost->AddParameterBlock(p);
             cost->SetNumResiduals(b->size());
             ceres::LossFunction* loss = nullptr;
-            if (o.loss == "huber") loss = new ceres::HuberLoss(o.loss_scale);
-            else if (o.loss == "cauchy") loss = new ceres::CauchyLoss(o.loss_scale);
-            else if (o.loss != "none") throw Error("calibrate: unknown loss '" + o.loss + "' (none, huber, cauchy)");
+            if (o.loss == Loss::kHuber) loss = new ceres::HuberLoss(o.loss_scale);
+            else if (o.loss == Loss::kCauchy) loss = new ceres::CauchyLoss(o.loss_scale);
             problem.AddResidualBlock(cost, loss, x.data());
         }
         for (int i = 0; i < p; ++i) {

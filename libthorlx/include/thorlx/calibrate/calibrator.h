@@ -50,10 +50,15 @@ enum class Differences {
     kCentral,  ///< (r(x + h) - r(x - h)) / 2h: 2p + 1, a second-order derivative error
 };
 
+/// The robust loss on each test's block (Ceres' loss functions, scaled by loss_scale).
+enum class Loss { kNone, kHuber, kCauchy };
+/// "none", "huber" or "cauchy"; throws thorlx::Error naming the value and the choices.
+Loss parseLoss(const std::string& name);
+
 struct CalibrationOptions {
     int max_iterations = 25;
     int threads = 2;                     ///< residual blocks evaluated in parallel
-    std::string loss = "none";           ///< "none", "huber", "cauchy" (on each test's block)
+    Loss loss = Loss::kNone;
     double loss_scale = 1.0;
     double relative_step = 1e-3;         ///< difference step on x (x ~ 1)
     /// The iterations' Jacobians. Forward halves the simulations per iteration and leads
