@@ -18,9 +18,11 @@ if(NOT THORLX_SANITIZE)
            COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${PROJECT_BINARY_DIR}/sanitize
                    -DGENERATOR=${CMAKE_GENERATOR}
                    -DSIMBODY=${THORLX_SIMBODY} -DSIMBODY_PREFIX=${THORLX_SIMBODY_PREFIX} -P ${CMAKE_CURRENT_SOURCE_DIR}/embed/run_sanitizer_test.cmake)
-  # COST: without earlier timings (a fresh clone) ctest would start it last, alone; its
-  # several minutes of building are better spent beside the other tests.
-  set_tests_properties(embed_sanitizers PROPERTIES TIMEOUT 3600 LABELS sanitizers COST 10000)
+  # COST, in seconds as ctest records it (about 430 s in a fresh clone, its build included):
+  # without earlier timings ctest would start it last, alone; its minutes of building are
+  # better spent beside the other tests. ctest averages this value into its cost data, so it
+  # must be a real duration, not a large priority number.
+  set_tests_properties(embed_sanitizers PROPERTIES TIMEOUT 3600 LABELS sanitizers COST 430)
 endif()
 # Benchmark, not a test: build it and run it by hand (docs/embedding.md, Cost).
 add_executable(embed_benchmark embed/embed_benchmark.cpp)
