@@ -72,7 +72,7 @@ configure_package_config_file(cmake/thorlxConfig.cmake.in
 write_basic_package_version_file("${PROJECT_BINARY_DIR}/thorlxConfigVersion.cmake"
   COMPATIBILITY SameMinorVersion)
 install(FILES "${PROJECT_BINARY_DIR}/thorlxConfig.cmake" "${PROJECT_BINARY_DIR}/thorlxConfigVersion.cmake"
-  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/thorlx)
+  cmake/thorlxEffectPlugin.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/thorlx)
 install(EXPORT thorlxTargets NAMESPACE thorlx:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/thorlx)
 # pkg-config users get the same Simbody and NDEBUG setting as the library.
 if(THORLX_SIMBODY STREQUAL "release")

@@ -94,7 +94,15 @@ int main(int argc, char** argv) {
         for (const auto& p : d.final_parameters)
             updates[p.parameter.path] = {p.value, "fitted by thorlx-diagnose (" + std::string(p.identifiable ? "identifiable" : p.verdict) + ")"};
         const fs::path model_out = fs::path(out) / (fs::path(model_path).stem().string() + "_diagnosed.urdf");
-        calibrate::writeModelFileWithUpdates(model_path, updates, model_out.string());
+        std::vector<ForceElementDescription> additions;  // the accepted families' elements
+        json entries = json::array();
+        for (const auto& e : d.accepted_effects) {
+            for (const auto& fe : e.adds) {
+                additions.push_back(fe);
+                entries.push_back({{"effect", e.name}, {"model_entry", calibrate::forceElementXml(fe)}});
+            }
+        }
+        calibrate::writeModelFileWithUpdates(model_path, updates, model_out.string(), additions);
 
         json cands = json::array();
         std::printf("\n%-26s %8s %8s %12s %10s %12s %11s  %s\n", "candidate", "share%", "surv.", "err.refit", "dIC",
@@ -114,23 +122,38 @@ int main(int argc, char** argv) {
                              {"held_out_test", c.held_out_test}, {"held_out_improves", c.held_out_improves}});
         }
         json steps = json::array();
-        for (const auto& s : d.steps) steps.push_back({{"label", s.label}, {"cost", s.cost}, {"iso_total", s.iso_total}});
+        for (const auto& s : d.steps)
+            steps.push_back({{"label", s.label}, {"cost", s.cost}, {"iso_total", s.iso_total}, {"floor_multiple", num(s.floor_multiple)}});
+        json noise = json::array();
+        for (const auto& n : d.noise)
+            noise.push_back({{"test", n.test}, {"channel", n.channel}, {"sigma", n.sigma}, {"samples", n.samples},
+                             {"band_hz", {n.band_low_hz, n.band_high_hz}}});
         compare::writeComparisonJson(d.report, (fs::path(out) / "comparison.json").string());
         compare::HtmlReportOptions ro;
         ro.title = "libthorlx diagnosis: the error step by step";
         compare::writeHtmlReport(d.report, (fs::path(out) / "report.html").string(), ro);
         const json j = {{"accepted", d.accepted}, {"candidates", cands},
                         {"residual_kind", {{"kind", d.residual_kind.kind}, {"where", d.residual_kind.where},
-                                           {"share", d.residual_kind.share}}},
+                                           {"share", d.residual_kind.share},
+                                           {"floor_multiple", num(d.residual_kind.floor_multiple)},
+                                           {"test", d.residual_kind.test}, {"channel", d.residual_kind.channel},
+                                           {"window_s", {d.residual_kind.window_start, d.residual_kind.window_end}},
+                                           {"window_multiple", num(d.residual_kind.window_multiple)}}},
+                        {"noise_floor", d.noise_floor}, {"noise", noise}, {"model_entries", entries},
                         {"model_out", model_out.string()}, {"steps", steps}, {"simulations", d.simulations},
                         {"effective_samples", d.effective_samples}, {"wall_s", d.wall_s}};
         const fs::path tmp = fs::path(out) / "diagnosis.json.tmp";
         std::ofstream(tmp) << j.dump(2) << "\n";
         fs::rename(tmp, fs::path(out) / "diagnosis.json");
-        std::printf("\n%-30s %14s %12s\n", "step", "cost", "ISO total");
-        for (const auto& s : d.steps) std::printf("%-30s %14.6g %12.4f\n", s.label.c_str(), s.cost, s.iso_total);
+        std::printf("\nnoise floor (cost noise alone leaves, read from the data): %.6g\n", d.noise_floor);
+        std::printf("\n%-40s %14s %12s %12s\n", "step", "cost", "x floor", "ISO total");
+        for (const auto& s : d.steps)
+            std::printf("%-40s %14.6g %12.2f %12.4f\n", s.label.c_str(), s.cost, s.floor_multiple, s.iso_total);
         std::printf("\naccepted: %s\n", d.accepted.empty() ? "nothing (no candidate passed)" : "");
         for (const auto& a : d.accepted) std::printf("  %s\n", a.c_str());
+        for (const auto& e : entries)
+            std::printf("model entry for %s (in the diagnosed model file):\n%s", e["effect"].get<std::string>().c_str(),
+                        e["model_entry"].get<std::string>().c_str());
         std::printf("what remains: %s at %s\n", d.residual_kind.kind.c_str(), d.residual_kind.where.c_str());
         std::printf("model with the accepted effects: %s   (%ld simulations, %.1f s)\n", model_out.c_str(), d.simulations, d.wall_s);
         return 0;

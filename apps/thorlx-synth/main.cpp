@@ -2,9 +2,11 @@
 // and the bundled demo data. Runs scenarios with parameters set (the hidden
 // effect), keeps the instrument channels, adds sensor noise and CFC-filters.
 //
-//   thorlx-synth SCENARIO [SCENARIO ...] --out DIR [--set PATH=VALUE ...]
+//   thorlx-synth SCENARIO [SCENARIO ...] --out DIR [--model FILE] [--set PATH=VALUE ...]
 //                [--noise FRACTION] [--seed N] [--cfc CLASS]
 //
+// --model runs every scenario on FILE (with the plugins FILE names) instead of the
+// model the scenario names: hidden-effect data from one's own model file.
 // PATH is a model parameter path (element.param), VALUE in SI units.
 // Each scenario writes an ISO-MME data set to DIR/<scenario name>/.
 
@@ -17,6 +19,7 @@
 #include "thorlx/channel_table.h"
 #include "thorlx/error.h"
 #include "thorlx/io/iso_mme.h"
+#include "thorlx/model_description.h"
 #include "thorlx/scenario.h"
 #include "thorlx/simulation.h"
 #include "thorlx/synthetic_measurement.h"
@@ -26,7 +29,7 @@ namespace fs = std::filesystem;
 int main(int argc, char** argv) {
     std::vector<std::string> scenarios;
     std::vector<std::pair<std::string, double>> sets;
-    std::string out;
+    std::string out, model;
     thorlx::SyntheticMeasurementOptions opt;
     try {
         for (int i = 1; i < argc; ++i) {
@@ -36,6 +39,7 @@ int main(int argc, char** argv) {
                 return argv[++i];
             };
             if (a == "--out") out = next();
+            else if (a == "--model") model = next();
             else if (a == "--noise") opt.noise_fraction = std::stod(next());
             else if (a == "--seed") opt.seed = std::stoull(next());
             else if (a == "--cfc") opt.cfc = std::stod(next());
@@ -45,16 +49,21 @@ int main(int argc, char** argv) {
                 if (eq == std::string::npos) throw thorlx::Error("--set expects PATH=VALUE (SI), got '" + kv + "'");
                 sets.emplace_back(kv.substr(0, eq), std::stod(kv.substr(eq + 1)));
             } else if (a == "-h" || a == "--help") {
-                std::cout << "usage: thorlx-synth SCENARIO [SCENARIO ...] --out DIR [--set PATH=VALUE ...] "
+                std::cout << "usage: thorlx-synth SCENARIO [SCENARIO ...] --out DIR [--model FILE] [--set PATH=VALUE ...] "
                              "[--noise FRACTION] [--seed N] [--cfc CLASS]\n";
                 return 0;
             } else if (!a.empty() && a[0] == '-') throw thorlx::Error("unknown option " + a);
             else scenarios.push_back(a);
         }
         if (scenarios.empty() || out.empty()) throw thorlx::Error("need at least one scenario and --out DIR (see --help)");
+        if (!model.empty()) {
+            if (!fs::is_regular_file(model)) throw thorlx::Error("--model " + model + ": no such file");
+            (void)thorlx::readModelFile(model);  // a bad model file is reported once, by its own name
+        }
         const thorlx::ChannelTable table = thorlx::readChannelTable(thorlx::defaultChannelTablePath());
         for (std::size_t k = 0; k < scenarios.size(); ++k) {
             thorlx::Scenario sc = thorlx::readScenarioFile(scenarios[k]);
+            if (!model.empty()) sc.model_file = fs::absolute(model).string();
             for (const auto& [path, value] : sets) sc.leg.parameters[path] = value;
             const thorlx::RunResult r = thorlx::runScenario(sc, table);
             if (!r.completed) throw thorlx::Error(sc.file + ": " + r.failure);

@@ -11,3 +11,7 @@ target_compile_definitions(consumer PRIVATE THORLX_INSTALLED_DATA="${thorlx_DATA
 add_executable(plugin_consumer plugin_main.c)
 target_link_libraries(plugin_consumer PRIVATE thorlx::thorlx_plugin)
 target_compile_definitions(plugin_consumer PRIVATE THORLX_INSTALLED_DATA="${thorlx_DATA_DIR}")
+
+# An effect plugin built out of tree with the package's function (the bundled
+# example's source; any plugin source builds the same way).
+thorlx_add_effect_plugin(consumer_effects "${THORLX_EXAMPLE_PLUGIN_SOURCE}")

@@ -46,5 +46,7 @@ TEST(Diagnose, FindsTwoHiddenEffectsAtOnce) {
 TEST(Diagnose, AcceptsNothingWhenNothingIsHidden) {
     const diagnose::Diagnosis d = runHiddenCase({perturbedBase(), {"ball3", "achilles2", "heel1"}}, "null");
     EXPECT_TRUE(d.accepted.empty()) << "accepted " << (d.accepted.empty() ? "" : d.accepted.front());
-    EXPECT_FALSE(d.residual_kind.kind.empty());
+    // A residual at the floor is called noise, and the floor is read from the data.
+    EXPECT_EQ(d.residual_kind.kind, "noise") << d.residual_kind.where;
+    EXPECT_LT(d.residual_kind.floor_multiple, 1.5);
 }

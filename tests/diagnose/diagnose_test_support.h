@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <map>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "thorlx/diagnose/diagnosis.h"
@@ -28,11 +29,35 @@ struct HiddenCase {
     std::uint64_t seed = 7;
     int max_effects = 2;
     std::map<std::string, bool> truth_options;  ///< model options on in the truth only (e.g. tibia_skin)
+    /// Elements only the truth has (effects no model entry describes), at their hidden strength, SI.
+    std::vector<ForceElementDescription> truth_elements;
+    bool families = true;  ///< the diagnosis may fall back on the generic families
+    double min_error_drop = diagnose::DiagnosisOptions().min_error_drop;
 };
+
+/// A force element in SI, for truth_elements.
+inline ForceElementDescription siElement(const std::string& type, const std::string& name,
+                                         std::map<std::string, std::string> refs,
+                                         const std::vector<std::tuple<std::string, double, std::string>>& params) {
+    ForceElementDescription fe;
+    fe.type = type;
+    fe.name = name;
+    fe.refs = std::move(refs);
+    for (const auto& [n, v, dim] : params) {
+        Parameter p;
+        p.name = n;
+        p.value = p.file_value = v;
+        p.unit = p.dimension = dim;
+        p.source = "hidden effect (test)";
+        fe.params[n] = p;
+    }
+    return fe;
+}
 
 // A bundled scenario by name, or a short quasi-static certification-like test:
 //   quick_inversion_eversion  the inversion/eversion certification ten times faster (0.3 s)
 //   quick_internal_external   the same moment history about the internal/external axis (+-15 N m)
+//   quick_inversion_eversion_low  the quick inversion/eversion test at 60 % of its moment
 inline Scenario testScenario(const std::string& name) {
     const bool quick = name.rfind("quick_", 0) == 0;
     Scenario sc = readScenarioFile(src("data/scenarios/" + (quick ? "cert_inversion_eversion" : name) + ".json"));
@@ -45,6 +70,8 @@ inline Scenario testScenario(const std::string& name) {
             auto& am = sc.leg.applied_moments.at(0);
             am.joint = "ankle_ie";
             for (double& m : am.moment) m *= 0.5;
+        } else if (name == "quick_inversion_eversion_low") {
+            for (double& m : sc.leg.applied_moments.at(0).moment) m *= 0.6;
         } else if (name != "quick_inversion_eversion") {
             throw Error("no test scenario " + name);
         }
@@ -89,6 +116,7 @@ inline double noiseFloorCost(const HiddenCase& c, const ModelDescription& believ
     for (const auto& t : tests) {
         Scenario sc = t.scenario;
         for (const auto& kv : c.truth_options) sc.leg.options[kv.first] = kv.second;
+        for (const auto& fe : c.truth_elements) sc.leg.extra_forces.push_back(fe);
         const calibrate::TestResidual block(believed, sc, t.measurement, params, table);
         std::vector<double> r(std::size_t(block.size()));
         if (!block.evaluate(values, r.data())) throw Error("noise floor: " + t.scenario.name + " does not run");
@@ -110,6 +138,7 @@ inline diagnose::Diagnosis runHiddenCase(const HiddenCase& c, const std::string&
         truth.model_file = c.truth_model;
         for (const auto& kv : c.truth_options) truth.leg.options[kv.first] = kv.second;
         for (const auto& kv : c.hidden) truth.leg.parameters[kv.first] = kv.second;
+        for (const auto& fe : c.truth_elements) truth.leg.extra_forces.push_back(fe);
         const RunResult r = runScenario(truth, table);
         if (!r.completed) throw Error(r.failure);
         SyntheticMeasurementOptions so;
@@ -124,6 +153,8 @@ inline diagnose::Diagnosis runHiddenCase(const HiddenCase& c, const std::string&
     o.base_parameters = baseParameters();
     o.fit.max_iterations = 12;
     o.max_effects = c.max_effects;
+    o.families = c.families;
+    o.min_error_drop = c.min_error_drop;
     if (noise_floor) *noise_floor = noiseFloorCost(c, believed, tests, table);
     const diagnose::Diagnosis d = diagnose::diagnose(believed, tests, diagnose::catalogueFor(believed), table, o);
     std::filesystem::remove_all(dir);

@@ -1,9 +1,9 @@
 // A hidden effect outside the catalogue, written as a plugin (the example
 // libthorlx_bushing_damper: viscous damping of the tibia bushing). Diagnosed
-// with the built-in catalogue alone, the diagnosis cannot name it, but it
-// must say what the residual looks like and where: damping-like, in the tibia
-// load path (the tibia slider's rate). With the plugin's candidate declared in
-// the model file, the same diagnosis accepts it and recovers its strength.
+// with the built-in catalogue, no named effect is it; the generic families
+// name it: a damper in parallel with the tibia slider, at its strength. With
+// the plugin's candidate declared in the model file, the same diagnosis
+// accepts the named candidate first (the catalogue comes before the families).
 
 #include <filesystem>
 #include <fstream>
@@ -56,9 +56,21 @@ HiddenCase bushingCase() {
 
 TEST(DiagnosePluginEffect, NamesTheKindAndPlaceOfAnEffectOutsideTheCatalogue) {
     const diagnose::Diagnosis d = runHiddenCase(bushingCase(), "plugin_unknown");
-    EXPECT_TRUE(d.accepted.empty()) << d.accepted.front();  // nothing in the catalogue is it
-    EXPECT_EQ(d.residual_kind.kind, "damping-like");
-    EXPECT_NE(d.residual_kind.where.find("joint tibia_slider (the model lacks it)"), std::string::npos) << d.residual_kind.where;
+    ASSERT_FALSE(d.accepted.empty()) << d.residual_kind.kind << " at " << d.residual_kind.where;
+    EXPECT_EQ(d.accepted.front(), "parallel_damping:tibia_slider");
+    EXPECT_EQ(d.accepted_effects.front().kind, "damping");
+    EXPECT_NEAR(candidate(d, "parallel_damping:tibia_slider").strength, kHiddenDamping, 0.2 * kHiddenDamping);
+}
+
+TEST(DiagnosePluginEffect, DescribesTheKindAndPlaceWhenTheFamilyIsNotAccepted) {
+    // With the families screened but nothing accepted (a 90 % error drop demanded),
+    // what remains is described by the family that explains most of it.
+    HiddenCase c = bushingCase();
+    c.min_error_drop = 0.9;
+    const diagnose::Diagnosis d = runHiddenCase(c, "plugin_described");
+    EXPECT_TRUE(d.accepted.empty());
+    EXPECT_EQ(d.residual_kind.kind, "damping-like") << d.residual_kind.where;
+    EXPECT_NE(d.residual_kind.where.find("joint tibia_slider"), std::string::npos) << d.residual_kind.where;
     EXPECT_GT(d.residual_kind.share, 0.5);
 }
 

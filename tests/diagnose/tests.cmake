@@ -1,3 +1,4 @@
+thorlx_add_test(test_diagnose_noise_floor diagnose/noise_floor_test.cpp)
 thorlx_add_test(test_diagnose_hidden_effects diagnose/diagnose_test.cpp)
 # A hidden effect written as a plugin (libthorlx_bushing_damper), outside the catalogue.
 thorlx_add_test(test_diagnose_plugin_effect diagnose/plugin_effect_test.cpp)
@@ -8,3 +9,7 @@ thorlx_add_test(test_diagnose_hidden_effect_matrix diagnose/hidden_effect_matrix
 target_link_libraries(test_diagnose_hidden_effect_matrix PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(test_diagnose_hidden_effect_matrix PRIVATE
   THORLX_CONFUSION_DIR="${PROJECT_BINARY_DIR}/artifacts/confusion")
+# Hidden effects outside the catalogue, found by the generic families; rows of the families' confusion matrix.
+thorlx_add_test(test_diagnose_families diagnose/family_effect_test.cpp)
+target_link_libraries(test_diagnose_families PRIVATE nlohmann_json::nlohmann_json)
+target_compile_definitions(test_diagnose_families PRIVATE THORLX_CONFUSION_DIR="${PROJECT_BINARY_DIR}/artifacts/confusion")

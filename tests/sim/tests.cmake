@@ -14,3 +14,4 @@ target_compile_definitions(test_sim_effect_plugin PRIVATE THORLX_SIM_EXE="$<TARG
   THORLX_BUSHING_PLUGIN_FILE="$<TARGET_FILE:thorlx_bushing_damper>" THORLX_LIBTHORLX_FILE="$<TARGET_FILE:thorlx>")
 # The ten tests against reference channels from before dense output (Debian's Simbody).
 thorlx_add_test(test_sim_reference_channels sim/reference_channels_test.cpp)
+thorlx_add_test(test_sim_family_elements sim/family_elements_test.cpp)

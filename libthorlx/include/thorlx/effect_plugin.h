@@ -18,7 +18,7 @@
 /// libN.so in: the directories of $THORLX_PLUGIN_PATH, the model file's
 /// directory, libthorlx's own plugin directory (build tree, then install).
 ///
-/// In the plugin (see libthorlx/plugins/tibia_bushing_damper/ for a complete one):
+/// In the plugin (see libthorlx/plugins/bushing_damper/bushing_damper.cpp for a complete one):
 ///   THORLX_EFFECT_PLUGIN(registry) {
 ///       registry.add({"my_damper", "a viscous damper on a joint", {{"damping", "N*s/m"}}, {"joint"},
 ///                     [](const thorlx::EffectBuildContext& c) -> thorlx::ForceElement* { ... }});

@@ -1,5 +1,6 @@
 #include "thorlx/calibrate/model_file_writer.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -38,13 +39,39 @@ bool replaceAttribute(std::string& element, const std::string& name, const std::
 
 }  // namespace
 
+std::string forceElementXml(const ForceElementDescription& fe, const std::string& indent) {
+    std::ostringstream o;
+    o.precision(10);
+    o << indent << "<thorlx:force type=\"" << xmlEscape(fe.type) << "\" name=\"" << xmlEscape(fe.name) << "\"";
+    for (const auto& [k, v] : fe.refs) o << " " << k << "=\"" << xmlEscape(v) << "\"";
+    o << ">\n";
+    for (const auto& [name, p] : fe.params)
+        o << indent << "  <thorlx:param name=\"" << xmlEscape(name) << "\" value=\"" << p.value << "\" unit=\""
+          << xmlEscape(p.dimension) << "\" source=\"" << xmlEscape(p.source) << "\"/>\n";
+    o << indent << "</thorlx:force>\n";
+    return o.str();
+}
+
 void writeModelFileWithUpdates(const std::string& in_file, const std::map<std::string, ParameterUpdate>& updates,
-                               const std::string& out_file) {
+                               const std::string& out_file, const std::vector<ForceElementDescription>& additions) {
     const ModelDescription model = readModelFile(in_file);  // lines of every parameter
     std::ifstream in(in_file);
     std::vector<std::string> lines;
     for (std::string l; std::getline(in, l);) lines.push_back(l);
+    std::vector<ForceElementDescription> added = additions;
+    for (const ForceElementDescription& fe : added)
+        if (model.findForce(fe.name)) throw Error(in_file + ": cannot add force element '" + fe.name + "': the file has one of that name");
     for (const auto& [path, u] : updates) {
+        const auto dot = path.find('.');
+        auto it = std::find_if(added.begin(), added.end(), [&](const ForceElementDescription& fe) {
+            return dot != std::string::npos && fe.name == path.substr(0, dot) && fe.params.count(path.substr(dot + 1));
+        });
+        if (it != added.end()) {
+            Parameter& p = it->params.at(path.substr(dot + 1));
+            p.value = p.file_value = u.value_si;
+            p.source = u.source;
+            continue;
+        }
         const Parameter& p = model.parameterByPath(path);
         std::string& line = lines.at(std::size_t(p.line - 1));
         // Back to the file's own unit.
@@ -76,6 +103,16 @@ void writeModelFileWithUpdates(const std::string& in_file, const std::map<std::s
         if (!replaceAttribute(lines.at(std::size_t(pr.line - 1)), "library", rel))
             throw Error(in_file + ":" + std::to_string(pr.line) + ": cannot update plugin '" + pr.name +
                         "': its element must sit on one line with its library attribute");
+    }
+    if (!added.empty()) {
+        auto end = std::find_if(lines.rbegin(), lines.rend(), [](const std::string& l) { return l.find("</robot>") != std::string::npos; });
+        if (end == lines.rend()) throw Error(in_file + ": no </robot> line to add force elements before");
+        std::vector<std::string> block;
+        for (const ForceElementDescription& fe : added) {
+            std::istringstream xml(forceElementXml(fe));
+            for (std::string l; std::getline(xml, l);) block.push_back(l);
+        }
+        lines.insert(end.base() - 1, block.begin(), block.end());
     }
     const std::filesystem::path tmp = out_file + ".tmp";
     {

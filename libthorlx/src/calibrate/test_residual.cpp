@@ -102,6 +102,13 @@ std::vector<std::pair<int, int>> TestResidual::channelSegments() const {
     return out;
 }
 
+std::vector<TestResidual::ChannelLayout> TestResidual::channelLayout() const {
+    std::vector<ChannelLayout> out;
+    for (const PreparedChannel& pc : prepared_)
+        out.push_back({pc.measured_code, pc.offset, int(pc.test.size()), pc.base, pc.cfc, pc.weight});
+    return out;
+}
+
 compare::TestComparison TestResidual::compareAt(const std::vector<double>& values) const { return run(values, true); }
 
 bool TestResidual::evaluate(const std::vector<double>& values, double* residuals) const {

@@ -10,6 +10,8 @@
 #include <Eigen/Dense>
 
 #include "thorlx/compare/totals.h"
+#include "thorlx/diagnose/discrepancy_families.h"
+#include "thorlx/diagnose/noise_floor.h"
 #include "thorlx/error.h"
 
 namespace thorlx::diagnose {
@@ -58,101 +60,11 @@ calibrate::CalibrationParameter strengthParameter(const CandidateEffect& e, doub
     return p;
 }
 
-Scenario withOption(Scenario sc, const CandidateEffect& e) {
+// The scenario with the effect's model option on and the elements it adds (families).
+Scenario withEffect(Scenario sc, const CandidateEffect& e) {
     if (!e.option.empty()) sc.leg.options[e.option] = true;
+    for (const ForceElementDescription& fe : e.adds) sc.leg.extra_forces.push_back(fe);
     return sc;
-}
-
-// Describes a residual by the single state feature that explains most of it.
-ResidualDescription describe(const compare::TestComparison& tc) {
-    ResidualDescription best{"noise", "", 0};
-    double best_energy = 0;
-    for (const auto& c : tc.channels) {
-        double energy = 0;
-        for (std::size_t i = 0; i < c.test.size(); ++i) energy += std::pow(c.sim[i] - c.test[i], 2);
-        if (energy <= best_energy || c.residuals.empty()) continue;
-        best_energy = energy;
-        const std::vector<double>& r = c.residuals.front().residual;
-        const std::vector<double>& x = c.residuals.front().state;
-        const std::vector<double>& v = c.residuals.size() > 1 ? c.residuals[1].state : c.residuals.front().state;
-        const std::size_t n = r.size();
-        std::vector<std::pair<std::string, std::vector<double>>> features;
-        std::vector<double> sx(n), sv(n), sfric(n), shyst(n), sacc(n), sone(n, 1.0);
-        for (std::size_t i = 0; i < n; ++i) {
-            sx[i] = x[i];
-            sv[i] = v[i];
-            sfric[i] = std::tanh(v[i] / (1e-3 + 0.05 * std::abs(*std::max_element(v.begin(), v.end(), [](double a, double b) { return std::abs(a) < std::abs(b); }))));
-            shyst[i] = sfric[i] * std::abs(x[i]);
-            sacc[i] = (i > 0 && i + 1 < n) ? (x[i + 1] - 2 * x[i] + x[i - 1]) : 0.0;
-        }
-        features = {{"stiffness-like", sx}, {"damping-like", sv}, {"friction-like", sfric},
-                    {"hysteresis-like", shyst}, {"inertia-like", sacc}, {"offset-like", sone}};
-        double rr = 0;
-        for (double a : r) rr += a * a;
-        for (const auto& [kind, f] : features) {
-            double fr = 0, ff = 0;
-            for (std::size_t i = 0; i < n; ++i) { fr += f[i] * r[i]; ff += f[i] * f[i]; }
-            const double r2 = (ff > 0 && rr > 0) ? fr * fr / (ff * rr) : 0;
-            if (r2 >= best.share) {
-                // Name the state the feature is built from: the rate for damping and friction.
-                const bool rate = (kind == "damping-like" || kind == "friction-like") && c.residuals.size() > 1;
-                const std::string& state = (rate ? c.residuals[1] : c.residuals.front()).state_quantity;
-                best = {kind, tc.test + " " + c.iso_code + " (" + c.name + ") against " + state, r2};
-            }
-        }
-    }
-    // One smooth feature fits low-passed noise by chance to R^2 ~ 0.3-0.4 (measured on
-    // the bundled data at its noise floor): below 0.5 the residual has no shape to name.
-    if (best.share < 0.5) best.kind = "unexplained (none of stiffness, damping, friction, hysteresis, inertia, offset fits; " +
-                                      std::string("looks like noise or a shape the features miss)");
-    return best;
-}
-
-// A generic signature: a spring, damper or friction on one joint, added to the
-// leg for screening only. It describes a residual no candidate explains.
-struct Signature {
-    std::string kind, where;
-    ForceElementDescription element;
-    double probe = 0;
-};
-
-Parameter siParameter(const std::string& name, double value, const std::string& dimension) {
-    Parameter p;
-    p.name = name;
-    p.value = p.file_value = value;
-    p.unit = p.dimension = dimension;
-    p.source = "diagnosis: generic signature probe";
-    return p;
-}
-
-std::vector<Signature> genericSignatures(const ModelDescription& m) {
-    std::vector<Signature> out;
-    for (const JointDescription& j : m.joints) {
-        if (j.type == JointType::Fixed) continue;
-        const bool rev = j.type == JointType::Revolute;
-        // Probes small against the leg's loads (a few N m / N), as for the candidates.
-        const double k = rev ? 5.0 : 5e4, c = rev ? 0.2 : 50, f = rev ? 0.5 : 20;
-        const std::string where = "joint " + j.name;
-        const std::string stiffness = rev ? "N*m/rad" : "N/m", damping = rev ? "N*m*s/rad" : "N*s/m";
-        auto add = [&](const std::string& kind, const std::string& type, const std::string& what,
-                       std::vector<Parameter> params, double probe) {
-            ForceElementDescription fe;
-            fe.type = type;
-            fe.name = "signature_" + j.name + "_" + what;
-            fe.refs["joint"] = j.name;
-            for (Parameter& p : params) fe.params[p.name] = p;
-            out.push_back({kind, where, fe, probe});
-        };
-        add("stiffness-like", "joint_spring", "stiffness",
-            {siParameter("stiffness", k, stiffness), siParameter("damping", 0, damping)}, k);
-        add("damping-like", "joint_spring", "damping",
-            {siParameter("stiffness", 0, stiffness), siParameter("damping", c, damping)}, c);
-        add("friction-like", "joint_friction", "friction",
-            {siParameter("coulomb", f, rev ? "N*m" : "N"), siParameter("viscous", 0, damping),
-             siParameter("slip_velocity", rev ? 0.05 : 0.005, rev ? "rad/s" : "m/s")},
-            f);
-    }
-    return out;
 }
 
 // Every test compared at these values (rated).
@@ -192,26 +104,271 @@ Projection project(const std::vector<double>& rp, const std::vector<double>& r0,
     return p;
 }
 
-// The test and channel where a signature's correction `delta` is largest.
-std::string strongestChannel(const Blocks& blocks, const Eigen::VectorXd& delta) {
-    std::string best;
-    double best_energy = -1;
-    int off = 0;
-    for (const auto& b : blocks) {
-        const auto segs = b->channelSegments();
-        for (std::size_t ch = 0; ch < segs.size(); ++ch) {
-            const double e = delta.segment(off + segs[ch].first, segs[ch].second).squaredNorm();
-            if (e > best_energy) { best_energy = e; best = b->name() + "/" + b->channels()[ch]; }
-        }
-        off += b->size();
-    }
-    return best;
-}
-
 std::vector<double> startValues(const std::vector<calibrate::CalibrationParameter>& ps) {
     std::vector<double> v;
     for (const auto& p : ps) v.push_back(p.start);
     return v;
+}
+
+// The measured channels as leg quantities (channel table), with their largest magnitude.
+std::vector<MeasuredQuantity> measuredQuantities(const Blocks& blocks, const ChannelTable& table, const std::string& side) {
+    std::vector<MeasuredQuantity> out;
+    const std::vector<ChannelSpec> rows = table.forSide(side);
+    for (const auto& b : blocks)
+        for (const auto& ch : b->channelLayout()) {
+            auto row = std::find_if(rows.begin(), rows.end(), [&](const ChannelSpec& r) {
+                return r.iso_code.substr(0, 15) == ch.code.substr(0, 15);
+            });
+            if (row == rows.end()) continue;
+            const double peak = ch.weight > 0 ? 1 / ch.weight : 0;  // the residual's normaliser (the peak)
+            auto it = std::find_if(out.begin(), out.end(), [&](const MeasuredQuantity& m) { return m.quantity == row->quantity; });
+            if (it == out.end()) out.push_back({row->quantity, row->unit, peak});
+            else it->peak = std::max(it->peak, peak);
+        }
+    return out;
+}
+
+// One greedy round's screening and refits over one group of candidates (the named
+// catalogue, or the families), against the current base.
+class Round {
+public:
+    Round(const Blocks& base_blocks, const std::vector<calibrate::CalibrationParameter>& base,
+          const calibrate::CalibrationResult& fit, const std::vector<double>& r0, const DiagnosisOptions& o, Diagnosis& d)
+        : blocks_(base_blocks), base_(base), fit_(fit), r0_(r0), o_(o), d_(d), Q_(baseBasis(fit, int(r0.size()), int(base.size()))) {
+        for (const auto& b : base) values_.push_back(b.start);
+    }
+
+    std::vector<CandidateResult> screen(const std::vector<const CandidateEffect*>& group, int round) {
+        std::vector<CandidateResult> screened;
+        std::map<std::string, Eigen::VectorXd> sperp;
+        for (const CandidateEffect* e : group) {
+            CandidateResult c;
+            c.effect = *e;
+            c.round = round;
+            c.error_after_refit = c.delta_ic = kNaN;
+            try {
+                std::vector<double> v = values_;
+                v.push_back(e->probe);
+                const Projection pr = project(stacked(with(*e, e->probe), v, d_.simulations), r0_, e->probe, Q_);
+                judgeScreening(c, pr);
+                sperp[e->name] = pr.Sp;
+            } catch (const std::exception& ex) {
+                c.verdict = std::string("could not be screened: ") + ex.what();
+            }
+            screened.push_back(c);
+        }
+        for (auto& a : screened)  // look-alike pairs
+            for (auto& b : screened) {
+                if (&a == &b || !sperp.count(a.effect.name) || !sperp.count(b.effect.name)) continue;
+                const auto& x = sperp[a.effect.name];
+                const auto& y = sperp[b.effect.name];
+                if (x.norm() > 0 && y.norm() > 0 && std::abs(x.dot(y)) / (x.norm() * y.norm()) > o_.lookalike_cosine)
+                    a.lookalikes.push_back(b.effect.name);
+            }
+        std::stable_sort(screened.begin(), screened.end(), [](const CandidateResult& a, const CandidateResult& b) {
+            const double sa = a.unphysical_sign ? -1 : a.explained_share, sb = b.unphysical_sign ? -1 : b.explained_share;
+            return sa > sb;
+        });
+        return screened;
+    }
+
+    // Refits the most promising; returns the index of the accepted one with the lowest
+    // cost (or -1), its fit in `winner_fit`. Fills every screened result's verdict.
+    int refit(std::vector<CandidateResult>& screened, calibrate::CalibrationResult& winner_fit, const std::function<void(const std::string&)>& say) {
+        int winner = -1, refitted = 0;
+        const double cost_base = halfSquares(r0_);
+        for (std::size_t i = 0; i < screened.size(); ++i) {
+            CandidateResult& c = screened[i];
+            if (refitted >= o_.refit_count) break;
+            if (c.unseen || c.unphysical_sign || c.confounded || c.explained_share < o_.min_share || !c.verdict.empty()) continue;
+            ++refitted;
+            c.refitted = true;
+            std::vector<calibrate::CalibrationParameter> params = base_;
+            params.push_back(strengthParameter(c.effect, c.strength != 0 ? c.strength : c.effect.probe));
+            const Blocks blocks = withParameters(params, c.effect);
+            say("refitting with " + c.effect.name);
+            calibrate::CalibrationResult rf = calibrate::fitParameters(params, view(blocks), o_.fit);
+            d_.simulations += rf.evaluations;
+            c.error_after_refit = rf.cost_after;
+            c.delta_ic = fit_.effective_samples * std::log(rf.cost_after / cost_base) + 2.0;
+            c.strength = rf.params.back().value;
+            c.strength_stderr = rf.params.back().stderr_si;
+            c.strength_identifiable = rf.params.back().identifiable;
+            c.held_out_improves = heldOutImproves(c, params, blocks);
+            const bool drop = rf.cost_after < (1 - o_.min_error_drop) * cost_base;
+            const bool ic = c.delta_ic < -o_.min_delta_ic;
+            c.accepted = drop && ic && c.held_out_improves && c.strength_identifiable;
+            c.verdict = c.accepted ? "accepted"
+                                   : std::string("rejected:") + (drop ? "" : " error falls too little") +
+                                         (ic ? "" : " information criterion") + (c.held_out_improves ? "" : " held-out test") +
+                                         (c.strength_identifiable ? "" : " strength not identifiable");
+            if (c.accepted && (winner < 0 || rf.cost_after < winner_fit.cost_after)) {
+                winner = int(i);
+                winner_fit = rf;
+            }
+        }
+        for (std::size_t i = 0; i < screened.size(); ++i) {
+            CandidateResult& c = screened[i];
+            if (c.verdict.empty()) c.verdict = c.unseen ? "not seen: these tests do not excite it"
+                                               : c.unphysical_sign ? "rejected: unphysical sign"
+                                               : c.confounded     ? "rejected: confounded with the base parameters"
+                                                                  : "not refitted: explains too little";
+            if (winner >= 0 && int(i) != winner && c.accepted) { c.accepted = false; c.verdict = "passed, but another explained more"; }
+        }
+        return winner;
+    }
+
+    // The base blocks with the effect on at this strength parameter list.
+    Blocks withParameters(const std::vector<calibrate::CalibrationParameter>& params, const CandidateEffect& e) const {
+        Blocks out;
+        for (const auto& b : blocks_) out.push_back(b->withParameters(params, withEffect(b->scenario(), e)));
+        return out;
+    }
+
+private:
+    Blocks with(const CandidateEffect& e, double) const {
+        std::vector<calibrate::CalibrationParameter> params = base_;
+        params.push_back(strengthParameter(e, e.probe));
+        return withParameters(params, e);
+    }
+
+    void judgeScreening(CandidateResult& c, const Projection& pr) const {
+        const Eigen::VectorXd& Sp = pr.Sp;
+        c.survival = pr.S.norm() > 0 ? Sp.norm() / pr.S.norm() : 0;
+        c.unseen = pr.S.norm() == 0;
+        c.confounded = !c.unseen && c.survival < o_.confounded_survival;
+        const double alpha = pr.strength, ss = Sp.squaredNorm();
+        c.explained_share = pr.share;
+        c.strength = alpha;
+        c.unphysical_sign = alpha < c.effect.lower || alpha > c.effect.upper;
+        // Evidence: where alpha * S_perp cancels most of r0.
+        std::vector<std::pair<double, std::string>> per_test;
+        int off = 0;
+        for (const auto& b : blocks_) {
+            const int len = b->size();
+            per_test.push_back({alpha * alpha * Sp.segment(off, len).squaredNorm(), b->name()});
+            const auto segs = b->channelSegments();
+            for (std::size_t ch = 0; ch < segs.size(); ++ch) {
+                const double en = alpha * alpha * Sp.segment(off + segs[ch].first, segs[ch].second).squaredNorm();
+                if (en > 0.05 * alpha * alpha * ss) c.evidence_channels.push_back(b->name() + "/" + b->channels()[ch]);
+            }
+            off += len;
+        }
+        std::sort(per_test.rbegin(), per_test.rend());
+        for (const auto& [en, t] : per_test)
+            if (en > 0.05 * alpha * alpha * ss) c.evidence_tests.push_back(t);
+        if (!c.evidence_tests.empty()) c.held_out_test = c.evidence_tests.front();
+    }
+
+    // The strength fitted without the test carrying most evidence (base parameters held
+    // at their base fit: the held-out test saw none of this fit) must improve that test.
+    bool heldOutImproves(CandidateResult& c, const std::vector<calibrate::CalibrationParameter>& params, const Blocks& blocks) {
+        if (blocks.size() < 2) {
+            c.held_out_test = "(single test: no held-out check)";
+            return true;
+        }
+        std::size_t h = 0;
+        for (std::size_t k = 0; k < blocks.size(); ++k)
+            if (blocks[k]->name() == c.held_out_test) h = k;
+        Blocks others;
+        const std::vector<calibrate::CalibrationParameter> strength_only{params.back()};
+        for (std::size_t k = 0; k < blocks.size(); ++k)
+            if (k != h) {
+                Scenario sc = blocks[k]->scenario();
+                for (const auto& b : base_) sc.leg.parameters[b.path] = b.start;
+                others.push_back(blocks[k]->withParameters(strength_only, sc));
+            }
+        calibrate::CalibrationOptions ho = o_.fit;
+        ho.progress = nullptr;
+        // Central differences: this one-parameter fit (the base held where it absorbed
+        // part of the effect) ends in a flat valley, often without converging; the
+        // verdict rests on where it ends, and forward steps end it elsewhere.
+        ho.iteration_differences = calibrate::Differences::kCentral;
+        const calibrate::CalibrationResult hf = calibrate::fitParameters(strength_only, view(others), ho);
+        d_.simulations += hf.evaluations;
+        std::vector<double> vb = values_, vh = values_;
+        vb.push_back(0.0);
+        vh.push_back(hf.params.back().value);
+        Blocks one;
+        one.push_back(blocks[h]->withParameters(params, blocks[h]->scenario()));
+        return halfSquares(stacked(one, vh, d_.simulations)) < halfSquares(stacked(one, vb, d_.simulations));
+    }
+
+    const Blocks& blocks_;
+    const std::vector<calibrate::CalibrationParameter>& base_;
+    const calibrate::CalibrationResult& fit_;
+    const std::vector<double>& r0_;
+    const DiagnosisOptions& o_;
+    Diagnosis& d_;
+    Eigen::MatrixXd Q_;
+    std::vector<double> values_;
+};
+
+// Each channel's noise, read from the base residual.
+std::vector<ChannelNoise> channelNoise(const Blocks& blocks, const std::vector<double>& r0) {
+    std::vector<ChannelNoise> out;
+    int off = 0;
+    for (const auto& b : blocks) {
+        for (const auto& ch : b->channelLayout()) {
+            const std::vector<double> seg(r0.begin() + off + ch.offset, r0.begin() + off + ch.offset + ch.length);
+            const NoiseEstimate e = estimateNoise(seg, ch.base.dt, ch.cfc);
+            out.push_back({b->name(), ch.code, ch.weight > 0 ? e.sigma / ch.weight : 0, e.sigma, ch.length, e.band_low_hz,
+                           e.band_high_hz});
+        }
+        off += b->size();
+    }
+    return out;
+}
+
+// Where the residual is largest against its noise: the channel with the largest excess
+// (sum of (r/sigma)^2 - n), and in it the window where a 5 ms running mean of (r/sigma)^2
+// stays above a quarter of its peak around the peak.
+void locateWorst(const Blocks& blocks, const std::vector<double>& r, const std::vector<ChannelNoise>& noise,
+                 ResidualDescription& out) {
+    double best = -1;
+    int off = 0;
+    std::size_t n_index = 0;
+    for (const auto& b : blocks) {
+        for (const auto& ch : b->channelLayout()) {
+            const double s = noise[n_index++].sigma_residual;
+            if (!(s > 0)) continue;
+            std::vector<double> z(std::size_t(ch.length));
+            double excess = 0;
+            for (int i = 0; i < ch.length; ++i) {
+                z[std::size_t(i)] = std::pow(r[std::size_t(off + ch.offset + i)] / s, 2);
+                excess += z[std::size_t(i)] - 1;
+            }
+            if (excess <= best) continue;
+            best = excess;
+            const int w = std::max(1, int(std::round(0.005 / ch.base.dt)));
+            std::vector<double> m(z.size(), 0.0);
+            double acc = 0;
+            for (std::size_t i = 0; i < z.size(); ++i) {
+                acc += z[i];
+                if (i >= std::size_t(w)) acc -= z[i - std::size_t(w)];
+                m[i] = acc / double(std::min<std::size_t>(i + 1, std::size_t(w)));
+            }
+            const std::size_t peak = std::size_t(std::max_element(m.begin(), m.end()) - m.begin());
+            std::size_t a = peak, e = peak;
+            while (a > 0 && m[a - 1] > 0.25 * m[peak]) --a;
+            while (e + 1 < m.size() && m[e + 1] > 0.25 * m[peak]) ++e;
+            a = a >= std::size_t(w - 1) ? a - std::size_t(w - 1) : 0;  // the running mean lags by its width
+            double mean = 0;
+            for (std::size_t i = a; i <= e; ++i) mean += z[i];
+            out.test = b->name();
+            out.channel = ch.code;
+            out.window_start = ch.base.timeAt(a);
+            out.window_end = ch.base.timeAt(e);
+            out.window_multiple = mean / double(e - a + 1);
+        }
+        off += b->size();
+    }
+}
+
+std::string fixed(double x, int digits) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.*f", digits, x);
+    return buf;
 }
 
 }  // namespace
@@ -237,243 +394,128 @@ Diagnosis diagnose(const ModelDescription& model, const std::vector<DiagnosisTes
     std::vector<double> r0 = fit.residuals;
     double cost_base = halfSquares(r0);
     for (std::size_t i = 0; i < base.size(); ++i) base[i].start = fit.params[i].value;
+
+    // 1. The noise floor, read from the base residual and held: a property of the data.
+    d.noise = channelNoise(base_blocks, r0);
+    for (const ChannelNoise& n : d.noise) d.noise_floor += 0.5 * n.samples * n.sigma_residual * n.sigma_residual;
+    auto multiple = [&](double cost) { return d.noise_floor > 0 ? cost / d.noise_floor : kNaN; };
+    say("noise floor " + std::to_string(d.noise_floor) + " (cost of noise alone); base cost " + fixed(multiple(cost_base), 1) +
+        " times it");
+
     std::vector<compare::Comparison> step_reports{compareStep(base_blocks, startValues(base))};
-    d.steps.push_back({"base", cost_base, step_reports.back().iso_total});
+    d.steps.push_back({"base", cost_base, step_reports.back().iso_total, multiple(cost_base)});
     d.final_parameters = fit.params;
 
-    std::vector<const CandidateEffect*> remaining;
-    for (const auto& e : catalogue) remaining.push_back(&e);
+    std::vector<CandidateEffect> families;
+    if (o.families) {
+        FamilyOptions fo;
+        for (const auto& t : tests) fo.knee_mount_welded = fo.knee_mount_welded && !t.scenario.leg.knee_motion;
+        families = discrepancyFamilies(model, measuredQuantities(base_blocks, table, model.side), fo);
+    }
+    std::vector<const CandidateEffect*> named, generic;
+    for (const auto& e : catalogue) named.push_back(&e);
+    for (const auto& e : families) generic.push_back(&e);
     std::map<std::string, CandidateResult> last;
-    bool screened_at_final_base = false;  // the last screening saw the final base model
+    std::vector<CandidateResult> final_screening;  // the families (and named) screened at the final base
+    bool at_final_base = false;
 
-    for (int round = 1; round <= o.max_effects && !remaining.empty(); ++round) {
-        const int n = int(r0.size()), p = int(base.size());
-        const Eigen::MatrixXd Q = baseBasis(fit, n, p);
-        std::vector<double> base_values;
-        for (const auto& b : base) base_values.push_back(b.start);
-
-        // 2. Screening.
+    for (int round = 1; round <= o.max_effects; ++round) {
+        if (cost_base <= o.noise_multiple * d.noise_floor) {
+            say("at the noise floor (" + fixed(multiple(cost_base), 2) + " times it): nothing more to find");
+            at_final_base = true;
+            break;
+        }
+        Round r(base_blocks, base, fit, r0, o, d);
         std::vector<CandidateResult> screened;
-        std::map<std::string, Eigen::VectorXd> sperp;
-        for (const CandidateEffect* e : remaining) {
-            CandidateResult c;
-            c.effect = *e;
-            c.round = round;
-            c.error_after_refit = c.delta_ic = kNaN;
-            std::vector<calibrate::CalibrationParameter> params = base;
-            params.push_back(strengthParameter(*e, e->probe));
-            Blocks blocks;
-            try {
-                for (std::size_t k = 0; k < base_blocks.size(); ++k)
-                    blocks.push_back(base_blocks[k]->withParameters(params, withOption(tests[k].scenario, *e)));
-                std::vector<double> v = base_values;
-                v.push_back(e->probe);
-                const Projection pr = project(stacked(blocks, v, d.simulations), r0, e->probe, Q);
-                const Eigen::VectorXd& Sp = pr.Sp;
-                c.survival = pr.S.norm() > 0 ? Sp.norm() / pr.S.norm() : 0;
-                c.unseen = pr.S.norm() == 0;
-                c.confounded = !c.unseen && c.survival < o.confounded_survival;
-                const double alpha = pr.strength, ss = Sp.squaredNorm();
-                c.explained_share = pr.share;
-                c.strength = alpha;
-                c.unphysical_sign = alpha < e->lower || alpha > e->upper;
-                sperp[e->name] = Sp;
-                // Evidence: where alpha * S_perp cancels most of r0.
-                std::vector<std::pair<double, std::string>> per_test;
-                int off = 0;
-                for (std::size_t k = 0; k < base_blocks.size(); ++k) {
-                    const int len = base_blocks[k]->size();
-                    per_test.push_back({std::pow(alpha, 2) * Sp.segment(off, len).squaredNorm(), base_blocks[k]->name()});
-                    const auto segs = base_blocks[k]->channelSegments();
-                    for (std::size_t ch = 0; ch < segs.size(); ++ch) {
-                        const double en = std::pow(alpha, 2) * Sp.segment(off + segs[ch].first, segs[ch].second).squaredNorm();
-                        if (en > 0.05 * std::pow(alpha, 2) * ss)
-                            c.evidence_channels.push_back(base_blocks[k]->name() + "/" + base_blocks[k]->channels()[ch]);
-                    }
-                    off += len;
-                }
-                std::sort(per_test.rbegin(), per_test.rend());
-                for (const auto& [en, t] : per_test)
-                    if (en > 0.05 * std::pow(alpha, 2) * ss) c.evidence_tests.push_back(t);
-                if (!c.evidence_tests.empty()) c.held_out_test = c.evidence_tests.front();
-            } catch (const std::exception& ex) {
-                c.verdict = std::string("could not be screened: ") + ex.what();
-            }
-            screened.push_back(c);
-        }
-        // Look-alike pairs.
-        for (auto& a : screened)
-            for (auto& b : screened) {
-                if (&a == &b || !sperp.count(a.effect.name) || !sperp.count(b.effect.name)) continue;
-                const auto& x = sperp[a.effect.name];
-                const auto& y = sperp[b.effect.name];
-                if (x.norm() > 0 && y.norm() > 0 && std::abs(x.dot(y)) / (x.norm() * y.norm()) > o.lookalike_cosine)
-                    a.lookalikes.push_back(b.effect.name);
-            }
-        std::sort(screened.begin(), screened.end(), [](const CandidateResult& a, const CandidateResult& b) {
-            const double sa = a.unphysical_sign ? -1 : a.explained_share, sb = b.unphysical_sign ? -1 : b.explained_share;
-            return sa > sb;
-        });
-        d.screening_order.emplace_back();
-        for (const auto& c : screened) d.screening_order.back().push_back(c.effect.name);
-        std::string line = "round " + std::to_string(round) + " screening:";
-        for (std::size_t i = 0; i < std::min<std::size_t>(5, screened.size()); ++i)
-            line += " " + screened[i].effect.name + " " + std::to_string(int(std::round(100 * screened[i].explained_share))) + "%";
-        say(line);
-
-        // 3.-4. Refit the most promising and test each for acceptance.
-        const CandidateResult* winner = nullptr;
+        int winner = -1;
         calibrate::CalibrationResult winner_fit;
-        int refitted = 0;
-        for (auto& c : screened) {
-            if (refitted >= o.refit_count) break;
-            if (c.unseen || c.unphysical_sign || c.confounded || c.explained_share < o.min_share || !c.verdict.empty()) continue;
-            ++refitted;
-            c.refitted = true;
-            std::vector<calibrate::CalibrationParameter> params = base;
-            params.push_back(strengthParameter(c.effect, c.strength != 0 ? c.strength : c.effect.probe));
-            Blocks blocks;
-            for (std::size_t k = 0; k < base_blocks.size(); ++k)
-                blocks.push_back(base_blocks[k]->withParameters(params, withOption(tests[k].scenario, c.effect)));
-            say("refitting with " + c.effect.name);
-            calibrate::CalibrationResult rf = calibrate::fitParameters(params, view(blocks), o.fit);
-            d.simulations += rf.evaluations;
-            c.error_after_refit = rf.cost_after;
-            c.delta_ic = fit.effective_samples * std::log(rf.cost_after / cost_base) + 2.0;
-            c.strength = rf.params.back().value;
-            c.strength_stderr = rf.params.back().stderr_si;
-            c.strength_identifiable = rf.params.back().identifiable;
-            // Held-out: the strength fitted without the test carrying most evidence must improve that test.
-            if (blocks.size() < 2) {
-                c.held_out_improves = true;
-                c.held_out_test = "(single test: no held-out check)";
-            } else {
-                std::size_t h = 0;
-                for (std::size_t k = 0; k < blocks.size(); ++k)
-                    if (blocks[k]->name() == c.held_out_test) h = k;
-                // Strength only, base parameters at their base fit (the held-out test saw none of this fit).
-                Blocks others_full;
-                std::vector<calibrate::CalibrationParameter> strength_only{params.back()};
-                for (std::size_t k = 0; k < blocks.size(); ++k)
-                    if (k != h) {
-                        Scenario sc = withOption(tests[k].scenario, c.effect);
-                        for (const auto& b : base) sc.leg.parameters[b.path] = b.start;
-                        others_full.push_back(blocks[k]->withParameters(strength_only, sc));
-                    }
-                calibrate::CalibrationOptions ho = o.fit;
-                ho.progress = nullptr;
-                // Central differences: this one-parameter fit (the base held where it absorbed
-                // part of the effect) ends in a flat valley, often without converging; the
-                // verdict rests on where it ends, and forward steps end it elsewhere.
-                ho.iteration_differences = calibrate::Differences::kCentral;
-                const calibrate::CalibrationResult hf = calibrate::fitParameters(strength_only, view(others_full), ho);
-                d.simulations += hf.evaluations;
-                std::vector<double> vb = base_values, vh = base_values;
-                vb.push_back(0.0);
-                vh.push_back(hf.params.back().value);
-                long dummy = 0;
-                Blocks one;
-                one.push_back(blocks[h]->withParameters(params, withOption(tests[h].scenario, c.effect)));
-                const double before = halfSquares(stacked(one, vb, dummy)), after = halfSquares(stacked(one, vh, dummy));
-                d.simulations += dummy;
-                c.held_out_improves = after < before;
-            }
-            const bool drop = rf.cost_after < (1 - o.min_error_drop) * cost_base;
-            const bool ic = c.delta_ic < -o.min_delta_ic;
-            c.accepted = drop && ic && c.held_out_improves && c.strength_identifiable;
-            c.verdict = c.accepted ? "accepted"
-                                   : std::string("rejected:") + (drop ? "" : " error falls too little") +
-                                         (ic ? "" : " information criterion") + (c.held_out_improves ? "" : " held-out test") +
-                                         (c.strength_identifiable ? "" : " strength not identifiable");
-            if (c.accepted && (!winner || rf.cost_after < winner_fit.cost_after)) {
-                winner = &c;
-                winner_fit = rf;
+        d.screening_order.emplace_back();
+        // The named catalogue first; the families only when none of it passes.
+        for (const auto* group : {&named, &generic}) {
+            if (group->empty()) continue;
+            std::vector<CandidateResult> g = r.screen(*group, round);
+            std::string line = "round " + std::to_string(round) + (group == &named ? " catalogue:" : " families:");
+            for (std::size_t i = 0; i < std::min<std::size_t>(5, g.size()); ++i)
+                line += " " + g[i].effect.name + " " + std::to_string(int(std::round(100 * g[i].explained_share))) + "%";
+            say(line);
+            for (const auto& c : g) d.screening_order.back().push_back(c.effect.name);
+            const int w = r.refit(g, winner_fit, say);
+            for (const auto& c : g) last[c.effect.name] = c;
+            const std::size_t offset = screened.size();
+            screened.insert(screened.end(), g.begin(), g.end());
+            if (w >= 0) {
+                winner = int(offset) + w;
+                break;
             }
         }
-        for (auto& c : screened) {
-            if (c.verdict.empty()) c.verdict = c.unseen ? "not seen: these tests do not excite it"
-                                               : c.unphysical_sign ? "rejected: unphysical sign"
-                                               : c.confounded     ? "rejected: confounded with the base parameters"
-                                                                  : "not refitted: explains too little";
-            if (winner && &c != winner && c.accepted) { c.accepted = false; c.verdict = "passed, but another explained more"; }
-            last[c.effect.name] = c;
-        }
-        if (!winner) {
-            screened_at_final_base = true;
+        if (winner < 0) {
+            final_screening = screened;
+            at_final_base = true;
             break;
         }
 
-        // 5. Accept and continue with the effect as part of the base.
-        d.accepted.push_back(winner->effect.name);
-        say("accepted " + winner->effect.name + " (strength " + std::to_string(winner->strength) + ")");
-        calibrate::CalibrationParameter sp = strengthParameter(winner->effect, winner->strength);
-        base.push_back(sp);
+        // Accept and continue with the effect as part of the base.
+        const CandidateResult& win = screened[std::size_t(winner)];
+        d.accepted.push_back(win.effect.name);
+        d.accepted_effects.push_back(win.effect);
+        say("accepted " + win.effect.name + " (strength " + std::to_string(win.strength) + ")");
+        base.push_back(strengthParameter(win.effect, win.strength));
         for (std::size_t i = 0; i < base.size(); ++i) base[i].start = winner_fit.params[i].value;
-        Blocks next;
-        for (std::size_t k = 0; k < base_blocks.size(); ++k)
-            next.push_back(base_blocks[k]->withParameters(base, withOption(tests[k].scenario, winner->effect)));
-        base_blocks = std::move(next);
+        base_blocks = r.withParameters(base, win.effect);
         fit = winner_fit;
         r0 = fit.residuals;
         cost_base = halfSquares(r0);
         step_reports.push_back(compareStep(base_blocks, startValues(base)));
-        d.steps.push_back({"+ " + winner->effect.name, cost_base, step_reports.back().iso_total});
+        d.steps.push_back({"+ " + win.effect.name, cost_base, step_reports.back().iso_total, multiple(cost_base)});
         d.final_parameters = fit.params;
-        remaining.erase(std::remove_if(remaining.begin(), remaining.end(),
-                                       [&](const CandidateEffect* e) { return e->name == winner->effect.name; }),
-                        remaining.end());
+        auto drop = [&](std::vector<const CandidateEffect*>& v) {
+            v.erase(std::remove_if(v.begin(), v.end(), [&](const CandidateEffect* e) { return e->name == win.effect.name; }), v.end());
+        };
+        drop(named);
+        drop(generic);
     }
+    for (std::size_t i = 0; i < d.accepted_effects.size(); ++i)  // the fitted strengths into the entries
+        for (auto& fe : d.accepted_effects[i].adds)
+            for (auto& [name, p] : fe.params)
+                if (fe.name + "." + name == d.accepted_effects[i].strength)
+                    for (const auto& fp : d.final_parameters)
+                        if (fp.parameter.path == d.accepted_effects[i].strength) p.value = p.file_value = fp.value;
 
     for (auto& kv : last) d.candidates.push_back(kv.second);
     std::sort(d.candidates.begin(), d.candidates.end(), [](const CandidateResult& a, const CandidateResult& b) {
         if (a.accepted != b.accepted) return a.accepted;
         return a.explained_share > b.explained_share;
     });
-    // What remains: the signature that explains most of the final residual,
-    // among generic springs, dampers and friction on every joint and the
-    // candidates last screened at this base (projected as in the screening).
-    // When none explains much, the residual is regressed on the model's states
-    // in the test where it is largest.
-    std::vector<double> final_values = startValues(base);
-    {
-        const Eigen::MatrixXd Q = baseBasis(fit, int(r0.size()), int(base.size()));
-        ResidualDescription best{"", "", 0};
-        for (const Signature& sig : genericSignatures(model)) {
-            Blocks blocks;
-            for (const auto& b : base_blocks) {
-                Scenario sc = b->scenario();
-                sc.leg.extra_forces.push_back(sig.element);
-                blocks.push_back(b->withParameters(base, sc));
-            }
-            const Projection pr = project(stacked(blocks, final_values, d.simulations), r0, sig.probe, Q);
-            if (pr.share > best.share)
-                best = {sig.kind,
-                        sig.where + (pr.strength > 0 ? " (the model lacks it)" : " (the model has too much)") +
-                            ", strongest in " + strongestChannel(base_blocks, pr.strength * pr.Sp),
-                        pr.share};
-        }
-        if (screened_at_final_base)
-            for (const auto& [name, c] : last)
-                if (!c.accepted && c.explained_share > best.share && !c.evidence_tests.empty())
-                    best = {c.effect.kind + "-like",
-                            c.effect.where + " (like candidate " + name + (c.unphysical_sign ? ", with the opposite sign" : "") +
-                                "), strongest in " + c.evidence_tests.front(),
-                            c.explained_share};
-        if (best.share >= 0.3) {
-            d.residual_kind = best;
+
+    // What remains: noise only at the floor; else described by what explains most of it.
+    ResidualDescription& rk = d.residual_kind;
+    rk.floor_multiple = multiple(cost_base);
+    locateWorst(base_blocks, r0, d.noise, rk);
+    const std::string size = rk.test + " " + rk.channel + ", t = " + fixed(1e3 * rk.window_start, 1) + "-" +
+                             fixed(1e3 * rk.window_end, 1) + " ms, " + fixed(rk.window_multiple, 1) + " times its noise";
+    if (rk.floor_multiple <= o.noise_multiple) {
+        rk.kind = "noise";
+        rk.where = "at the noise floor (cost " + fixed(rk.floor_multiple, 2) + " times it); largest in " + size;
+    } else {
+        const CandidateResult* best = nullptr;
+        if (at_final_base)
+            for (const auto& c : final_screening)
+                if (!c.accepted && !c.unseen && c.verdict.rfind("could not", 0) != 0 && (!best || c.explained_share > best->explained_share))
+                    best = &c;
+        if (best && best->explained_share >= 0.3) {
+            rk.kind = best->effect.kind + "-like";
+            rk.where = best->effect.where + (best->unphysical_sign ? " (like " + best->effect.name + ", with a sign its bounds forbid)"
+                                                                   : " (like " + best->effect.name + ", not accepted: " + best->verdict + ")") +
+                       "; systematic, " + fixed(rk.floor_multiple, 1) + " times the noise floor, largest in " + size;
+            rk.share = best->explained_share;
         } else {
-            std::size_t worst = 0;
-            double worst_cost = -1;
-            int off = 0;
-            for (std::size_t k = 0; k < base_blocks.size(); ++k) {
-                double c = 0;
-                for (int i = 0; i < base_blocks[k]->size(); ++i) c += r0[off + i] * r0[off + i];
-                if (c > worst_cost) { worst_cost = c; worst = k; }
-                off += base_blocks[k]->size();
-            }
-            d.residual_kind = describe(base_blocks[worst]->compareAt(final_values));
+            rk.kind = "systematic, not described";
+            rk.where = "no candidate or family explains 30 % of it" + std::string(at_final_base ? "" : " (not screened at the final base)") +
+                       "; " + fixed(rk.floor_multiple, 1) + " times the noise floor, largest in " + size;
+            rk.share = best ? best->explained_share : 0;
         }
     }
+
     // The report: the last step, earlier steps as dashed references, the steps as progress.
     d.report = step_reports.back();
     for (std::size_t s = 0; s + 1 < step_reports.size(); ++s)
@@ -484,7 +526,6 @@ Diagnosis diagnose(const ModelDescription& model, const std::vector<DiagnosisTes
                         ch.sim_references.push_back({d.steps[s].label, old.sim});
     for (std::size_t s = 0; s < d.steps.size(); ++s)
         d.report.progress.push_back({int(s), d.steps[s].label, d.steps[s].cost, d.steps[s].iso_total, 0});
-    // ISO totals per step: base fit and after each acceptance are what the steps record.
     d.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return d;
 }

@@ -1,3 +1,5 @@
 list(APPEND THORLX_SOURCES
   src/diagnose/candidate_effect.cpp
-  src/diagnose/diagnosis.cpp)
+  src/diagnose/diagnosis.cpp
+  src/diagnose/discrepancy_families.cpp
+  src/diagnose/noise_floor.cpp)

@@ -26,8 +26,9 @@ void AnkleSoftStop::calcForce(const State& s, Vector_<SpatialVec>&, Vector_<Vec3
     pin_.applyOneMobilityForce(s, 0, -getResistiveMoment(s), mobilityForces);
 }
 
-Real AnkleSoftStop::calcPotentialEnergy(const State& s) const {
-    const Real theta = pin_.getOneQ(s, 0);
+Real AnkleSoftStop::calcPotentialEnergy(const State& s) const { return elasticEnergy(pin_.getOneQ(s, 0)); }
+
+Real AnkleSoftStop::elasticEnergy(Real theta) const {
     Real V = p_.moment_scale * p_.angle_scale * p_.moment.integralFromZero(theta / p_.angle_scale);
     if (p_.bottoming_stiffness != 0 && std::abs(theta) > p_.bottoming_angle) {
         const Real e = std::abs(theta) - p_.bottoming_angle;

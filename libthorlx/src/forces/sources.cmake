@@ -9,4 +9,5 @@ list(APPEND THORLX_SOURCES
   src/forces/applied_joint_moment.cpp
   src/forces/joint_friction.cpp
   src/forces/joint_spring.cpp
+  src/forces/soft_stop_deviation.cpp
   src/forces/host_loads.cpp)

@@ -153,7 +153,8 @@ namespace sim {
 const std::vector<std::string>& builtinForceElementTypes() {
     static const std::vector<std::string> types = {"tibia_compliance_spring", "ankle_soft_stop", "achilles_cable",
                                                    "pad_contact", "tibia_skin", "joint_friction", "joint_spring",
-                                                   "sensor_calibration"};
+                                                   "sensor_calibration", "sensor_cross_talk", "soft_stop_deviation",
+                                                   "mount_compliance"};
     return types;
 }
 }  // namespace sim
@@ -270,6 +271,33 @@ void Leg::Impl::buildForces() {
                 if (j && (p.stiffness != 0 || p.damping != 0))  // zero strength: not built (see joint_friction)
                     add(new JointSpring(fe.name, matter.getMobilizedBody(j->body), p, opt));
             }
+        } else if (fe.type == "soft_stop_deviation") {
+            r.expect({{"free_play", "rad"}, {"shift", "rad"}, {"positive_scale_error", "1"}, {"negative_scale_error", "1"}},
+                     {}, {"stop"});
+            SoftStopDeviation::Parameters p{r.get("free_play", 0, 1), r.get("shift", -1, 1),
+                                            r.get("positive_scale_error", -0.99), r.get("negative_scale_error", -0.99)};
+            const ForceElementDescription* stop = model.findForce(fe.ref("stop"));
+            if (!stop || stop->type != "ankle_soft_stop")
+                r.fail("attribute 'stop': '" + fe.ref("stop") + "' is not an ankle_soft_stop of this model");
+            if (stop->line > fe.line && fe.line > 0)
+                r.fail("attribute 'stop': the stop '" + stop->name + "' must be written before the deviation that changes it");
+            const AnkleSoftStop* built = findElement<AnkleSoftStop>(stop->name);
+            if (built && !p.isZero()) add(new SoftStopDeviation(fe.name, *built, p));  // none: locked or switched off
+        } else if (fe.type == "mount_compliance") {
+            // The mobilizer itself was made in buildBodies (a slider instead of the weld); here its spring.
+            r.expect({{"compliance", "m/N"}, {"damping_ratio", "1"}}, {}, {"axis"});
+            const double compliance = r.get("compliance", 0), zeta = r.get("damping_ratio", 0, 10);
+            if (compliance > 0) {
+                const double k = 1 / compliance;
+                JointSpring::Parameters p{k, 2 * zeta * std::sqrt(k * leg_mass)};
+                add(new JointSpring(fe.name, matter.getMobilizedBody(knee_mount), p, opt));
+            }
+        } else if (fe.type == "sensor_cross_talk") {
+            // Not a force: part of one reading picked up by another channel of the same
+            // transducer, applied when the measurements are built (leg_quantities.cpp).
+            r.expect({{"coefficient", fe.params.count("coefficient") ? fe.params.at("coefficient").dimension.c_str() : "1"}},
+                     {}, {"quantity", "source"});
+            r.get("coefficient");
         } else if (fe.type == "sensor_calibration") {
             // Not a force: an instrument's offset and gain error, applied to its quantity
             // when the leg's measurements are built (leg_quantities.cpp).

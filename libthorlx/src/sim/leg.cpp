@@ -88,6 +88,22 @@ void Leg::Impl::buildBodies() {
         if (locked_joints.count(j.name)) return true;
         return j.type == JointType::Fixed && !isLoadCell(j.name);
     };
+    // A compliant knee fixture replaces the weld to Ground; at zero compliance there is none.
+    const ForceElementDescription* mount = nullptr;
+    UnitVec3 mount_axis(1, 0, 0);
+    for (const ForceElementDescription& fe : model.forces) {
+        if (fe.type != "mount_compliance" || !forceEnabled(fe) || !fe.params.count("compliance") ||
+            fe.value("compliance") == 0)
+            continue;
+        if (mount) fail(fe.where() + ": a second mount_compliance (the first is " + mount->where() + "): the knee has one fixture");
+        if (config.knee_motion || config.host_knee_mount)
+            fail(fe.where() + ": a compliant fixture needs the knee mounted on Ground; this test moves the knee (knee motion or a host's mount)");
+        const std::string axis = fe.refs.count("axis") ? fe.refs.at("axis") : "";
+        if (axis != "x" && axis != "y" && axis != "z")
+            fail(fe.where() + ": attribute 'axis' must be x, y or z (the Ground axis the fixture gives along), got '" + axis + "'");
+        mount_axis = UnitVec3(axis == "x" ? Vec3(1, 0, 0) : axis == "y" ? Vec3(0, 1, 0) : Vec3(0, 0, 1));
+        mount = &fe;
+    }
     std::map<std::string, std::vector<const JointDescription*>> children;
     for (const auto& j : model.joints) children[j.parent].push_back(&j);
 
@@ -140,6 +156,12 @@ void Leg::Impl::buildBodies() {
                 // The knee rides a prescribed translation (no rotation), e.g. a sled.
                 MobilizedBody::Translation mb(matter.updGround(), Transform(), body, Transform());
                 Motion::Custom(mb, new KneeMotionPrescription(*config.knee_motion));
+                index = mb.getMobilizedBodyIndex();
+                knee_mount = index;
+            } else if (!parent && mount) {
+                // A compliant fixture (mount_compliance): the knee slides along one Ground axis on a spring.
+                const Rotation R_GX(mount_axis, XAxis);  // Slider moves along X
+                MobilizedBody::Slider mb(matter.updGround(), Transform(R_GX), body, Transform(R_GX));
                 index = mb.getMobilizedBodyIndex();
                 knee_mount = index;
             } else if (!parent) {

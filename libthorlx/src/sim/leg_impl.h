@@ -18,6 +18,7 @@
 #include "thorlx/forces/tibia_compliance_spring.h"
 #include "thorlx/forces/joint_friction.h"
 #include "thorlx/forces/joint_spring.h"
+#include "thorlx/forces/soft_stop_deviation.h"
 #include "thorlx/forces/tibia_skin.h"
 #include "thorlx/leg.h"
 

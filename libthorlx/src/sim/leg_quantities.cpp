@@ -98,6 +98,21 @@ void Leg::Impl::buildQuantities() {
     for (const AppliedMoment* am : applied)
         addQuantity(am->name() + ".moment", [am](const State& s, const SampleInputs&) { return am->getMoment(s); });
 
+    // Cross-talk (diagnosis family "sensor_cross_talk"): reading = x + c y, y another
+    // reading of the same transducer, as recorded (raw, before any calibration error).
+    const std::vector<Probe> raw_probes = probes;
+    for (const ForceElementDescription& fe : model.forces) {
+        if (fe.type != "sensor_cross_talk" || !forceEnabled(fe)) continue;
+        const int i = quantityIndex(fe.ref("quantity")), j = quantityIndex(fe.ref("source"));
+        if (i < 0 || j < 0) continue;  // an instrument that is not part of this configuration
+        if (i == j) fail(fe.where() + ": a reading cannot pick itself up (quantity and source are both '" + fe.ref("source") + "')");
+        const double c = fe.value("coefficient");
+        if (c == 0) continue;  // zero strength: untouched, bit for bit
+        Probe x = probes[i], y = raw_probes[j];
+        probes[i] = [x, y, c](const State& s, const SampleInputs& in) { return x(s, in) + c * y(s, in); };
+        probe_needs_reactions[i] = probe_needs_reactions[i] || probe_needs_reactions[j];
+    }
+
     // Instrument errors (catalogue effect "sensor_calibration"): reading =
     // (1 + gain_error) x + offset, applied before anything is derived from it.
     for (const ForceElementDescription& fe : model.forces) {

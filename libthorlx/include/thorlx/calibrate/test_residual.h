@@ -73,6 +73,17 @@ public:
     /// Codes of the channels in the residual, in order.
     const std::vector<std::string>& channels() const { return codes_; }
 
+    /// One channel's place in the residual and how it was sampled and filtered:
+    /// what reading its noise (thorlx/diagnose/noise_floor.h) needs.
+    struct ChannelLayout {
+        std::string code;       ///< measured ISO code
+        int offset = 0, length = 0;
+        signal::TimeBase base;  ///< the common base (time zero held from the baseline)
+        int cfc = 0;            ///< the class both curves were filtered with (0: none)
+        double weight = 0;      ///< residual = weight (simulation - measurement)
+    };
+    std::vector<ChannelLayout> channelLayout() const;
+
     /// The residual as a full comparison gives it (compareTest on both sides, nothing
     /// kept from the baseline but time zero): what evaluate() must equal bit for bit.
     bool evaluateByFullComparison(const std::vector<double>& values_si, double* residuals) const;

@@ -23,6 +23,12 @@ struct CandidateEffect {
     std::string kind;          ///< stiffness, damping, friction, hysteresis, inertia, offset, gain
     std::string where;         ///< joint or channel it acts at
     std::vector<std::string> lookalikes;  ///< documented look-alike effects
+    /// Generic discrepancy families (discrepancy_families.h): the family's name
+    /// ("series compliance", "stop free play" ...; "" for a named effect) and the
+    /// elements it adds to the model, at zero strength (none for a named effect,
+    /// whose parameter the model file already has).
+    std::string family;
+    std::vector<ForceElementDescription> adds;
 };
 
 /// The built-in catalogue (see docs/diagnose.md for each effect's physics).

@@ -1,7 +1,10 @@
 #pragma once
 /// @file diagnosis.h
-/// Finding the physical effect the model is missing (reference.md section 5):
+/// Finding the physical effect the model is missing (reference.md section 5,
+/// docs/diagnose.md):
 ///   1. fit the base model's parameters; keep the residual r0 and Jacobian Jb;
+///      read each channel's noise from r0 (noise_floor.h): the noise floor, the
+///      cost noise alone would leave, against which every cost is stated;
 ///   2. screen every candidate: its secant sensitivity S (a run with a small
 ///      physical probe strength, minus r0, over the probe), projected orthogonal
 ///      to Jb (what the base parameters cannot already absorb); score by the
@@ -12,13 +15,16 @@
 ///   4. accept when the error falls materially, the information criterion
 ///      (effective sample size: correlated samples) favours it, a held-out test
 ///      improves, and the strength is identifiable;
-///   5. repeat greedily until nothing passes.
-/// What remains is described (stiffness-, damping-, friction-, hysteresis-,
-/// inertia- or offset-like, and where) by the generic signature that explains
-/// most of it: a spring, a damper and Coulomb friction on every joint, screened
-/// like the candidates, and the candidates themselves; when none explains 30 %,
-/// by regressing the residual on the model's own states where it is largest.
-
+///   5. the named catalogue first; when none of it passes, the generic
+///      discrepancy families of the model's structure (discrepancy_families.h)
+///      the same way; an accepted effect or family becomes part of the base
+///      (a nuisance term for the next round), so an uncatalogued effect cannot
+///      mask a catalogue one; repeat until nothing passes or the cost is at the
+///      noise floor.
+/// What remains is called noise only at the floor (cost within noise_multiple
+/// of it); above, it is "systematic": described by the family or candidate
+/// that explains most of it, or, when none explains 30 %, as systematic and
+/// not described, with its test, channel, time window and size in noise units.
 #include <memory>
 #include <string>
 #include <vector>
@@ -40,6 +46,10 @@ struct DiagnosisOptions {
     double confounded_survival = 0.1;    ///< |S_perp| / |S| below this: confounded with the base parameters
     double lookalike_cosine = 0.95;      ///< |cos(S_perp,a, S_perp,b)| above this: look-alike pair
     int max_effects = 3;
+    bool families = true;                ///< fall back on the generic discrepancy families
+    /// A cost within this multiple of the noise floor is at the floor: nothing more is
+    /// looked for, and what remains is called noise.
+    double noise_multiple = 1.5;
     calibrate::CalibrationOptions fit;   ///< for the base fit and the refits
     std::function<void(const std::string&)> progress;  ///< a line per step
 };
@@ -68,19 +78,41 @@ struct CandidateResult {
 };
 
 struct ResidualDescription {
-    std::string kind;   ///< stiffness-, damping-, friction-, hysteresis-, inertia-, offset-like, or "noise"
-    std::string where;  ///< joint or element, whether the model lacks or overdoes it, and the test/channel
-    double share = 0;   ///< of the residual the description explains (projected share, or R^2 of the regression)
+    /// "noise" (at the floor), "<kind>-like" (a family or candidate explains 30 % or more),
+    /// or "systematic, not described".
+    std::string kind;
+    std::string where;  ///< joint, element or channel, whether the model lacks or overdoes it
+    double share = 0;   ///< of the residual the description explains (projected share)
+    double floor_multiple = 0;  ///< the final cost over the noise floor
+    /// Where the residual is largest against its own noise: test, channel, the time
+    /// window (s, on the comparison's base) and its mean square there in noise units.
+    std::string test, channel;
+    double window_start = 0, window_end = 0, window_multiple = 0;
+};
+
+/// One channel's noise as read from the base residual (noise_floor.h).
+struct ChannelNoise {
+    std::string test, channel;  ///< test name, measured ISO code
+    double sigma = 0;           ///< standard deviation of the noise, channel units (SI)
+    double sigma_residual = 0;  ///< the same in residual units (weighted)
+    int samples = 0;
+    double band_low_hz = 0, band_high_hz = 0;
 };
 
 struct DiagnosisStep {
     std::string label;  ///< "base", then each accepted effect
     double cost = 0;
     double iso_total = 0;
+    double floor_multiple = 0;  ///< cost / noise floor
 };
 
 struct Diagnosis {
     std::vector<std::string> accepted;        ///< effect names, in order of acceptance
+    /// The accepted effects as entries (families with the elements they add and,
+    /// in `strength`'s parameter, the fitted value), in order of acceptance.
+    std::vector<CandidateEffect> accepted_effects;
+    std::vector<ChannelNoise> noise;          ///< per test and channel
+    double noise_floor = 0;                   ///< the cost noise alone leaves (sum of n sigma^2 / 2)
     std::vector<CandidateResult> candidates;  ///< last screening of every candidate, best first
     /// Per greedy round, the candidates in screening order (best score first).
     std::vector<std::vector<std::string>> screening_order;

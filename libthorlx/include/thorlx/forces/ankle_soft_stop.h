@@ -36,6 +36,9 @@ public:
     /// The resistive moment Mr(theta) + c dtheta/dt, N m (the joint's reading of the moment).
     SimTK::Real getResistiveMoment(const SimTK::State& s) const;
     SimTK::Real elasticMoment(SimTK::Real theta) const;
+    /// Stored energy at angle theta, J: integral_0^theta of elasticMoment.
+    SimTK::Real elasticEnergy(SimTK::Real theta) const;
+    const SimTK::MobilizedBody& pin() const { return pin_; }
 
     void calcForce(const SimTK::State&, SimTK::Vector_<SimTK::SpatialVec>&, SimTK::Vector_<SimTK::Vec3>&,
                    SimTK::Vector& mobilityForces) const override;

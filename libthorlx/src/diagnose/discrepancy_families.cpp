@@ -1,0 +1,154 @@
+#include "thorlx/diagnose/discrepancy_families.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "model/parameter_units.h"
+
+namespace thorlx::diagnose {
+
+namespace {
+
+Parameter siParameter(const std::string& name, double value, const std::string& dimension) {
+    Parameter p;
+    p.name = name;
+    p.value = p.file_value = value;
+    p.unit = p.dimension = dimension;
+    p.source = "diagnosis: generic discrepancy family";
+    return p;
+}
+
+ForceElementDescription element(const std::string& type, const std::string& name,
+                                std::map<std::string, std::string> refs, const std::vector<Parameter>& params) {
+    ForceElementDescription fe;
+    fe.type = type;
+    fe.name = name;
+    fe.refs = std::move(refs);
+    for (const Parameter& p : params) fe.params[p.name] = p;
+    return fe;
+}
+
+// The canonical parameter dimension of a channel unit ("Nm" -> "N*m").
+std::string dimensionOf(const std::string& unit) {
+    model::SiUnit u;
+    return model::lookupUnit(unit, u) ? u.dimension : unit;
+}
+
+// A reading's transducer: the quantity's prefix ("lower_load_cell" of "lower_load_cell.My").
+std::string transducer(const std::string& quantity) { return quantity.substr(0, quantity.rfind('.')); }
+
+// Coefficient dimension of y picked up by x: unit(x)/unit(y) for load-cell forces and moments.
+bool crossTalkDimension(const std::string& x, const std::string& y, std::string& dim, double& probe, double& bound) {
+    const bool xm = x == "N*m", ym = y == "N*m", xf = x == "N", yf = y == "N";
+    if (!(xm || xf) || !(ym || yf)) return false;
+    if (xm == ym) { dim = "1"; probe = 0.01; bound = 0.3; }          // force from force, moment from moment
+    else if (xm) { dim = "m"; probe = 1e-3; bound = 0.05; }          // a moment reading picking up a force: lever arm
+    else { dim = "1/m"; probe = 0.1; bound = 20; }                   // a force reading picking up a moment
+    return true;
+}
+
+}  // namespace
+
+std::vector<CandidateEffect> discrepancyFamilies(const ModelDescription& model,
+                                                 const std::vector<MeasuredQuantity>& measured,
+                                                 const FamilyOptions& o) {
+    std::vector<CandidateEffect> out;
+    auto add = [&](const std::string& family, const std::string& where_id, const std::string& description,
+                   ForceElementDescription fe, const std::string& param, double probe, double lower, double upper,
+                   const std::string& kind, const std::string& where) {
+        CandidateEffect e;
+        e.name = family + ":" + where_id;
+        e.description = description;
+        e.strength = fe.name + "." + param;
+        e.probe = probe;
+        e.lower = lower;
+        e.upper = upper;
+        e.kind = kind;
+        e.where = where;
+        e.family = family;
+        e.adds.push_back(std::move(fe));
+        out.push_back(std::move(e));
+    };
+
+    // Parallel spring, damper and Coulomb friction at every moving joint. Probes small
+    // against the leg's loads (a few N m / N), as for the catalogue's effects.
+    for (const JointDescription& j : model.joints) {
+        if (j.type == JointType::Fixed) continue;
+        const bool rev = j.type == JointType::Revolute;
+        const std::string k = rev ? "N*m/rad" : "N/m", c = rev ? "N*m*s/rad" : "N*s/m", f = rev ? "N*m" : "N";
+        const std::string where = "joint " + j.name;
+        add("parallel_stiffness", j.name, "a spring in parallel with " + where,
+            element("joint_spring", "family_" + j.name + "_stiffness", {{"joint", j.name}},
+                    {siParameter("stiffness", 0, k), siParameter("damping", 0, c)}),
+            "stiffness", rev ? 5.0 : 5e4, rev ? -200.0 : -2e6, rev ? 2000.0 : 2e7, "stiffness", where);
+        add("parallel_damping", j.name, "a damper in parallel with " + where,
+            element("joint_spring", "family_" + j.name + "_damping", {{"joint", j.name}},
+                    {siParameter("stiffness", 0, k), siParameter("damping", 0, c)}),
+            "damping", rev ? 0.2 : 50, 0, rev ? 50.0 : 5e4, "damping", where);
+        add("coulomb_friction", j.name, "Coulomb friction in " + where,
+            element("joint_friction", "family_" + j.name + "_friction", {{"joint", j.name}},
+                    {siParameter("coulomb", 0, f), siParameter("viscous", 0, c),
+                     siParameter("slip_velocity", rev ? 0.05 : 0.005, rev ? "rad/s" : "m/s")}),
+            "coulomb", rev ? 0.5 : 20, 0, rev ? 50.0 : 2000.0, "friction", where);
+    }
+
+    // Series compliance of the knee fixture: a stiff spring (10 MN/m at the probe)
+    // between Ground and the knee clevis along each axis, lightly damped.
+    if (o.knee_mount_welded)
+        for (const char* axis : {"x", "y", "z"}) {
+            const std::string a(axis);
+            add("series_compliance", "knee_mount_" + a,
+                "a compliant knee fixture along Ground " + a + " (spring-damper in series with the mount)",
+                element("mount_compliance", "family_knee_mount_" + a, {{"axis", a}},
+                        {siParameter("compliance", 0, "m/N"), siParameter("damping_ratio", 0.2, "1")}),
+                "compliance", 1e-7, 0, 1e-5, "series stiffness", "knee mount (" + a + ")");
+        }
+
+    // Ankle stops: free play, a shift of the curve, each side's scale.
+    for (const ForceElementDescription& fe : model.forces) {
+        if (fe.type != "ankle_soft_stop") continue;
+        const std::string joint = fe.refs.count("joint") ? fe.refs.at("joint") : fe.name;
+        auto deviation = [&](const std::string& what) {
+            return element("soft_stop_deviation", "family_" + fe.name + "_" + what, {{"stop", fe.name}},
+                           {siParameter("free_play", 0, "rad"), siParameter("shift", 0, "rad"),
+                            siParameter("positive_scale_error", 0, "1"), siParameter("negative_scale_error", 0, "1")});
+        };
+        const std::string where = "stop " + fe.name + " (joint " + joint + ")";
+        add("stop_free_play", fe.name, "free play (a dead band) before " + where + " engages", deviation("free_play"),
+            "free_play", 0.01, 0, 0.2, "free play", where);
+        add("stop_shift", fe.name, "the zero of " + where + " shifted", deviation("shift"), "shift", 0.01, -0.2, 0.2,
+            "offset", where);
+        add("stop_scale_positive", fe.name, "the positive side of " + where + " stiffer or softer",
+            deviation("positive_scale"), "positive_scale_error", 0.05, -0.9, 3, "stiffness", where + ", positive side");
+        add("stop_scale_negative", fe.name, "the negative side of " + where + " stiffer or softer",
+            deviation("negative_scale"), "negative_scale_error", 0.05, -0.9, 3, "stiffness", where + ", negative side");
+    }
+
+    // Instruments: gain and offset of every measured channel, cross-talk within a transducer.
+    for (const MeasuredQuantity& m : measured) {
+        const std::string id = m.quantity, dim = dimensionOf(m.unit), where = "channel " + m.quantity;
+        const std::string safe = [&] { std::string s = id; std::replace(s.begin(), s.end(), '.', '_'); return s; }();
+        auto calibration = [&](const std::string& what) {
+            return element("sensor_calibration", "family_" + safe + "_" + what, {{"quantity", m.quantity}},
+                           {siParameter("offset", 0, dim), siParameter("gain_error", 0, "1")});
+        };
+        add("sensor_gain", id, "a gain error of " + where, calibration("gain"), "gain_error", 0.01, -0.3, 0.3, "gain", where);
+        const double peak = m.peak > 0 ? m.peak : 1;
+        add("sensor_offset", id, "an offset of " + where, calibration("offset"), "offset", 0.01 * peak, -0.3 * peak,
+            0.3 * peak, "offset", where);
+        for (const MeasuredQuantity& s : measured) {
+            if (&s == &m || transducer(s.quantity) != transducer(m.quantity)) continue;
+            std::string cdim;
+            double probe = 0, bound = 0;
+            if (!crossTalkDimension(dim, dimensionOf(s.unit), cdim, probe, bound)) continue;
+            const std::string src = s.quantity.substr(s.quantity.rfind('.') + 1);
+            add("cross_talk", id + "<-" + src, "part of " + s.quantity + " read by " + m.quantity,
+                element("sensor_cross_talk", "family_" + safe + "_from_" + src, {{"quantity", m.quantity}, {"source", s.quantity}},
+                        {siParameter("coefficient", 0, cdim)}),
+                "coefficient", probe, -bound, bound, "cross-talk", where + " (from " + s.quantity + ")");
+        }
+    }
+    return out;
+}
+
+}  // namespace thorlx::diagnose

@@ -1,0 +1,98 @@
+#include "thorlx/diagnose/noise_floor.h"
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <string>
+
+#include "thorlx/error.h"
+#include "thorlx/signal/cfc_filter.h"
+
+namespace thorlx::diagnose {
+
+namespace {
+
+// Impulse response of the zero-phase CFC filter (centred), long enough to have decayed.
+std::vector<double> impulseResponse(double dt, int cfc) {
+    const std::size_t n = 8193;
+    std::vector<double> x(n, 0.0);
+    x[n / 2] = 1.0;
+    return signal::filterCfc(x, dt, cfc);
+}
+
+// |sum_n h_n exp(-i 2 pi f n dt)|^2: the filter's power gain at f.
+double powerGain(const std::vector<double>& h, double f, double dt) {
+    std::complex<double> s = 0;
+    const std::complex<double> step = std::polar(1.0, -2 * M_PI * f * dt);
+    std::complex<double> z = 1;
+    for (double v : h) {
+        s += v * z;
+        z *= step;
+    }
+    return std::norm(s);
+}
+
+}  // namespace
+
+NoiseEstimate estimateNoise(const std::vector<double>& residual, double dt, int cfc) {
+    const std::size_t n = residual.size();
+    if (n < 64) throw Error("noise floor: needs at least 64 samples, got " + std::to_string(n));
+    if (!(dt > 0)) throw Error("noise floor: the sampling interval must be positive");
+    for (std::size_t i = 0; i < n; ++i)
+        if (!std::isfinite(residual[i]))
+            throw Error("noise floor: sample " + std::to_string(i) + " is not finite");
+    // Detrend (least-squares line), then a Hann window.
+    double st = 0, sx = 0, stt = 0, stx = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        const double t = double(i);
+        st += t; sx += residual[i]; stt += t * t; stx += t * residual[i];
+    }
+    const double slope = (n * stx - st * sx) / (n * stt - st * st), icpt = (sx - slope * st) / n;
+    std::vector<double> x(n);
+    double wsum2 = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        const double w = 0.5 - 0.5 * std::cos(2 * M_PI * double(i) / double(n - 1));
+        x[i] = w * (residual[i] - icpt - slope * double(i));
+        wsum2 += w * w;
+    }
+    const double fs = 1 / dt, df = fs / double(n);
+    std::vector<double> h;
+    double lo = fs / 8, hi = fs / 2, h2 = 1;
+    if (cfc > 0) {
+        h = impulseResponse(dt, cfc);
+        h2 = 0;
+        for (double v : h) h2 += v * v;
+        lo = 2 * (5.0 / 3.0) * cfc;  // J211: the CFC's -3 dB corner is 5/3 CFC Hz
+        // Upper edge: where the gain has fallen to 1e-8 (beyond, the record's rounding dominates).
+        hi = lo;
+        while (hi + df < fs / 2 && powerGain(h, hi, dt) > 1e-8) hi += df;
+    }
+    std::vector<double> ratio;
+    for (std::size_t k = std::size_t(std::ceil(lo / df)); double(k) * df <= hi && k < n / 2; ++k) {
+        const double f = double(k) * df;
+        std::complex<double> s = 0;
+        const std::complex<double> step = std::polar(1.0, -2 * M_PI * double(k) / double(n));
+        std::complex<double> z = 1;
+        for (std::size_t i = 0; i < n; ++i) {
+            s += x[i] * z;
+            z *= step;
+        }
+        const double p = std::norm(s) / wsum2;  // E[p] = sigma_w^2 G(f) for noise white before the filter
+        const double g = cfc > 0 ? powerGain(h, f, dt) : 1.0;
+        ratio.push_back(p / g);
+    }
+    if (ratio.size() < 8)
+        throw Error("noise floor: the record is too short (" + std::to_string(n) + " samples) to read the noise above " +
+                    std::to_string(int(lo)) + " Hz");
+    std::nth_element(ratio.begin(), ratio.begin() + long(ratio.size() / 2), ratio.end());
+    const double white_var = ratio[ratio.size() / 2] / std::log(2.0);
+    NoiseEstimate e;
+    e.white_sigma = std::sqrt(white_var);
+    e.sigma = e.white_sigma * std::sqrt(h2);
+    e.band_low_hz = lo;
+    e.band_high_hz = hi;
+    e.bins = int(ratio.size());
+    return e;
+}
+
+}  // namespace thorlx::diagnose

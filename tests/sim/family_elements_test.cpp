@@ -1,0 +1,156 @@
+// The elements behind the diagnosis's generic families (discrepancy_families.h):
+// at zero strength each is the base model bit for bit; switched on, each changes
+// what it should, the energy balance still closes, and bad entries are refused
+// by name.
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "sim_test_support.h"
+#include "thorlx/diagnose/discrepancy_families.h"
+#include "thorlx/error.h"
+
+using namespace thorlx;
+using namespace thorlx::test;
+
+namespace {
+
+RunResult runWith(const Scenario& sc, const std::vector<ForceElementDescription>& extra, double duration = 0.04) {
+    const ModelDescription m = readModelFile(sourcePath("models/thorlx_left.urdf"));
+    LegConfiguration cfg = sc.leg;
+    cfg.extra_forces = extra;
+    const Leg leg(m, cfg);
+    RunOptions o;
+    o.duration = duration;
+    o.output_rate = sc.output_rate;
+    o.solver = sc.solver;
+    RunResult r = simulate(leg, bundledTable(), o);
+    if (!r.completed) throw Error(r.failure);
+    return r;
+}
+
+bool bitIdentical(const RunResult& a, const RunResult& b) {
+    if (a.channels.channels.size() != b.channels.channels.size()) return false;
+    for (std::size_t k = 0; k < a.channels.channels.size(); ++k)
+        if (a.channels.channels[k].values != b.channels.channels[k].values) return false;
+    return true;
+}
+
+ForceElementDescription withStrength(ForceElementDescription fe, const std::string& param, double v) {
+    fe.params.at(param).value = v;
+    return fe;
+}
+
+const diagnose::CandidateEffect& family(const std::vector<diagnose::CandidateEffect>& fs, const std::string& name) {
+    for (const auto& f : fs)
+        if (f.name == name) return f;
+    throw std::runtime_error("no family " + name);
+}
+
+std::vector<diagnose::CandidateEffect> families() {
+    const ModelDescription m = readModelFile(sourcePath("models/thorlx_left.urdf"));
+    return diagnose::discrepancyFamilies(m, {{"lower_load_cell.My", "Nm", 100}, {"lower_load_cell.Fz", "N", 3000},
+                                             {"lower_load_cell.Fx", "N", 500}});
+}
+
+}  // namespace
+
+TEST(FamilyElements, EveryFamilyAtZeroIsTheBaseModelBitForBit) {
+    const Scenario sc = bundledScenario("ball3");
+    const RunResult base = runWith(sc, {}, 0.02);
+    for (const auto& f : families()) {
+        ASSERT_EQ(f.adds.size(), 1u) << f.name;
+        EXPECT_TRUE(bitIdentical(base, runWith(sc, f.adds, 0.02))) << f.name;
+    }
+}
+
+TEST(FamilyElements, EveryFamilyAtItsProbeChangesSomethingAndKeepsTheBalance) {
+    const Scenario ball = bundledScenario("ball3");
+    const RunResult base = runWith(ball, {}, 0.02);
+    for (const auto& f : families()) {
+        if (f.family == "stop_free_play" || f.family == "stop_shift" || f.family.rfind("stop_scale", 0) == 0)
+            if (f.name.find("dorsi") == std::string::npos) continue;  // the ball test turns the dorsi axis only
+        if (f.where.find("tibia_slider") != std::string::npos) continue;  // locked in the ball tests
+        const ForceElementDescription& fe = f.adds.front();
+        const std::string param = f.strength.substr(fe.name.size() + 1);
+        const RunResult r = runWith(ball, {withStrength(fe, param, f.probe)}, 0.02);
+        EXPECT_FALSE(bitIdentical(base, r)) << f.name << " at its probe changed nothing";
+        EXPECT_LT(r.energy_error, 1e-3) << f.name;
+    }
+}
+
+TEST(FamilyElements, FreePlayLeavesTheStopSilentInsideTheBand) {
+    // The quasi-static eversion test: within +-free play the stop's elastic moment is gone.
+    const Scenario sc = bundledScenario("cert_inversion_eversion");
+    ForceElementDescription fe = family(families(), "stop_free_play:ankle_eversion_soft_stop").adds.front();
+    fe.params.at("free_play").value = 0.05;
+    const RunResult base = runWith(sc, {}, 0.5), worn = runWith(sc, {fe}, 0.5);
+    const auto& a0 = channelOf(base, "ankle_eversion.angle");
+    const auto& a1 = channelOf(worn, "ankle_eversion.angle");
+    // The same moment history turns the worn ankle further: by the free play, once the stop bears.
+    EXPECT_GT(maxOf(a1), maxOf(a0) + 0.04);
+    EXPECT_LT(worn.energy_error, 1e-3);
+}
+
+TEST(FamilyElements, AMountComplianceLetsTheKneeGiveAndStoresEnergy) {
+    const Scenario sc = bundledScenario("heel1");
+    ForceElementDescription fe = family(families(), "series_compliance:knee_mount_z").adds.front();
+    fe.params.at("compliance").value = 5e-7;
+    const RunResult r = runWith(sc, {fe});
+    EXPECT_LT(r.energy_error, 1e-3);
+    const RunResult base = runWith(sc, {});
+    // A softer load path: the peak axial force falls.
+    EXPECT_LT(std::abs(minOf(channelOf(r, "lower_load_cell.Fz"))), std::abs(minOf(channelOf(base, "lower_load_cell.Fz"))));
+}
+
+TEST(FamilyElements, CrossTalkAddsTheSourceReading) {
+    const Scenario sc = bundledScenario("heel1");
+    ForceElementDescription fe = family(families(), "cross_talk:lower_load_cell.My<-Fz").adds.front();
+    fe.params.at("coefficient").value = 0.01;
+    const RunResult base = runWith(sc, {}), r = runWith(sc, {fe});
+    const auto& my0 = channelOf(base, "lower_load_cell.My");
+    const auto& my1 = channelOf(r, "lower_load_cell.My");
+    const auto& fz = channelOf(base, "lower_load_cell.Fz");
+    for (std::size_t i = 0; i < my0.size(); i += 50) EXPECT_NEAR(my1[i], my0[i] + 0.01 * fz[i], 1e-9 * (1 + std::abs(fz[i])));
+}
+
+TEST(FamilyElements, BadEntriesAreRefusedByName) {
+    const Scenario sc = bundledScenario("heel1");
+    const auto fs = families();
+    auto expectError = [&](ForceElementDescription fe, const std::string& fragment) {
+        try {
+            runWith(sc, {fe}, 0.001);
+            ADD_FAILURE() << "accepted: " << fragment;
+        } catch (const Error& e) {
+            EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+            EXPECT_NE(std::string(e.what()).find(fe.name), std::string::npos) << e.what();
+        }
+    };
+    ForceElementDescription mount = family(fs, "series_compliance:knee_mount_z").adds.front();
+    mount.params.at("compliance").value = 1e-7;
+    mount.refs["axis"] = "w";
+    expectError(mount, "attribute 'axis' must be x, y or z");
+    ForceElementDescription stop = family(fs, "stop_free_play:ankle_dorsi_soft_stop").adds.front();
+    stop.refs["stop"] = "heel_pad";
+    expectError(stop, "is not an ankle_soft_stop");
+    ForceElementDescription play = family(fs, "stop_free_play:ankle_dorsi_soft_stop").adds.front();
+    play.params.at("free_play").value = -0.1;
+    expectError(play, "free_play");
+    ForceElementDescription ct = family(fs, "cross_talk:lower_load_cell.My<-Fz").adds.front();
+    ct.refs["source"] = "lower_load_cell.My";
+    ct.params.at("coefficient").value = 0.01;
+    expectError(ct, "cannot pick itself up");
+    // A compliant fixture on a test that moves the knee.
+    Scenario sled = bundledScenario("sled_deceleration");
+    mount.refs["axis"] = "x";
+    const ModelDescription m = readModelFile(sourcePath("models/thorlx_left.urdf"));
+    LegConfiguration cfg = sled.leg;
+    cfg.extra_forces = {mount};
+    try {
+        const Leg leg(m, cfg);
+        ADD_FAILURE() << "a compliant fixture on a moving knee was accepted";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("moves the knee"), std::string::npos) << e.what();
+    }
+}
