@@ -187,7 +187,14 @@ public:
             params.push_back(strengthParameter(c.effect, c.strength != 0 ? c.strength : c.effect.probe));
             const Blocks blocks = withParameters(params, c.effect);
             say("refitting with " + c.effect.name);
-            calibrate::CalibrationResult rf = calibrate::fitParameters(params, view(blocks), o_.fit);
+            calibrate::CalibrationResult rf;
+            try {
+                rf = calibrate::fitParameters(params, view(blocks), o_.fit);
+            } catch (const std::exception& ex) {  // e.g. the screening's strength is where the leg cannot run
+                c.verdict = std::string("could not be refitted: ") + ex.what();
+                say(c.effect.name + ": " + c.verdict);
+                continue;
+            }
             d_.simulations += rf.evaluations;
             c.error_after_refit = rf.cost_after;
             c.delta_ic = fit_.effective_samples * std::log(rf.cost_after / cost_base) + 2.0;
@@ -313,7 +320,7 @@ std::vector<ChannelNoise> channelNoise(const Blocks& blocks, const std::vector<d
             const std::vector<double> seg(r0.begin() + off + ch.offset, r0.begin() + off + ch.offset + ch.length);
             const NoiseEstimate e = estimateNoise(seg, ch.base.dt, ch.cfc);
             out.push_back({b->name(), ch.code, ch.weight > 0 ? e.sigma / ch.weight : 0, e.sigma, ch.length, e.band_low_hz,
-                           e.band_high_hz});
+                           e.band_high_hz, e.variance});
         }
         off += b->size();
     }
@@ -330,12 +337,12 @@ void locateWorst(const Blocks& blocks, const std::vector<double>& r, const std::
     std::size_t n_index = 0;
     for (const auto& b : blocks) {
         for (const auto& ch : b->channelLayout()) {
-            const double s = noise[n_index++].sigma_residual;
-            if (!(s > 0)) continue;
+            const std::vector<double>& var = noise[n_index++].variance;
+            if (var.size() != std::size_t(ch.length) || !(var[var.size() / 2] > 0)) continue;
             std::vector<double> z(std::size_t(ch.length));
             double excess = 0;
             for (int i = 0; i < ch.length; ++i) {
-                z[std::size_t(i)] = std::pow(r[std::size_t(off + ch.offset + i)] / s, 2);
+                z[std::size_t(i)] = std::pow(r[std::size_t(off + ch.offset + i)], 2) / var[std::size_t(i)];
                 excess += z[std::size_t(i)] - 1;
             }
             if (excess <= best) continue;
@@ -397,7 +404,8 @@ Diagnosis diagnose(const ModelDescription& model, const std::vector<DiagnosisTes
 
     // 1. The noise floor, read from the base residual and held: a property of the data.
     d.noise = channelNoise(base_blocks, r0);
-    for (const ChannelNoise& n : d.noise) d.noise_floor += 0.5 * n.samples * n.sigma_residual * n.sigma_residual;
+    for (const ChannelNoise& n : d.noise)
+        for (double v : n.variance) d.noise_floor += 0.5 * v;
     auto multiple = [&](double cost) { return d.noise_floor > 0 ? cost / d.noise_floor : kNaN; };
     say("noise floor " + std::to_string(d.noise_floor) + " (cost of noise alone); base cost " + fixed(multiple(cost_base), 1) +
         " times it");

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <map>
+#include <mutex>
+#include <tuple>
 #include <string>
 
 #include "thorlx/error.h"
@@ -32,7 +35,37 @@ double powerGain(const std::vector<double>& h, double f, double dt) {
     return std::norm(s);
 }
 
+// sum_j A_ij^2 for the filter as applied to an n-sample record (A: filterCfc, padding
+// included), i.e. the variance at each sample of unit white noise after it. Computed
+// column by column, once per (n, dt, cfc): the records of a diagnosis share one length.
+std::vector<double> processingGain(std::size_t n, double dt, int cfc) {
+    if (cfc <= 0) return std::vector<double>(n, 1.0);
+    static std::mutex m;
+    static std::map<std::tuple<std::size_t, double, int>, std::vector<double>> cache;
+    const auto key = std::make_tuple(n, dt, cfc);
+    {
+        std::lock_guard<std::mutex> lock(m);
+        auto it = cache.find(key);
+        if (it != cache.end()) return it->second;
+    }
+    std::vector<double> gain(n, 0.0), e(n, 0.0);
+    for (std::size_t j = 0; j < n; ++j) {
+        e[j] = 1;
+        const std::vector<double> col = signal::filterCfc(e, dt, cfc);
+        e[j] = 0;
+        for (std::size_t i = 0; i < n; ++i) gain[i] += col[i] * col[i];
+    }
+    std::lock_guard<std::mutex> lock(m);
+    return cache.emplace(key, std::move(gain)).first->second;
+}
+
 }  // namespace
+
+double NoiseEstimate::sumOfSquares() const {
+    double s = 0;
+    for (double v : variance) s += v;
+    return s;
+}
 
 NoiseEstimate estimateNoise(const std::vector<double>& residual, double dt, int cfc) {
     const std::size_t n = residual.size();
@@ -92,6 +125,8 @@ NoiseEstimate estimateNoise(const std::vector<double>& residual, double dt, int 
     e.band_low_hz = lo;
     e.band_high_hz = hi;
     e.bins = int(ratio.size());
+    e.variance = processingGain(n, dt, cfc);
+    for (double& v : e.variance) v *= white_var;
     return e;
 }
 

@@ -97,6 +97,9 @@ struct ChannelNoise {
     double sigma_residual = 0;  ///< the same in residual units (weighted)
     int samples = 0;
     double band_low_hz = 0, band_high_hz = 0;
+    /// The noise's variance at each sample (residual units squared), the filter's
+    /// end effects included: what noise alone leaves, sample by sample.
+    std::vector<double> variance;
 };
 
 struct DiagnosisStep {

@@ -18,6 +18,14 @@
 /// noise's standard deviation after the filter is sigma_w sqrt(sum h_n^2).
 /// An error with much power in the upper band (a step, a kink at speed) raises
 /// the estimate: the floor is then conservative, never lower than the noise.
+///
+/// The noise is not stationary at the ends of a record: J211's end padding
+/// (mirrored about the end value) carries the end samples' unfiltered noise
+/// into the first and last few milliseconds, several times the interior's. The
+/// floor therefore uses the variance each sample's noise has after the filter
+/// as applied (filterCfc with its padding, a linear map A on the record:
+/// var_i = sigma_w^2 sum_j A_ij^2), so that the floor is the cost noise alone
+/// leaves, ends included.
 /// Assumptions written down: noise white before the filter, stationary over
 /// the record; a lab with pre-event samples or repeated tests can measure it
 /// there instead (noise_sigma in the diagnosis options overrides the estimate).
@@ -32,6 +40,10 @@ struct NoiseEstimate {
     double white_sigma = 0;  ///< standard deviation before the filter (sigma_w)
     double band_low_hz = 0, band_high_hz = 0;  ///< the band the floor was read in
     int bins = 0;            ///< periodogram bins in that band
+    /// Variance of the noise at each sample, after the filter with its end padding
+    /// (residual units squared); its sum is the expected sum of squares of pure noise.
+    std::vector<double> variance;
+    double sumOfSquares() const;
 };
 
 /// The noise in @p residual (uniform samples, period @p dt_s), which passed an
