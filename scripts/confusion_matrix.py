@@ -1,10 +1,11 @@
 #!/usr/bin/env python3
-"""Assembles the confusion matrix of the hidden-effect tests (tests/diagnose/
-hidden_effect_matrix_test.cpp) from the rows they write, as Markdown.
+"""Assembles the confusion matrices of the hidden-effect tests from the rows they
+write, as Markdown: the catalogue's (tests/diagnose/hidden_effect_matrix_test.cpp)
+and the generic families' (tests/diagnose/family_effect_test.cpp, rows family_*.json).
 
 usage: scripts/confusion_matrix.py ROW_DIR > docs/diagnose_confusion.md
 ROW_DIR is build/release/artifacts/confusion after
-  ctest --preset release -R HiddenEffect
+  ctest --preset release -R "diagnose_hidden_effect_matrix|diagnose_families"
 """
 import json
 import pathlib
@@ -15,7 +16,8 @@ def main():
     if len(sys.argv) != 2:
         sys.exit(__doc__)
     rows_dir = pathlib.Path(sys.argv[1])
-    rows = [json.loads(p.read_text()) for p in sorted(rows_dir.glob("*.json"))]
+    rows = [json.loads(p.read_text()) for p in sorted(rows_dir.glob("*.json")) if not p.name.startswith("family_")]
+    family_rows = [json.loads(p.read_text()) for p in sorted(rows_dir.glob("family_*.json"))]
     if not rows:
         sys.exit(f"confusion_matrix.py: no rows (*.json) in {rows_dir}: run the HiddenEffect tests first")
     # Catalogue order is the test's order; keep the hidden effects in file order of the test (by name here).
@@ -47,7 +49,35 @@ def main():
         summary += "; the others show the effect the diagnosis took first (a documented look-alike, see diagnose.md)"
     out += ["", summary + ". Noise floor: the cost at the truth itself (every hidden value as in the truth); "
             "final / floor below 1 is the fit absorbing part of the noise with its extra parameter."]
+    out += families(family_rows)
     print("\n".join(out))
+
+
+def families(rows):
+    """The families' matrix: rows the hidden (uncatalogued) effect, columns the family accepted first."""
+    if not rows:
+        return []
+    expected = [r["expected"] for r in rows]
+    columns = expected + sorted({r["first"] for r in rows} - set(expected))
+    out = ["", "## Effects outside the catalogue: the generic families", "",
+           "Generated from `tests/diagnose/family_effect_test.cpp`: each hidden effect is an element only the truth has "
+           "(no model entry describes it), in data made like the bundled measurements; the diagnosis screens the "
+           "catalogue first, then the families of the model's structure, and accepts at most one. Rows: the hidden "
+           "effect. Columns: what the diagnosis accepted first.", ""]
+    out.append("| hidden \\ accepted | " + " | ".join(columns) + " |")
+    out.append("|---|" + "---|" * len(columns))
+    for r in rows:
+        cells = ["**1**" if r["first"] == c and c == r["expected"] else ("1" if r["first"] == c else "·") for c in columns]
+        out.append(f"| {r['hidden']} | " + " | ".join(cells) + " |")
+    out += ["", "| hidden effect | tests | true strength | fitted (error) | cost base → final | floor (truth / read from data) "
+            "| final / floor | ISO/TS 18571 before → after | what remains | wall s |", "|---|---|---|---|---|---|---|---|---|---|"]
+    for r in rows:
+        t, f = r["true_strength"], r["fitted_strength"]
+        err = f"{f:.4g} ({100 * (f - t) / t:+.1f} %)" if r["first"] == r["expected"] else "—"
+        out.append(f"| {r['hidden']} | {', '.join(r['tests'])} | {t:.4g} | {err} | {r['cost_base']:.4g} → {r['cost_final']:.4g} | "
+                   f"{r['noise_floor']:.4g} / {r['noise_floor_estimated']:.4g} | {r['cost_final'] / r['noise_floor']:.2f} | "
+                   f"{r['iso_before']:.4f} → {r['iso_after']:.4f} | {r['residual_kind']} | {r['wall_s']:.0f} |")
+    return out
 
 
 if __name__ == "__main__":

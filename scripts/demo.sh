@@ -41,6 +41,9 @@ d = json.load(open(f"{out}/diagnose/diagnosis.json"))
 tot = lambda j: {t["test"]: t["iso_total"] for t in j["tests"]}
 tb, ta = tot(b), tot(a)
 print("accepted effects:", ", ".join(d["accepted"]) or "none")
+for s in d["steps"]:
+    print(f"  {s['label']:<40} cost {s['cost']:.4g} = {s['floor_multiple']:.2f} x the noise floor")
+print(f"what remains: {d['residual_kind']['kind']} ({d['residual_kind']['where']})")
 print(f"{'test':<12}{'ISO before':>12}{'ISO after':>12}")
 for t in tb:
     print(f"{t:<12}{tb[t]:>12.4f}{ta.get(t, float('nan')):>12.4f}")

@@ -8,6 +8,7 @@
 // OUTDIR/diagnosis.json and OUTDIR/<model>_diagnosed.urdf (the accepted effects
 // switched on and calibrated, base parameters refitted).
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <memory>
@@ -26,6 +27,7 @@
 #include "thorlx/compare/measurement_set.h"
 #include "thorlx/diagnose/diagnosis.h"
 #include "thorlx/error.h"
+#include "thorlx/scenario.h"
 #include "thorlx/stream/lcm_channel_publisher.h"
 
 namespace fs = std::filesystem;
@@ -37,10 +39,18 @@ const char* kDefaultBase =
     "tibia_compliance_spring.K0,heel_pad.stiffness,ball_of_foot_skin.stiffness,ankle_dorsi_soft_stop.moment_scale,"
     "achilles_cable.force_scale,achilles_cable.damping";
 json num(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
+json excited(const std::vector<diagnose::Excitation>& ex) {
+    json a = json::array();
+    for (const auto& e : ex) a.push_back({{"scenario", e.scenario}, {"channel", e.channel}, {"visibility", e.visibility}});
+    return a;
+}
 }  // namespace
 
 int main(int argc, char** argv) {
     std::string model_path, out, base = kDefaultBase, scenario_dir = dataRoot() + "/data/scenarios", lcm_url;
+    std::string excite_dir = dataRoot() + "/data/scenarios";  // scenarios to name for what the tests cannot see
+    bool families = true;
     std::vector<std::string> dirs;
     diagnose::DiagnosisOptions o;
     try {
@@ -55,11 +65,17 @@ int main(int argc, char** argv) {
             else if (a == "--base") base = next();
             else if (a == "--scenarios") scenario_dir = next();
             else if (a == "--max-effects") o.max_effects = std::stoi(next());
+            else if (a == "--excite") excite_dir = next();
+            else if (a == "--no-excite") excite_dir.clear();
+            else if (a == "--no-families") families = false;
             else if (a == "--lcm") lcm_url = next();  // stream each step as an LCM progress message
             else if (a == "--measurements") { while (i + 1 < argc && argv[i + 1][0] != '-') dirs.push_back(argv[++i]); }
             else if (a == "-h" || a == "--help") {
                 std::cout << "usage: thorlx-diagnose --model MODEL --measurements DIR [DIR ...] --out OUTDIR "
-                             "[--base NAME,...] [--scenarios DIR] [--max-effects N] [--lcm URL]\n";
+                             "[--base NAME,...] [--scenarios DIR] [--max-effects N] [--no-families] [--excite DIR | --no-excite] "
+                             "[--lcm URL]\n"
+                             "  --no-families  the named catalogue only (no generic discrepancy families)\n"
+                             "  --excite DIR   scenarios to rank for effects the tests cannot see (default: the bundled ones)\n";
                 return 0;
             } else throw Error("unknown option " + a);
         }
@@ -70,6 +86,15 @@ int main(int argc, char** argv) {
         std::stringstream ss(base);
         for (std::string n; std::getline(ss, n, ',');) o.base_parameters.push_back(n);
         o.fit.max_iterations = 15;
+        o.families = families;
+        if (!excite_dir.empty()) {
+            if (!fs::is_directory(excite_dir)) throw Error("--excite " + excite_dir + ": no such directory");
+            std::vector<fs::path> files;
+            for (const auto& e : fs::directory_iterator(excite_dir))
+                if (e.path().extension() == ".json") files.push_back(e.path());
+            std::sort(files.begin(), files.end());
+            for (const auto& f : files) o.excitation_scenarios.push_back(readScenarioFile(f.string()));
+        }
         std::unique_ptr<stream::LcmChannelPublisher> publisher;
         const std::string stream_id = stream::makeRunId("diagnose");
         if (!lcm_url.empty()) {
@@ -105,11 +130,17 @@ int main(int argc, char** argv) {
         calibrate::writeModelFileWithUpdates(model_path, updates, model_out.string(), additions);
 
         json cands = json::array();
-        std::printf("\n%-26s %8s %8s %12s %10s %12s %11s  %s\n", "candidate", "share%", "surv.", "err.refit", "dIC",
+        // The terminal shows what was refitted and the best screened; diagnosis.json has them all.
+        const std::size_t shown_max = 20;
+        std::size_t shown = 0;
+        std::printf("\n%-40s %8s %8s %12s %10s %12s %11s  %s\n", "candidate", "share%", "surv.", "err.refit", "dIC",
                     "strength", "stderr", "verdict");
         for (const auto& c : d.candidates) {
-            std::printf("%-26s %8.1f %8.2f %12.4g %10.4g %12.4g %11.3g  %s\n", c.effect.name.c_str(), 100 * c.explained_share,
-                        c.survival, c.error_after_refit, c.delta_ic, c.strength, c.strength_stderr, c.verdict.c_str());
+            if (c.refitted || c.accepted || shown < shown_max) {
+                ++shown;
+                std::printf("%-40s %8.1f %8.2f %12.4g %10.4g %12.4g %11.3g  %s\n", c.effect.name.c_str(), 100 * c.explained_share,
+                            c.survival, c.error_after_refit, c.delta_ic, c.strength, c.strength_stderr, c.verdict.c_str());
+            }
             cands.push_back({{"effect", c.effect.name}, {"explained_share", c.explained_share},
                              {"error_after_refit", num(c.error_after_refit)}, {"delta_ic", num(c.delta_ic)},
                              {"strength", num(c.strength)}, {"strength_stderr", c.refitted ? num(c.strength_stderr) : json(nullptr)},
@@ -119,11 +150,22 @@ int main(int argc, char** argv) {
                              {"lookalikes", c.lookalikes}, {"documented_lookalikes", c.effect.lookalikes},
                              {"kind", c.effect.kind}, {"where", c.effect.where},
                              {"evidence", {{"tests", c.evidence_tests}, {"channels", c.evidence_channels}}},
-                             {"held_out_test", c.held_out_test}, {"held_out_improves", c.held_out_improves}});
+                             {"held_out_test", c.held_out_test}, {"held_out_improves", c.held_out_improves},
+                             {"family", c.effect.family}, {"excited_by", excited(c.excited_by)}});
         }
+        if (shown < d.candidates.size())
+            std::printf("(%zu more screened, in diagnosis.json)\n", d.candidates.size() - shown);
         json steps = json::array();
         for (const auto& s : d.steps)
             steps.push_back({{"label", s.label}, {"cost", s.cost}, {"iso_total", s.iso_total}, {"floor_multiple", num(s.floor_multiple)}});
+        json located = json::array();
+        for (const auto& l : d.located) {
+            json law = json::array();
+            for (const auto& t : l.law)
+                law.push_back({{"feature", t.feature}, {"coefficient", t.coefficient}, {"interval_90", {t.low, t.high}}});
+            located.push_back({{"test", l.test}, {"joint", l.joint}, {"explained_share", l.explained_share}, {"kind", l.kind},
+                               {"law", law}, {"law_r2", l.law_r2}, {"time_s", l.time}, {"force", l.force}});
+        }
         json noise = json::array();
         for (const auto& n : d.noise)
             noise.push_back({{"test", n.test}, {"channel", n.channel}, {"sigma", n.sigma}, {"samples", n.samples},
@@ -139,7 +181,7 @@ int main(int argc, char** argv) {
                                            {"test", d.residual_kind.test}, {"channel", d.residual_kind.channel},
                                            {"window_s", {d.residual_kind.window_start, d.residual_kind.window_end}},
                                            {"window_multiple", num(d.residual_kind.window_multiple)}}},
-                        {"noise_floor", d.noise_floor}, {"noise", noise}, {"model_entries", entries},
+                        {"noise_floor", d.noise_floor}, {"noise", noise}, {"model_entries", entries}, {"located", located},
                         {"model_out", model_out.string()}, {"steps", steps}, {"simulations", d.simulations},
                         {"effective_samples", d.effective_samples}, {"wall_s", d.wall_s}};
         const fs::path tmp = fs::path(out) / "diagnosis.json.tmp";
@@ -155,6 +197,11 @@ int main(int argc, char** argv) {
             std::printf("model entry for %s (in the diagnosed model file):\n%s", e["effect"].get<std::string>().c_str(),
                         e["model_entry"].get<std::string>().c_str());
         std::printf("what remains: %s at %s\n", d.residual_kind.kind.c_str(), d.residual_kind.where.c_str());
+        for (std::size_t i = 0; i < std::min<std::size_t>(3, d.located.size()); ++i) {
+            const auto& l = d.located[i];
+            std::printf("  a force on joint %-16s explains %5.1f %% of %s's residual%s%s\n", l.joint.c_str(), 100 * l.explained_share,
+                        l.test.c_str(), l.kind.empty() ? "" : ", ", l.kind.c_str());
+        }
         std::printf("model with the accepted effects: %s   (%ld simulations, %.1f s)\n", model_out.c_str(), d.simulations, d.wall_s);
         return 0;
     } catch (const std::exception& e) {

@@ -139,6 +139,40 @@ TEST(ModelFileWriter, ChangesOnlyTheFittedValuesAndTheirSource) {
     EXPECT_EQ(differing, 2);
 }
 
+// A diagnosis's accepted family comes out as a new entry at its fitted value; the
+// file's own lines still change only where a value changed.
+TEST(ModelFileWriter, AppendsAddedElementsAtTheirFittedValues) {
+    const std::string in = std::string(THORLX_SOURCE_DIR) + "/models/thorlx_left.urdf";
+    const std::string out = (std::filesystem::temp_directory_path() / "thorlx_writer_added.urdf").string();
+    ForceElementDescription fe;
+    fe.type = "soft_stop_deviation";
+    fe.name = "worn_eversion_stop";
+    fe.refs["stop"] = "ankle_eversion_soft_stop";
+    for (const char* n : {"free_play", "shift"}) fe.params[n] = Parameter{n, 0, 0, "rad", "rad", "family", 0};
+    for (const char* n : {"positive_scale_error", "negative_scale_error"}) fe.params[n] = Parameter{n, 0, 0, "1", "1", "family", 0};
+    writeModelFileWithUpdates(in, {{"worn_eversion_stop.free_play", {0.031, "fitted by thorlx-diagnose (test)"}},
+                                   {"achilles_cable.preload", {42.0, "fitted (test)"}}},
+                              out, {fe});
+    const ModelDescription m = readModelFile(out);
+    EXPECT_DOUBLE_EQ(m.parameterByPath("worn_eversion_stop.free_play").value, 0.031);
+    EXPECT_EQ(m.parameterByPath("worn_eversion_stop.free_play").source, "fitted by thorlx-diagnose (test)");
+    EXPECT_EQ(m.findForce("worn_eversion_stop")->refs.at("stop"), "ankle_eversion_soft_stop");
+    std::ifstream a(in), b(out);
+    int differing = 0, lines_in = 0, lines_out = 0;
+    std::vector<std::string> la, lb;
+    for (std::string l; std::getline(a, l);) la.push_back(l);
+    for (std::string l; std::getline(b, l);) lb.push_back(l);
+    lines_in = int(la.size());
+    lines_out = int(lb.size());
+    EXPECT_EQ(lines_out, lines_in + 6);  // the element: its opening, four parameters, its closing
+    for (int i = 0; i + 1 < lines_in; ++i) differing += la[std::size_t(i)] != lb[std::size_t(i)];
+    EXPECT_EQ(differing, 1);  // the preload
+    EXPECT_NE(lb.back().find("</robot>"), std::string::npos);
+    // A name the file already has is refused.
+    fe.name = "achilles_cable";
+    EXPECT_THROW(writeModelFileWithUpdates(in, {}, out, {fe}), Error);
+}
+
 #include "thorlx/calibrate/test_residual.h"
 #include "thorlx/compare/measurement_set.h"
 #include "thorlx/io/iso_mme.h"

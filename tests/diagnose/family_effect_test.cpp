@@ -1,7 +1,7 @@
 // Hidden effects that are NOT entries of the named catalogue: each is an element
-// only the truth has (a compliant knee fixture, a dead band in a stop, cross-talk
-// in a load cell, a softer side of a stop, a gain error of a channel the
-// catalogue has no entry for), in data made like the bundled measurements (1 %
+// only the truth has (a compliant knee fixture, cross-talk in a load cell, a dead
+// band in a stop, a heavier foot, a late channel, a faster impactor, a gain error
+// of a channel the catalogue has no entry for), in data made like the bundled measurements (1 %
 // noise, CFC 60, base parameters a few percent off). The diagnosis, falling back
 // on the generic families of the model's structure, must accept the family of
 // the right kind at the right place, recover its strength within 20 %, bring the
@@ -46,6 +46,18 @@ const std::vector<FamilyCase>& cases() {
          siElement("soft_stop_deviation", "worn", {{"stop", "ankle_eversion_soft_stop"}},
                    {{"free_play", 0.035, "rad"}, {"shift", 0, "rad"}, {"positive_scale_error", 0, "1"}, {"negative_scale_error", 0, "1"}}),
          "free_play", "stop_free_play:ankle_eversion_soft_stop", {"quick_inversion_eversion", "quick_inversion_eversion_low"}},
+        // The foot 25 % heavier than the model's (its mass and inertia alike).
+        {"heavier_foot", siElement("link_mass_error", "foot_mass", {{"link", "foot"}}, {{"scale_error", 0.25, "1"}}),
+         "scale_error", "mass_error:foot", {"ball3", "heel1"}},
+        // The lower cell's Fz channel 0.5 ms late (an amplifier's group delay).
+        {"lower_cell_fz_lag",
+         siElement("sensor_dynamics", "delay", {{"quantity", "lower_load_cell.Fz"}}, {{"lag", 5e-4, "s"}, {"time_constant", 0, "s"}}),
+         "lag", "sensor_lag:lower_load_cell.Fz", {"heel1", "heel2"}},
+        // The impactor 0.2 m/s faster than the scenarios say.
+        {"faster_impactor",
+         siElement("impactor_deviation", "speed", {}, {{"mass_error", 0, "kg"}, {"speed_error", 0.2, "m/s"},
+                                                      {"aim_offset_x", 0, "m"}, {"aim_offset_y", 0, "m"}}),
+         "speed_error", "setup:impactor_speed", {"ball3", "heel1"}},
         // The upper cell's Fz reading 6 % high (the catalogue's gains are the lower and Achilles cells').
         {"upper_cell_gain",
          siElement("sensor_calibration", "gain", {{"quantity", "upper_load_cell.Fz"}}, {{"offset", 0, "N"}, {"gain_error", 0.06, "1"}}),

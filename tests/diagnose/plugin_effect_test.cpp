@@ -83,3 +83,22 @@ TEST(DiagnosePluginEffect, AcceptsThePluginEffectOnceItIsACandidate) {
     EXPECT_NEAR(candidate(d, "tibia_bushing_damping").strength, kHiddenDamping, 0.2 * kHiddenDamping);
     EXPECT_LT(d.steps.back().cost, 0.5 * d.steps.front().cost);
 }
+
+// Without the families, the locator finds where and what from the residual alone: a
+// missing force on the tibia slider proportional to its rate (f = -c dq/dt).
+TEST(DiagnosePluginEffect, LocatesTheMissingForceAndItsLawWithoutAList) {
+    HiddenCase c = bushingCase();
+    c.families = false;
+    const diagnose::Diagnosis d = runHiddenCase(c, "plugin_located");
+    ASSERT_FALSE(d.located.empty()) << d.residual_kind.kind << " at " << d.residual_kind.where;
+    const diagnose::LocatedDiscrepancy& l = d.located.front();
+    EXPECT_EQ(l.joint, "tibia_slider");
+    EXPECT_GT(l.explained_share, 0.5);
+    EXPECT_EQ(l.kind, "damping-like") << d.residual_kind.where;
+    ASSERT_FALSE(l.law.empty());
+    EXPECT_EQ(l.law.front().feature, "dq/dt");
+    EXPECT_NEAR(l.law.front().coefficient, -kHiddenDamping, 0.2 * kHiddenDamping);
+    EXPECT_LT(l.law.front().low, l.law.front().coefficient);
+    EXPECT_GT(l.law.front().high, l.law.front().coefficient);
+    EXPECT_NE(d.residual_kind.where.find("joint tibia_slider"), std::string::npos) << d.residual_kind.where;
+}

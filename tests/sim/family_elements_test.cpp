@@ -72,6 +72,10 @@ TEST(FamilyElements, EveryFamilyAtItsProbeChangesSomethingAndKeepsTheBalance) {
         if (f.family == "stop_free_play" || f.family == "stop_shift" || f.family.rfind("stop_scale", 0) == 0)
             if (f.name.find("dorsi") == std::string::npos) continue;  // the ball test turns the dorsi axis only
         if (f.where.find("tibia_slider") != std::string::npos) continue;  // locked in the ball tests
+        // In the ball test the tibia is rigid and welded to Ground: the masses above the
+        // lower cell move nothing; the heel pad does not touch; the skin is not fitted.
+        if (f.family == "mass_error" && f.where != "link foot" && f.where.find("ankle") == std::string::npos) continue;
+        if (f.where.find("heel_pad") != std::string::npos) continue;
         const ForceElementDescription& fe = f.adds.front();
         const std::string param = f.strength.substr(fe.name.size() + 1);
         const RunResult r = runWith(ball, {withStrength(fe, param, f.probe)}, 0.02);

@@ -49,7 +49,11 @@ struct ImpactorSpec {
 struct AppliedJointMoment {
     std::string joint;
     std::vector<double> time;    ///< s, increasing
-    std::vector<double> moment;  ///< N m, on the joint's child about the joint axis
+    std::vector<double> moment;  ///< N m, on the joint's child about the joint axis (N along a prismatic one)
+    /// false: a moment from outside on the child (a test machine; revolute joints only);
+    /// true: a generalized force inside the joint, between parent and child, on a revolute
+    /// or prismatic joint (how a diagnosis probes a missing force on a mobility).
+    bool inside_joint = false;
 };
 
 /// A prescribed translation of the knee clevis (a sled, a host's knee motion):
@@ -99,8 +103,11 @@ public:
     const SimTK::SimbodyMatterSubsystem& getMatter() const;
     /// The positioned leg with the impactor at its initial speed, realized to Velocity.
     const SimTK::State& getInitialState() const;
+    /// The model as built: the file's plus the configuration's added elements, overrides applied.
     const ModelDescription& getModel() const;
     const LegConfiguration& getConfiguration() const;
+    /// Whether an element of getModel() is part of this leg (its model option is on).
+    bool isForceEnabled(const ForceElementDescription& fe) const;
 
     /// Total mass of the leg's bodies (impactor excluded), kg.
     double calcLegMass() const;

@@ -134,7 +134,8 @@ class Round {
 public:
     Round(const Blocks& base_blocks, const std::vector<calibrate::CalibrationParameter>& base,
           const calibrate::CalibrationResult& fit, const std::vector<double>& r0, const DiagnosisOptions& o, Diagnosis& d)
-        : blocks_(base_blocks), base_(base), fit_(fit), r0_(r0), o_(o), d_(d), Q_(baseBasis(fit, int(r0.size()), int(base.size()))) {
+        : blocks_(base_blocks), base_(base), fit_(fit), r0_(r0), o_(o), d_(d), Q_(baseBasis(fit, int(r0.size()), int(base.size()))),
+          sample_variance_(r0.empty() ? 0 : 2 * d.noise_floor / double(r0.size())) {
         for (const auto& b : base) values_.push_back(b.start);
     }
 
@@ -149,8 +150,9 @@ public:
             try {
                 std::vector<double> v = values_;
                 v.push_back(e->probe);
-                const Projection pr = project(stacked(with(*e, e->probe), v, d_.simulations), r0_, e->probe, Q_);
+                const Projection pr = project(stacked(with(*e), v, d_.simulations), r0_, e->probe, Q_);
                 judgeScreening(c, pr);
+                c.unseen = c.unseen || std::pow(e->probe, 2) * pr.S.squaredNorm() < sample_variance_;
                 sperp[e->name] = pr.Sp;
             } catch (const std::exception& ex) {
                 c.verdict = std::string("could not be screened: ") + ex.what();
@@ -174,12 +176,15 @@ public:
 
     // Refits the most promising; returns the index of the accepted one with the lowest
     // cost (or -1), its fit in `winner_fit`. Fills every screened result's verdict.
-    int refit(std::vector<CandidateResult>& screened, calibrate::CalibrationResult& winner_fit, const std::function<void(const std::string&)>& say) {
+    // max_refits < 0: the options' refit_count; 0: verdicts only.
+    int refit(std::vector<CandidateResult>& screened, calibrate::CalibrationResult& winner_fit,
+              const std::function<void(const std::string&)>& say, int max_refits = -1) {
         int winner = -1, refitted = 0;
         const double cost_base = halfSquares(r0_);
+        if (max_refits < 0) max_refits = o_.refit_count;
         for (std::size_t i = 0; i < screened.size(); ++i) {
             CandidateResult& c = screened[i];
-            if (refitted >= o_.refit_count) break;
+            if (refitted >= max_refits) break;
             if (c.unseen || c.unphysical_sign || c.confounded || c.explained_share < o_.min_share || !c.verdict.empty()) continue;
             ++refitted;
             c.refitted = true;
@@ -233,7 +238,7 @@ public:
     }
 
 private:
-    Blocks with(const CandidateEffect& e, double) const {
+    Blocks with(const CandidateEffect& e) const {
         std::vector<calibrate::CalibrationParameter> params = base_;
         params.push_back(strengthParameter(e, e.probe));
         return withParameters(params, e);
@@ -308,6 +313,7 @@ private:
     const DiagnosisOptions& o_;
     Diagnosis& d_;
     Eigen::MatrixXd Q_;
+    double sample_variance_;  // the mean noise variance of one residual sample
     std::vector<double> values_;
 };
 
@@ -417,7 +423,11 @@ Diagnosis diagnose(const ModelDescription& model, const std::vector<DiagnosisTes
     std::vector<CandidateEffect> families;
     if (o.families) {
         FamilyOptions fo;
-        for (const auto& t : tests) fo.knee_mount_welded = fo.knee_mount_welded && !t.scenario.leg.knee_motion;
+        fo.has_impactor = false;
+        for (const auto& t : tests) {
+            fo.knee_mount_welded = fo.knee_mount_welded && !t.scenario.leg.knee_motion;
+            fo.has_impactor = fo.has_impactor || t.scenario.leg.impactor.has_value();
+        }
         families = discrepancyFamilies(model, measuredQuantities(base_blocks, table, model.side), fo);
     }
     std::vector<const CandidateEffect*> named, generic;
@@ -439,22 +449,51 @@ Diagnosis diagnose(const ModelDescription& model, const std::vector<DiagnosisTes
         calibrate::CalibrationResult winner_fit;
         d.screening_order.emplace_back();
         // The named catalogue first; the families only when none of it passes.
-        for (const auto* group : {&named, &generic}) {
-            if (group->empty()) continue;
-            std::vector<CandidateResult> g = r.screen(*group, round);
-            std::string line = "round " + std::to_string(round) + (group == &named ? " catalogue:" : " families:");
+        // The named catalogue first; the families when none of it passes, or when one of
+        // them explains far more than the catalogue's winner (a faster impactor is not an
+        // Achilles cell's gain error just because the gain comes first).
+        auto screenGroup = [&](const std::vector<const CandidateEffect*>& group, const char* label) {
+            std::vector<CandidateResult> g = r.screen(group, round);
+            std::string line = "round " + std::to_string(round) + " " + label + ":";
             for (std::size_t i = 0; i < std::min<std::size_t>(5, g.size()); ++i)
                 line += " " + g[i].effect.name + " " + std::to_string(int(std::round(100 * g[i].explained_share))) + "%";
             say(line);
             for (const auto& c : g) d.screening_order.back().push_back(c.effect.name);
-            const int w = r.refit(g, winner_fit, say);
-            for (const auto& c : g) last[c.effect.name] = c;
-            const std::size_t offset = screened.size();
-            screened.insert(screened.end(), g.begin(), g.end());
-            if (w >= 0) {
-                winner = int(offset) + w;
-                break;
+            return g;
+        };
+        auto bestShare = [](const std::vector<CandidateResult>& g) {
+            for (const auto& c : g)
+                if (!c.unseen && !c.unphysical_sign && !c.confounded && c.verdict.empty()) return c.explained_share;
+            return 0.0;
+        };
+        std::vector<CandidateResult> gn, gf;
+        calibrate::CalibrationResult fit_n, fit_f;
+        const int wn = named.empty() ? -1 : r.refit(gn = screenGroup(named, "catalogue"), fit_n, say);
+        int wf = -1;
+        if (!generic.empty()) {
+            gf = screenGroup(generic, "families");
+            const double sn = wn >= 0 ? gn[std::size_t(wn)].explained_share : 0, sf = bestShare(gf);
+            const bool challenge = wn < 0 || (sf > 1.5 * sn && sf > sn + 0.1);
+            wf = r.refit(gf, fit_f, say, challenge ? -1 : 0);
+            if (wn >= 0 && wf >= 0 && !(fit_f.cost_after < 0.7 * fit_n.cost_after)) {  // the catalogue's stays
+                gf[std::size_t(wf)].accepted = false;
+                gf[std::size_t(wf)].verdict = "passed, but the catalogue's " + gn[std::size_t(wn)].effect.name + " comes first";
+                wf = -1;
+            } else if (wf >= 0 && wn >= 0) {
+                gn[std::size_t(wn)].accepted = false;
+                gn[std::size_t(wn)].verdict = "passed, but family " + gf[std::size_t(wf)].effect.name + " explains far more";
             }
+        }
+        for (const auto& c : gn) last[c.effect.name] = c;
+        for (const auto& c : gf) last[c.effect.name] = c;
+        screened = gn;
+        screened.insert(screened.end(), gf.begin(), gf.end());
+        if (wf >= 0) {
+            winner = int(gn.size()) + wf;
+            winner_fit = fit_f;
+        } else if (wn >= 0) {
+            winner = wn;
+            winner_fit = fit_n;
         }
         if (winner < 0) {
             final_screening = screened;
@@ -489,6 +528,28 @@ Diagnosis diagnose(const ModelDescription& model, const std::vector<DiagnosisTes
                     for (const auto& fp : d.final_parameters)
                         if (fp.parameter.path == d.accepted_effects[i].strength) p.value = p.file_value = fp.value;
 
+    // Observability: for what the tests cannot see, the scenarios that would show it.
+    if (!o.excitation_scenarios.empty()) {
+        std::vector<CandidateResult*> unseen;
+        for (auto& kv : last)
+            if (kv.second.unseen) unseen.push_back(&kv.second);
+        if (!unseen.empty()) {
+            say("observability: ranking " + std::to_string(o.excitation_scenarios.size()) + " scenarios for " +
+                std::to_string(unseen.size()) + " effects the tests cannot see");
+            const ExcitationRanker ranker(model, o.excitation_scenarios, table);
+            d.simulations += long(o.excitation_scenarios.size());
+            for (CandidateResult* c : unseen) {
+                std::vector<Excitation> r = ranker.rank(c->effect, &d.simulations);
+                r.erase(std::remove_if(r.begin(), r.end(), [](const Excitation& x) { return x.visibility <= 1; }), r.end());
+                if (r.size() > 3) r.resize(3);
+                c->excited_by = r;
+                c->verdict = "not seen: these tests do not excite it; " +
+                             (r.empty() ? std::string("no scenario given would (none shows it above 1 % noise)")
+                                        : r.front().scenario + " would (" + fixed(r.front().visibility, 1) + " times 1 % noise in " +
+                                              r.front().channel + ")");
+            }
+        }
+    }
     for (auto& kv : last) d.candidates.push_back(kv.second);
     std::sort(d.candidates.begin(), d.candidates.end(), [](const CandidateResult& a, const CandidateResult& b) {
         if (a.accepted != b.accepted) return a.accepted;
@@ -521,6 +582,40 @@ Diagnosis diagnose(const ModelDescription& model, const std::vector<DiagnosisTes
             rk.where = "no candidate or family explains 30 % of it" + std::string(at_final_base ? "" : " (not screened at the final base)") +
                        "; " + fixed(rk.floor_multiple, 1) + " times the noise floor, largest in " + size;
             rk.share = best ? best->explained_share : 0;
+        }
+    }
+
+    // Without a list: a generalized force on each free joint of the worst test, and its law.
+    if (o.locate && rk.kind != "noise") {
+        int off = 0;
+        for (const auto& b : base_blocks) {
+            if (b->name() == rk.test) {
+                say("locating the discrepancy in " + rk.test + " (a force on each free joint)");
+                const std::vector<double> seg(r0.begin() + off, r0.begin() + off + b->size());
+                double noise = 0;
+                for (const ChannelNoise& n : d.noise)
+                    if (n.test == rk.test)
+                        for (double v : n.variance) noise += v;
+                std::vector<std::vector<double>> jb(base.size());  // this test's rows of the base Jacobian
+                const Eigen::Map<const Eigen::MatrixXd> J(fit.jacobian_si.data(), Eigen::Index(r0.size()), Eigen::Index(base.size()));
+                for (std::size_t c = 0; c < base.size(); ++c)
+                    for (int i = 0; i < b->size(); ++i) jb[c].push_back(J(off + i, Eigen::Index(c)));
+                d.located = locateDiscrepancy(*b, model, startValues(base), seg, noise, jb, table, LocatorOptions{}, &d.simulations);
+                break;
+            }
+            off += b->size();
+        }
+        if (!d.located.empty() && d.located.front().explained_share >= 0.3) {
+            const LocatedDiscrepancy& l = d.located.front();
+            std::string law;
+            for (const LawTerm& t : l.law) {
+                char term[96];
+                std::snprintf(term, sizeof term, "%s%.4g %s", law.empty() ? "" : " + ", t.coefficient, t.feature.c_str());
+                law += term;
+            }
+            rk.where += "; a generalized force on joint " + l.joint + " explains " + fixed(100 * l.explained_share, 0) + " % of " +
+                        l.test + "'s residual" + (l.kind.empty() ? " (no law of its state fits it)" :
+                                                  ", " + l.kind + ": f = " + law + " (R^2 " + fixed(l.law_r2, 2) + ")");
         }
     }
 

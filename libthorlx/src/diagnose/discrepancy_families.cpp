@@ -124,6 +124,41 @@ std::vector<CandidateEffect> discrepancyFamilies(const ModelDescription& model,
             deviation("negative_scale"), "negative_scale_error", 0.05, -0.9, 3, "stiffness", where + ", negative side");
     }
 
+    // Bodies: a mass error of every link (mass and inertia scaled alike).
+    for (const LinkDescription& l : model.links) {
+        if (!(l.mass > 0)) continue;
+        add("mass_error", l.name, "the mass (and inertia) of link " + l.name + " off",
+            element("link_mass_error", "family_" + l.name + "_mass", {{"link", l.name}}, {siParameter("scale_error", 0, "1")}),
+            "scale_error", 0.05, -0.5, 1, "inertia", "link " + l.name);
+    }
+
+    // Contacts: the stiffness scale and the damping of every pad.
+    for (const ForceElementDescription& fe : model.forces) {
+        if (fe.type != "pad_contact") continue;
+        auto deviation = [&](const std::string& what) {
+            return element("contact_deviation", "family_" + fe.name + "_" + what, {{"contact", fe.name}},
+                           {siParameter("stiffness_scale_error", 0, "1"), siParameter("damping_error", 0, "s/m")});
+        };
+        add("contact_stiffness", fe.name, "the stiffness of contact " + fe.name + " off", deviation("stiffness"),
+            "stiffness_scale_error", 0.05, -0.8, 4, "stiffness", "contact " + fe.name);
+        add("contact_damping", fe.name, "the damping of contact " + fe.name + " off", deviation("damping"), "damping_error",
+            0.02, -0.5, 2, "damping", "contact " + fe.name);
+    }
+
+    // The test set-up: the impactor's mass and speed. (Not the impact point: the face is
+    // flat and wider than the pads, so a shift along it changes nothing the leg feels.)
+    if (o.has_impactor) {
+        auto deviation = [&](const std::string& what) {
+            return element("impactor_deviation", "family_impactor_" + what, {},
+                           {siParameter("mass_error", 0, "kg"), siParameter("speed_error", 0, "m/s"),
+                            siParameter("aim_offset_x", 0, "m"), siParameter("aim_offset_y", 0, "m")});
+        };
+        add("setup", "impactor_mass", "the impactor's mass off", deviation("mass"), "mass_error", 0.05, -2, 5, "inertia",
+            "impactor (test set-up)");
+        add("setup", "impactor_speed", "the impact speed off", deviation("speed"), "speed_error", 0.05, -1, 1, "offset",
+            "impactor (test set-up)");
+    }
+
     // Instruments: gain and offset of every measured channel, cross-talk within a transducer.
     for (const MeasuredQuantity& m : measured) {
         const std::string id = m.quantity, dim = dimensionOf(m.unit), where = "channel " + m.quantity;
@@ -133,6 +168,13 @@ std::vector<CandidateEffect> discrepancyFamilies(const ModelDescription& model,
                            {siParameter("offset", 0, dim), siParameter("gain_error", 0, "1")});
         };
         add("sensor_gain", id, "a gain error of " + where, calibration("gain"), "gain_error", 0.01, -0.3, 0.3, "gain", where);
+        auto dynamics = [&](const std::string& what) {
+            return element("sensor_dynamics", "family_" + safe + "_" + what, {{"quantity", m.quantity}},
+                           {siParameter("lag", 0, "s"), siParameter("time_constant", 0, "s")});
+        };
+        add("sensor_lag", id, "a lag of " + where, dynamics("lag"), "lag", 1e-4, 0, 0.01, "lag", where);
+        add("sensor_lowpass", id, "an extra low-pass on " + where, dynamics("lowpass"), "time_constant", 2e-4, 0, 0.02,
+            "low-pass", where);
         const double peak = m.peak > 0 ? m.peak : 1;
         add("sensor_offset", id, "an offset of " + where, calibration("offset"), "offset", 0.01 * peak, -0.3 * peak,
             0.3 * peak, "offset", where);

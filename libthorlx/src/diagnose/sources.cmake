@@ -2,4 +2,6 @@ list(APPEND THORLX_SOURCES
   src/diagnose/candidate_effect.cpp
   src/diagnose/diagnosis.cpp
   src/diagnose/discrepancy_families.cpp
-  src/diagnose/noise_floor.cpp)
+  src/diagnose/discrepancy_locator.cpp
+  src/diagnose/noise_floor.cpp
+  src/diagnose/observability.cpp)

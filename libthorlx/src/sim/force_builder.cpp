@@ -153,8 +153,9 @@ namespace sim {
 const std::vector<std::string>& builtinForceElementTypes() {
     static const std::vector<std::string> types = {"tibia_compliance_spring", "ankle_soft_stop", "achilles_cable",
                                                    "pad_contact", "tibia_skin", "joint_friction", "joint_spring",
-                                                   "sensor_calibration", "sensor_cross_talk", "soft_stop_deviation",
-                                                   "mount_compliance"};
+                                                   "sensor_calibration", "sensor_cross_talk", "sensor_dynamics",
+                                                   "soft_stop_deviation", "mount_compliance", "link_mass_error",
+                                                   "contact_deviation", "impactor_deviation"};
     return types;
 }
 }  // namespace sim
@@ -231,6 +232,13 @@ void Leg::Impl::buildForces() {
             p.radius = r.get("radius", 1e-6);
             p.stiffness = r.get("stiffness", 0);
             p.damping = r.get("damping", 0);
+            for (const ForceElementDescription& d : model.forces)  // contact_deviation elements naming it
+                if (d.type == "contact_deviation" && forceEnabled(d) && d.refs.count("contact") && d.refs.at("contact") == fe.name &&
+                    d.params.count("stiffness_scale_error") && d.params.count("damping_error")) {
+                    p.stiffness *= 1 + d.value("stiffness_scale_error");
+                    p.damping += d.value("damping_error");
+                }
+            if (p.damping < 0) r.fail("its contact_deviation elements make the damping negative (" + std::to_string(p.damping) + " s/m)");
             p.friction = r.get("friction", 0, 5);
             p.slip_velocity = r.get("slip_velocity", 1e-9);
             p.rate_stiffening = r.get("rate_stiffening", 0);
@@ -298,6 +306,32 @@ void Leg::Impl::buildForces() {
             r.expect({{"coefficient", fe.params.count("coefficient") ? fe.params.at("coefficient").dimension.c_str() : "1"}},
                      {}, {"quantity", "source"});
             r.get("coefficient");
+        } else if (fe.type == "sensor_dynamics") {
+            // Not a force: the instrument's lag and low-pass, applied as channels are recorded (simulation.cpp).
+            r.expect({{"lag", "s"}, {"time_constant", "s"}}, {}, {"quantity"});
+            r.get("lag", 0, 0.1);
+            r.get("time_constant", 0, 0.1);
+        } else if (fe.type == "link_mass_error") {
+            // Not a force: the link's mass and inertia scaled by 1 + scale_error (buildBodies).
+            r.expect({{"scale_error", "1"}}, {}, {"link"});
+            r.get("scale_error", -0.95, 10);
+            if (!model.findLink(fe.ref("link"))) r.fail("attribute 'link': no link '" + fe.ref("link") + "' in this model");
+        } else if (fe.type == "contact_deviation") {
+            // Not a force: changes the named pad_contact's law where it is built.
+            r.expect({{"stiffness_scale_error", "1"}, {"damping_error", "s/m"}}, {}, {"contact"});
+            r.get("stiffness_scale_error", -0.95, 10);
+            r.get("damping_error", -10, 10);
+            const ForceElementDescription* c = model.findForce(fe.ref("contact"));
+            if (!c || c->type != "pad_contact") r.fail("attribute 'contact': '" + fe.ref("contact") + "' is not a pad_contact of this model");
+        } else if (fe.type == "impactor_deviation") {
+            // Not a force: the impactor as it was (applied before the leg is built, leg.cpp).
+            r.expect({{"mass_error", "kg"}, {"speed_error", "m/s"}, {"aim_offset_x", "m"}, {"aim_offset_y", "m"}}, {}, {});
+            if (config.impactor) {
+                r.get("mass_error", -0.9 * (config.impactor->mass - r.get("mass_error")), 100);
+                r.get("speed_error", -config.impactor->speed + r.get("speed_error"), 100);
+            }
+            r.get("aim_offset_x", -0.1, 0.1);
+            r.get("aim_offset_y", -0.1, 0.1);
         } else if (fe.type == "sensor_calibration") {
             // Not a force: an instrument's offset and gain error, applied to its quantity
             // when the leg's measurements are built (leg_quantities.cpp).
@@ -327,17 +361,22 @@ void Leg::Impl::buildForces() {
                                           : " from the file's plugins)"));
         }
     }
+    std::map<std::string, int> applied_count;
     for (const AppliedJointMoment& am : config.applied_moments) {
         auto it = moving_joints.find(am.joint);
-        if (it == moving_joints.end() || !it->second.revolute)
-            fail("applied moment: joint '" + am.joint + "' is not a free revolute joint of this leg");
+        if (it == moving_joints.end() || (!it->second.revolute && !am.inside_joint))
+            fail("applied moment: joint '" + am.joint + "' is not a free " + (am.inside_joint ? "" : "revolute ") +
+                 "joint of this leg");
         if (am.time.size() < 2 || am.time.size() != am.moment.size())
             fail("applied moment on '" + am.joint + "': needs at least two (time, moment) points of equal count");
         for (std::size_t i = 1; i < am.time.size(); ++i)
             if (!(am.time[i] > am.time[i - 1])) fail("applied moment on '" + am.joint + "': times must increase");
         const MobilizedBody& child = matter.getMobilizedBody(it->second.body);
         const UnitVec3 axis_B(child.getDefaultOutboardFrame().R().z());  // a Pin turns about its M frame's z
-        auto* e = new AppliedMoment("applied_moment_" + am.joint, child, axis_B, am.time, am.moment);
+        const int nth = applied_count[am.joint + (am.inside_joint ? "/inside" : "")]++;  // names stay unique
+        const std::string suffix = nth ? "_" + std::to_string(nth + 1) : "";
+        auto* e = am.inside_joint ? new AppliedMoment("applied_force_" + am.joint + suffix, child, am.time, am.moment)
+                                  : new AppliedMoment("applied_moment_" + am.joint + suffix, child, axis_B, am.time, am.moment);
         Force::Custom(forces, e);
         applied.push_back(e);
     }

@@ -104,6 +104,16 @@ void Leg::Impl::buildBodies() {
         mount_axis = UnitVec3(axis == "x" ? Vec3(1, 0, 0) : axis == "y" ? Vec3(0, 1, 0) : Vec3(0, 0, 1));
         mount = &fe;
     }
+    // Mass errors (link_mass_error): 1 + the sum of the scale errors naming a link.
+    auto massScale = [&](const std::string& link) {
+        double s = 1;
+        for (const ForceElementDescription& fe : model.forces)
+            if (fe.type == "link_mass_error" && forceEnabled(fe) && fe.refs.count("link") && fe.refs.at("link") == link &&
+                fe.params.count("scale_error"))
+                s += fe.value("scale_error");
+        if (!(s > 0.05)) fail("link '" + link + "': its mass errors leave " + std::to_string(s) + " of its mass (at least 5 % must remain)");
+        return s;
+    };
     std::map<std::string, std::vector<const JointDescription*>> children;
     for (const auto& j : model.joints) children[j.parent].push_back(&j);
 
@@ -133,10 +143,11 @@ void Leg::Impl::buildBodies() {
             Mat33 I(0);
             for (const auto& [link, X_BL] : members) {
                 const LinkDescription* ld = model.findLink(link);
+                const double s = massScale(link);  // link_mass_error: mass and inertia scaled alike
                 Vec3 c_B;
-                I += inertiaAboutOrigin(ld->inertia, ld->mass, X_BL, ld->com, c_B);
-                m += ld->mass;
-                mc += ld->mass * c_B;
+                I += inertiaAboutOrigin(s * ld->inertia, s * ld->mass, X_BL, ld->com, c_B);
+                m += s * ld->mass;
+                mc += s * ld->mass * c_B;
             }
             const Vec3 com = mc / m;
             const MassProperties mp(m, com, Inertia(I));
@@ -259,6 +270,15 @@ Leg::Leg(ModelDescription model, LegConfiguration config) : impl_(new Impl) {
         if (kv.second != want)
             m.fail("position of joint '" + j->name + "': given in a unit of " + kv.second + ", the joint needs " + want);
     }
+    // The test set-up as it was, not as the scenario says (impactor_deviation elements).
+    for (const ForceElementDescription& fe : m.model.forces) {
+        if (fe.type != "impactor_deviation" || !m.forceEnabled(fe) || !m.config.impactor) continue;
+        ImpactorSpec& sp = *m.config.impactor;
+        auto v = [&](const char* p) { return fe.params.count(p) ? fe.value(p) : 0.0; };
+        sp.mass += v("mass_error");
+        sp.speed += v("speed_error");
+        sp.aim_offset += Vec3(v("aim_offset_x"), v("aim_offset_y"), 0);
+    }
     m.buildBodies();
     m.buildImpactor();
     m.buildForces();
@@ -329,6 +349,7 @@ MultibodySystem& Leg::updSystem() { return impl_->system; }
 const SimbodyMatterSubsystem& Leg::getMatter() const { return impl_->matter; }
 const State& Leg::getInitialState() const { return impl_->initial_state; }
 const ModelDescription& Leg::getModel() const { return impl_->model; }
+bool Leg::isForceEnabled(const ForceElementDescription& fe) const { return impl_->forceEnabled(fe); }
 const LegConfiguration& Leg::getConfiguration() const { return impl_->config; }
 double Leg::calcLegMass() const { return impl_->leg_mass; }
 bool Leg::hasLink(const std::string& l) const { return impl_->links.count(l) > 0; }

@@ -9,6 +9,7 @@ list(APPEND THORLX_SOURCES
   src/sim/channel_table.cpp
   src/sim/simulation.cpp
   src/sim/dense_output.cpp
+  src/sim/sensor_dynamics.cpp
   src/sim/synthetic_measurement.cpp
   src/sim/knee_motion_prescription.cpp
   src/sim/host_knee_mount.cpp)

@@ -58,6 +58,7 @@ public:
 
     std::string name() const override { return scenario_.name; }
     const Scenario& scenario() const { return scenario_; }
+    const std::vector<CalibrationParameter>& parameters() const { return params_; }
     int size() const override { return size_; }
     bool evaluate(const std::vector<double>& values_si, double* residuals) const override;
     std::vector<std::pair<int, int>> channelSegments() const override;

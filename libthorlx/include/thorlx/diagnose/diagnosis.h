@@ -34,6 +34,8 @@
 #include "thorlx/calibrate/test_residual.h"
 #include "thorlx/compare/comparison.h"
 #include "thorlx/diagnose/candidate_effect.h"
+#include "thorlx/diagnose/discrepancy_locator.h"
+#include "thorlx/diagnose/observability.h"
 
 namespace thorlx::diagnose {
 
@@ -50,6 +52,12 @@ struct DiagnosisOptions {
     /// A cost within this multiple of the noise floor is at the floor: nothing more is
     /// looked for, and what remains is called noise.
     double noise_multiple = 1.5;
+    /// Scenarios to name when an effect cannot be seen in the tests given (the bundled
+    /// ones, typically): ranked by how visible the effect is in each (observability.h).
+    std::vector<Scenario> excitation_scenarios;
+    /// When what remains is systematic: estimate the missing generalized force on every
+    /// free joint of the test where it is largest, and its law (discrepancy_locator.h).
+    bool locate = true;
     calibrate::CalibrationOptions fit;   ///< for the base fit and the refits
     std::function<void(const std::string&)> progress;  ///< a line per step
 };
@@ -59,7 +67,11 @@ struct CandidateResult {
     double explained_share = 0;       ///< of the base residual, after projection
     double survival = 0;              ///< |S_perp| / |S|
     bool confounded = false;
-    bool unseen = false;              ///< the tests do not respond to it at all (S = 0)
+    /// The tests cannot see it: at its probe strength it changes the residual by less
+    /// than the noise of one sample (|probe S|^2 below the mean noise variance).
+    bool unseen = false;
+    /// For an unseen one: the scenarios that would show it, most visible first (at most 3).
+    std::vector<Excitation> excited_by;
     bool unphysical_sign = false;
     std::vector<std::string> lookalikes;  ///< candidates whose signature looks alike
     bool refitted = false;
@@ -115,6 +127,9 @@ struct Diagnosis {
     /// in `strength`'s parameter, the fitted value), in order of acceptance.
     std::vector<CandidateEffect> accepted_effects;
     std::vector<ChannelNoise> noise;          ///< per test and channel
+    /// Where a generalized force would explain what remains, and its law (largest share
+    /// first; empty when what remains is noise or locate is off).
+    std::vector<LocatedDiscrepancy> located;
     double noise_floor = 0;                   ///< the cost noise alone leaves (sum of n sigma^2 / 2)
     std::vector<CandidateResult> candidates;  ///< last screening of every candidate, best first
     /// Per greedy round, the candidates in screening order (best score first).

@@ -11,9 +11,13 @@
 ///     Ground axis (mount_compliance, damping ratio 0.2 held);
 ///   - every ankle soft stop: free play, a shift of its curve, the scale of each
 ///     side (soft_stop_deviation);
-///   - every measured channel: gain and offset (sensor_calibration), and
-///     cross-talk from each other measured channel of the same transducer
-///     (sensor_cross_talk: a six-axis load cell's cross-talk matrix).
+///   - every link: a mass error, mass and inertia scaled alike (link_mass_error);
+///   - every pad contact: its stiffness scale and damping (contact_deviation);
+///   - the test set-up: the impactor's mass and speed (impactor_deviation);
+///   - every measured channel: gain and offset (sensor_calibration), a lag and
+///     an extra first-order low-pass (sensor_dynamics), and cross-talk from each
+///     other measured channel of the same transducer (sensor_cross_talk: a
+///     six-axis load cell's cross-talk matrix).
 /// Names are "<family>:<where>", e.g. "series_compliance:knee_mount_z".
 
 #include <string>
@@ -33,6 +37,7 @@ struct MeasuredQuantity {
 
 struct FamilyOptions {
     bool knee_mount_welded = true;  ///< false: some test moves the knee (no series compliance family)
+    bool has_impactor = true;       ///< some test has an impactor (the set-up families)
 };
 
 std::vector<CandidateEffect> discrepancyFamilies(const ModelDescription& model,

@@ -5,6 +5,8 @@
 /// test. It is a body torque from outside (the fixture), not a mobility force,
 /// so its reaction runs through the leg to the knee mount and the load cells
 /// see it. Its power M (axis . w_child) is external work.
+/// Inside a joint (the second constructor) it is the joint's generalized force
+/// instead, between parent and child (N m on a pin, N on a slider), power M u.
 
 #include <vector>
 
@@ -18,6 +20,8 @@ public:
     /// joint: the joint's child body; axis_B: the joint axis in that body's frame.
     AppliedMoment(std::string name, const SimTK::MobilizedBody& joint, const SimTK::UnitVec3& axis_B,
                   std::vector<double> time, std::vector<double> moment);
+    /// A generalized force on the one mobility of `joint` (a Pin or a Slider).
+    AppliedMoment(std::string name, const SimTK::MobilizedBody& joint, std::vector<double> time, std::vector<double> force);
 
     SimTK::Real getMoment(const SimTK::State& s) const { return momentAt(s.getTime()); }
     SimTK::Real momentAt(double t) const;
@@ -31,6 +35,7 @@ public:
 private:
     SimTK::MobilizedBody joint_;
     SimTK::UnitVec3 axis_B_;
+    bool inside_ = false;
     std::vector<double> t_, m_;
 };
 

@@ -1,0 +1,236 @@
+#include "thorlx/diagnose/discrepancy_locator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <future>
+#include <limits>
+#include <random>
+
+#include <Eigen/Dense>
+
+namespace thorlx::diagnose {
+
+namespace {
+
+struct Features {
+    std::vector<std::string> names;
+    Eigen::MatrixXd X;  // one row per pulse centre
+};
+
+// The joint's state at the pulse centres, from its simulated angle (or displacement) channel.
+bool stateFeatures(const compare::TestComparison& tc, const std::string& quantity, const std::vector<ChannelSpec>& rows,
+                   const std::vector<double>& centres, Features& out) {
+    const compare::ChannelComparison* ch = nullptr;
+    for (const auto& c : tc.channels) {
+        auto row = std::find_if(rows.begin(), rows.end(), [&](const ChannelSpec& r) {
+            return r.iso_code.substr(0, 15) == c.sim_code.substr(0, 15);
+        });
+        if (row != rows.end() && row->quantity == quantity) ch = &c;
+    }
+    if (!ch || ch->sim.size() < 3) return false;
+    auto at = [&](double t) {
+        const double x = (t - ch->t0) / ch->dt;
+        const std::size_t i = std::size_t(std::clamp(x, 0.0, double(ch->sim.size() - 2)));
+        const double f = std::clamp(x - double(i), 0.0, 1.0);
+        return (1 - f) * ch->sim[i] + f * ch->sim[i + 1];
+    };
+    const std::size_t m = centres.size();
+    Eigen::VectorXd q(m), u(m);
+    for (std::size_t k = 0; k < m; ++k) {
+        q[Eigen::Index(k)] = at(centres[k]);
+        u[Eigen::Index(k)] = (at(centres[k] + ch->dt) - at(centres[k] - ch->dt)) / (2 * ch->dt);
+    }
+    const double umax = std::max(u.cwiseAbs().maxCoeff(), 1e-12);
+    out.names = {"q", "dq/dt", "sign(dq/dt)", "q|q|", "q^3", "1"};
+    out.X.resize(Eigen::Index(m), 6);
+    for (std::size_t k = 0; k < m; ++k) {
+        const Eigen::Index i = Eigen::Index(k);
+        out.X.row(i) << q[i], u[i], std::tanh(u[i] / (0.05 * umax)), q[i] * std::abs(q[i]), q[i] * q[i] * q[i], 1.0;
+    }
+    return true;
+}
+
+// Sparse least squares by forward selection: the term that removes most of |y|^2 is
+// added while it removes at least 2 % of it (the state features are collinear, q, q|q|
+// and q^3 nearly so for a one-signed q: thresholding a full fit lets them cancel each
+// other). Returns the coefficients (0: not selected).
+Eigen::VectorXd sparseFit(const Eigen::MatrixXd& X, const Eigen::VectorXd& y) {
+    const Eigen::Index p = X.cols();
+    std::vector<Eigen::Index> active;
+    Eigen::VectorXd beta = Eigen::VectorXd::Zero(p);
+    const double total = y.squaredNorm();
+    double cost = total;
+    auto fit = [&](const std::vector<Eigen::Index>& idx, Eigen::VectorXd& b) {
+        Eigen::MatrixXd A(X.rows(), Eigen::Index(idx.size()));
+        for (std::size_t c = 0; c < idx.size(); ++c) A.col(Eigen::Index(c)) = X.col(idx[c]);
+        b = A.colPivHouseholderQr().solve(y);
+        return (y - A * b).squaredNorm();
+    };
+    while (Eigen::Index(active.size()) < p) {
+        Eigen::Index best = -1;
+        double best_cost = cost;
+        for (Eigen::Index j = 0; j < p; ++j) {
+            if (std::find(active.begin(), active.end(), j) != active.end() || X.col(j).squaredNorm() == 0) continue;
+            std::vector<Eigen::Index> trial = active;
+            trial.push_back(j);
+            Eigen::VectorXd b;
+            const double c = fit(trial, b);
+            if (c < best_cost) { best_cost = c; best = j; }
+        }
+        if (best < 0 || cost - best_cost < 0.02 * total) break;
+        active.push_back(best);
+        cost = best_cost;
+    }
+    if (!active.empty()) {
+        Eigen::VectorXd b;
+        fit(active, b);
+        for (std::size_t c = 0; c < active.size(); ++c) beta[active[c]] = b[Eigen::Index(c)];
+    }
+    return beta;
+}
+
+std::string kindOf(const std::string& feature) {
+    if (feature == "dq/dt") return "damping-like";
+    if (feature == "sign(dq/dt)") return "friction-like";
+    if (feature == "1") return "offset-like";
+    return "stiffness-like";
+}
+
+}  // namespace
+
+std::vector<LocatedDiscrepancy> locateDiscrepancy(const calibrate::TestResidual& block, const ModelDescription& model,
+                                                  const std::vector<double>& values, const std::vector<double>& r0v,
+                                                  double noise_sum_squares, const std::vector<std::vector<double>>& nuisance,
+                                                  const ChannelTable& table, const LocatorOptions& o, long* simulations) {
+    std::vector<LocatedDiscrepancy> out;
+    const Scenario& sc = block.scenario();
+    const std::vector<ChannelSpec> rows = table.forSide(model.side);
+    const int n = block.size();
+    const Eigen::Map<const Eigen::VectorXd> r0(r0v.data(), n);
+    std::vector<double> centres;
+    for (double t = 0; t <= sc.duration + 1e-12; t += o.pulse_spacing) centres.push_back(t);
+    const std::size_t m = centres.size();
+    const compare::TestComparison base = block.compareAt(values);
+    if (simulations) ++*simulations;
+
+    for (const JointDescription& j : model.joints) {
+        if (j.type == JointType::Fixed || sc.leg.locked_joints.count(j.name)) continue;
+        const bool rev = j.type == JointType::Revolute;
+        Features feats;
+        if (!stateFeatures(base, j.name + (rev ? ".angle" : ".displacement"), rows, centres, feats)) continue;
+        const double a = rev ? 1.0 : 200.0;  // N m or N: a pulse small against the leg's loads
+        // One column of G per pulse, two runs at a time.
+        Eigen::MatrixXd G(n, Eigen::Index(m));
+        bool ok = true;
+        for (std::size_t k0 = 0; k0 < m && ok; k0 += 2) {
+            std::vector<std::future<bool>> jobs;
+            std::vector<std::vector<double>> cols(2, std::vector<double>(std::size_t(n)));
+            for (std::size_t k = k0; k < std::min(m, k0 + 2); ++k)
+                jobs.push_back(std::async(std::launch::async, [&, k] {
+                    Scenario pulsed = sc;
+                    AppliedJointMoment pulse;
+                    pulse.joint = j.name;
+                    pulse.inside_joint = true;
+                    pulse.time = {centres[k] - o.pulse_spacing, centres[k], centres[k] + o.pulse_spacing};
+                    pulse.moment = {0, a, 0};
+                    pulsed.leg.applied_moments.push_back(pulse);
+                    try {
+                        return block.withParameters(block.parameters(), pulsed)->evaluate(values, cols[k - k0].data());
+                    } catch (const std::exception&) {
+                        return false;
+                    }
+                }));
+            for (std::size_t k = k0; k < std::min(m, k0 + 2); ++k) {
+                ok = jobs[k - k0].get() && ok;
+                const Eigen::Map<const Eigen::VectorXd> rk(cols[k - k0].data(), n);
+                G.col(Eigen::Index(k)) = (rk - r0) / a;
+            }
+            if (simulations) *simulations += long(jobs.size());
+        }
+        if (!ok) continue;
+        // What the base parameters can absorb is not the force's to explain: G projected
+        // orthogonal to their Jacobian columns (refitting them with the force, eliminated).
+        if (!nuisance.empty()) {
+            Eigen::MatrixXd J(n, Eigen::Index(nuisance.size()));
+            for (std::size_t c = 0; c < nuisance.size(); ++c)
+                if (nuisance[c].size() == std::size_t(n)) J.col(Eigen::Index(c)) = Eigen::Map<const Eigen::VectorXd>(nuisance[c].data(), n);
+                else J.col(Eigen::Index(c)).setZero();
+            Eigen::HouseholderQR<Eigen::MatrixXd> qr(J);
+            const Eigen::MatrixXd Q = qr.householderQ() * Eigen::MatrixXd::Identity(n, J.cols());
+            G -= Q * (Q.transpose() * G);
+        }
+        // Regularised least squares with a second-difference penalty (a smooth force).
+        Eigen::MatrixXd D = Eigen::MatrixXd::Zero(Eigen::Index(m > 2 ? m - 2 : 0), Eigen::Index(m));
+        for (Eigen::Index k = 0; k + 2 < Eigen::Index(m); ++k) D.row(k).segment(k, 3) << 1, -2, 1;
+        // lambda by the discrepancy principle: the smoothest force that leaves no more than the
+        // noise (or, when no force on this mobility gets there, 5 % above the least it leaves).
+        const Eigen::MatrixXd GtG = G.transpose() * G, DtD = D.transpose() * D;
+        const Eigen::VectorXd Gtr = -G.transpose() * r0;
+        const double scale = GtG.trace() / std::max(DtD.trace(), 1e-300);
+        const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(Eigen::Index(m), Eigen::Index(m));
+        auto solve = [&](double lambda) {
+            return Eigen::VectorXd((GtG + lambda * DtD + 1e-12 * GtG.trace() / double(m) * I).ldlt().solve(Gtr));
+        };
+        std::vector<std::pair<double, Eigen::VectorXd>> path;  // lambda from small to large
+        for (double e = -9; e <= 3; e += 0.5) path.push_back({scale * std::pow(10.0, e), Eigen::VectorXd()});
+        double least = std::numeric_limits<double>::infinity();
+        std::vector<double> misfit;
+        for (auto& [lambda, f] : path) {
+            f = solve(lambda);
+            misfit.push_back((r0 + G * f).squaredNorm());
+            least = std::min(least, misfit.back());
+        }
+        const double target = std::max(noise_sum_squares, 1.05 * least);
+        std::size_t chosen = 0;
+        for (std::size_t k = 0; k < path.size(); ++k)
+            if (misfit[k] <= target) chosen = k;
+        const Eigen::VectorXd f = path[chosen].second;
+        LocatedDiscrepancy ld;
+        ld.test = block.name();
+        ld.joint = j.name;
+        ld.explained_share = r0.squaredNorm() > 0 ? 1 - (r0 + G * f).squaredNorm() / r0.squaredNorm() : 0;
+        ld.time = centres;
+        ld.force.assign(f.data(), f.data() + f.size());
+        // The law, regressed through the model's response rather than on the ill-posed f:
+        // a force sum_k beta_k phi_k(t) of the joint's state features changes the residual
+        // by G phi beta, so beta is the sparse least squares of -r0 on the columns G phi_k.
+        const Eigen::MatrixXd A = G * feats.X;
+        const Eigen::VectorXd y = -r0;
+        const Eigen::VectorXd beta = sparseFit(A, y);
+        ld.law_r2 = r0.squaredNorm() > 0 ? 1 - (y - A * beta).squaredNorm() / r0.squaredNorm() : 0;
+        // Intervals: a moving-block bootstrap of the residual's samples (5 ms blocks: the
+        // residual is correlated over the filter's time scale).
+        const Eigen::Index block_len = std::min<Eigen::Index>(50, n), blocks = std::max<Eigen::Index>(1, n / block_len);
+        std::mt19937 rng(o.seed);
+        std::uniform_int_distribution<Eigen::Index> pick(0, n - block_len);
+        std::vector<std::vector<double>> boot(std::size_t(beta.size()));
+        for (int bs = 0; bs < o.bootstrap; ++bs) {
+            Eigen::MatrixXd Ab(blocks * block_len, A.cols());
+            Eigen::VectorXd yb(blocks * block_len);
+            for (Eigen::Index k = 0; k < blocks; ++k) {
+                const Eigen::Index from = pick(rng);
+                Ab.middleRows(k * block_len, block_len) = A.middleRows(from, block_len);
+                yb.segment(k * block_len, block_len) = y.segment(from, block_len);
+            }
+            const Eigen::VectorXd bb = sparseFit(Ab, yb);
+            for (Eigen::Index t = 0; t < bb.size(); ++t) boot[std::size_t(t)].push_back(bb[t]);
+        }
+        std::vector<std::pair<double, LawTerm>> terms;
+        for (Eigen::Index t = 0; t < beta.size(); ++t) {
+            if (beta[t] == 0) continue;
+            std::vector<double>& v = boot[std::size_t(t)];
+            std::sort(v.begin(), v.end());
+            const double contribution = (beta[t] * A.col(t)).norm();
+            terms.push_back({contribution, {feats.names[std::size_t(t)], beta[t], v[std::size_t(0.05 * (v.size() - 1))],
+                                            v[std::size_t(0.95 * (v.size() - 1))]}});
+        }
+        std::sort(terms.begin(), terms.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
+        for (const auto& t : terms) ld.law.push_back(t.second);
+        if (!ld.law.empty() && ld.law_r2 > 0.5) ld.kind = kindOf(ld.law.front().feature);
+        out.push_back(std::move(ld));
+    }
+    std::sort(out.begin(), out.end(), [](const auto& x, const auto& y) { return x.explained_share > y.explained_share; });
+    return out;
+}
+
+}  // namespace thorlx::diagnose

@@ -1,0 +1,79 @@
+#include "thorlx/diagnose/observability.h"
+
+#include <algorithm>
+#include <cmath>
+#include <future>
+
+#include "thorlx/leg.h"
+#include "thorlx/synthetic_measurement.h"
+
+namespace thorlx::diagnose {
+
+ExcitationRanker::ExcitationRanker(const ModelDescription& model, std::vector<Scenario> scenarios, const ChannelTable& table)
+    : model_(model), table_(table) {
+    std::vector<std::future<RunResult>> jobs;
+    for (const Scenario& sc : scenarios)
+        jobs.push_back(std::async(std::launch::async, [this, sc] { return run(sc, nullptr); }));
+    for (std::size_t k = 0; k < scenarios.size(); ++k) {
+        RunResult r = jobs[k].get();
+        if (!r.completed) {
+            skipped_.push_back(scenarios[k].name + ": " + r.failure);
+            continue;
+        }
+        scenarios_.push_back(scenarios[k]);
+        base_.push_back(std::move(r));
+    }
+}
+
+RunResult ExcitationRanker::run(const Scenario& sc, const CandidateEffect* e) const {
+    try {
+        LegConfiguration cfg = sc.leg;
+        if (e) {
+            if (!e->option.empty()) cfg.options[e->option] = true;
+            for (const auto& fe : e->adds) cfg.extra_forces.push_back(fe);
+            cfg.parameters[e->strength] = e->probe;
+        }
+        const Leg leg(model_, cfg);
+        RunOptions o;
+        o.duration = sc.duration;
+        o.output_rate = sc.output_rate;
+        o.solver = sc.solver;
+        o.check_energy = false;
+        return simulate(leg, table_, o);
+    } catch (const std::exception& ex) {  // the effect does not apply here (a fixture on a moving knee ...)
+        RunResult r;
+        r.failure = ex.what();
+        return r;
+    }
+}
+
+std::vector<Excitation> ExcitationRanker::rank(const CandidateEffect& effect, long* simulations) const {
+    std::vector<std::future<RunResult>> jobs;
+    for (const Scenario& sc : scenarios_)
+        jobs.push_back(std::async(std::launch::async, [this, &sc, &effect] { return run(sc, &effect); }));
+    std::vector<Excitation> out;
+    for (std::size_t k = 0; k < scenarios_.size(); ++k) {
+        const RunResult r = jobs[k].get();
+        if (simulations) ++*simulations;
+        if (!r.completed) continue;
+        Excitation best{scenarios_[k].name, "", 0};
+        for (const Channel& b : base_[k].channels.channels) {
+            if (!isInstrumentChannel(b)) continue;
+            const Channel* c = r.channels.find(b.iso_code);
+            if (!c || c->values.size() != b.values.size()) continue;
+            double peak = 0, ss = 0;
+            for (std::size_t i = 0; i < b.values.size(); ++i) {
+                peak = std::max(peak, std::abs(b.values[i]));
+                ss += std::pow(c->values[i] - b.values[i], 2);
+            }
+            if (!(peak > 0)) continue;
+            const double v = std::sqrt(ss / double(b.values.size())) / (0.01 * peak);
+            if (v > best.visibility) best = {scenarios_[k].name, b.iso_code, v};
+        }
+        out.push_back(best);
+    }
+    std::sort(out.begin(), out.end(), [](const Excitation& a, const Excitation& b) { return a.visibility > b.visibility; });
+    return out;
+}
+
+}  // namespace thorlx::diagnose
