@@ -196,7 +196,7 @@ int main(int argc, char** argv) {
         for (const auto& e : entries)
             std::printf("model entry for %s (in the diagnosed model file):\n%s", e["effect"].get<std::string>().c_str(),
                         e["model_entry"].get<std::string>().c_str());
-        std::printf("what remains: %s at %s\n", d.residual_kind.kind.c_str(), d.residual_kind.where.c_str());
+        std::printf("what remains: %s: %s\n", d.residual_kind.kind.c_str(), d.residual_kind.where.c_str());
         for (std::size_t i = 0; i < std::min<std::size_t>(3, d.located.size()); ++i) {
             const auto& l = d.located[i];
             std::printf("  a force on joint %-16s explains %5.1f %% of %s's residual%s%s\n", l.joint.c_str(), 100 * l.explained_share,

@@ -9,6 +9,7 @@
 
 #include "sim_test_support.h"
 #include "thorlx/diagnose/discrepancy_families.h"
+#include "thorlx/diagnose/observability.h"
 #include "thorlx/error.h"
 
 using namespace thorlx;
@@ -157,4 +158,23 @@ TEST(FamilyElements, BadEntriesAreRefusedByName) {
     } catch (const Error& e) {
         EXPECT_NE(std::string(e.what()).find("moves the knee"), std::string::npos) << e.what();
     }
+}
+
+// Observability: an effect the impact tests cannot see is named for the test that
+// shows it (the eversion stop's free play: the inversion/eversion certification).
+TEST(FamilyElements, TheScenarioThatShowsAnEffectIsRankedFirst) {
+    const ModelDescription m = readModelFile(sourcePath("models/thorlx_left.urdf"));
+    const diagnose::ExcitationRanker ranker(
+        m, {bundledScenario("ball3"), bundledScenario("heel1"), bundledScenario("cert_inversion_eversion")}, bundledTable());
+    EXPECT_TRUE(ranker.skipped().empty());
+    diagnose::CandidateEffect e = family(families(), "stop_free_play:ankle_eversion_soft_stop");
+    e.probe = 0.02;
+    const std::vector<diagnose::Excitation> r = ranker.rank(e);
+    ASSERT_EQ(r.size(), 3u);
+    EXPECT_EQ(r[0].scenario, "cert_inversion_eversion");
+    EXPECT_GT(r[0].visibility, 1.0);
+    EXPECT_LT(r[1].visibility, 0.1 * r[0].visibility);
+    // Zero strength is invisible everywhere.
+    e.probe = 0;
+    for (const auto& x : ranker.rank(e)) EXPECT_EQ(x.visibility, 0.0) << x.scenario;
 }

@@ -161,6 +161,9 @@ std::vector<CandidateEffect> discrepancyFamilies(const ModelDescription& model,
 
     // Instruments: gain and offset of every measured channel, cross-talk within a transducer.
     for (const MeasuredQuantity& m : measured) {
+        // A reading computed from others (the dorsi moment from the lower cell) carries
+        // their errors; it has no instrument of its own.
+        if (m.quantity.find("_from_") != std::string::npos) continue;
         const std::string id = m.quantity, dim = dimensionOf(m.unit), where = "channel " + m.quantity;
         const std::string safe = [&] { std::string s = id; std::replace(s.begin(), s.end(), '.', '_'); return s; }();
         auto calibration = [&](const std::string& what) {

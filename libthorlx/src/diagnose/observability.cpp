@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <future>
+#include <map>
+
+#include "thorlx/calibrate/test_residual.h"
 
 #include "thorlx/leg.h"
 #include "thorlx/synthetic_measurement.h"
@@ -37,7 +40,9 @@ RunResult ExcitationRanker::run(const Scenario& sc, const CandidateEffect* e) co
         RunOptions o;
         o.duration = sc.duration;
         o.output_rate = sc.output_rate;
-        o.solver = sc.solver;
+        // The residual's fixed step: an added element (and the state it brings) must not
+        // move an adaptive integrator's steps, which would show as a difference of its own.
+        o.solver = calibrate::TestResidualOptions().solver;
         o.check_energy = false;
         return simulate(leg, table_, o);
     } catch (const std::exception& ex) {  // the effect does not apply here (a fixture on a moving knee ...)
@@ -57,6 +62,11 @@ std::vector<Excitation> ExcitationRanker::rank(const CandidateEffect& effect, lo
         if (simulations) ++*simulations;
         if (!r.completed) continue;
         Excitation best{scenarios_[k].name, "", 0};
+        // A channel's scale: its peak, floored at 5 % of the largest peak of its unit (as the
+        // residual's normaliser), so a channel that is all but zero in a test is not blown up.
+        std::map<std::string, double> unit_peak;
+        for (const Channel& b : base_[k].channels.channels)
+            for (double v : b.values) unit_peak[b.unit] = std::max(unit_peak[b.unit], std::abs(v));
         for (const Channel& b : base_[k].channels.channels) {
             if (!isInstrumentChannel(b)) continue;
             const Channel* c = r.channels.find(b.iso_code);
@@ -66,6 +76,7 @@ std::vector<Excitation> ExcitationRanker::rank(const CandidateEffect& effect, lo
                 peak = std::max(peak, std::abs(b.values[i]));
                 ss += std::pow(c->values[i] - b.values[i], 2);
             }
+            peak = std::max(peak, 0.05 * unit_peak[b.unit]);
             if (!(peak > 0)) continue;
             const double v = std::sqrt(ss / double(b.values.size())) / (0.01 * peak);
             if (v > best.visibility) best = {scenarios_[k].name, b.iso_code, v};

@@ -98,6 +98,15 @@ void Leg::Impl::buildQuantities() {
     for (const AppliedMoment* am : applied)
         addQuantity(am->name() + ".moment", [am](const State& s, const SampleInputs&) { return am->getMoment(s); });
 
+    // The impactor's readings (its accelerometer is an instrument like the others).
+    if (impactor.isValid()) {
+        const MobilizedBody& b = m.getMobilizedBody(impactor);
+        const double q0 = b.getOneQ(initial_state, 0);
+        addQuantity("impactor.acceleration", [&b](const State& s, const SampleInputs&) { return b.getOneUDot(s, 0); });
+        addQuantity("impactor.velocity", [&b](const State& s, const SampleInputs&) { return b.getOneU(s, 0); });
+        addQuantity("impactor.displacement", [&b, q0](const State& s, const SampleInputs&) { return b.getOneQ(s, 0) - q0; });
+    }
+
     // Cross-talk (diagnosis family "sensor_cross_talk"): reading = x + c y, y another
     // reading of the same transducer, as recorded (raw, before any calibration error).
     const std::vector<Probe> raw_probes = probes;
@@ -136,14 +145,6 @@ void Leg::Impl::buildQuantities() {
         addQuantity("ankle_dorsi.moment_from_lower_load_cell", [pMy, pFx, H](const State& s, const SampleInputs& in) {
             return -pMy(s, in) - pFx(s, in) * H;
         }, true);
-    }
-
-    if (impactor.isValid()) {
-        const MobilizedBody& b = m.getMobilizedBody(impactor);
-        const double q0 = b.getOneQ(initial_state, 0);
-        addQuantity("impactor.acceleration", [&b](const State& s, const SampleInputs&) { return b.getOneUDot(s, 0); });
-        addQuantity("impactor.velocity", [&b](const State& s, const SampleInputs&) { return b.getOneU(s, 0); });
-        addQuantity("impactor.displacement", [&b, q0](const State& s, const SampleInputs&) { return b.getOneQ(s, 0) - q0; });
     }
 
     // Kinetic and stored energy once per state: the channels and the balance share them.

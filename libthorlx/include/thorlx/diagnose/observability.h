@@ -6,9 +6,11 @@
 /// channels a lab records.
 ///
 /// Visibility of an effect in a scenario = the largest, over its instrument
-/// channels, of rms(with - without) / (1 % of the channel's peak without): 1 %
-/// of the peak is the noise of the bundled data, so a visibility above 1 is a
-/// difference a test with that noise shows.
+/// channels, of rms(with - without) / (1 % of the channel's peak without, floored
+/// at 5 % of the largest peak of its unit, as the residual's normaliser): 1 % of
+/// the peak is the noise of the bundled data, so a visibility above 1 is a
+/// difference a test with that noise shows. Runs use the residual's fixed step,
+/// so an added element moves no integrator step.
 
 #include <string>
 #include <vector>
