@@ -148,7 +148,10 @@ TEST(EffectPlugin, MistakesAreErrorsNamingTheFileAndLine) {
         {replaced(damperBlock(0), "joint=\"tibia_slider\"", "joint=\"upper_load_cell\""), "is fixed"},
         {replaced(damperBlock(0), "type=\"bushing_damper\"", "type=\"bushing_dampr\""),
          "unknown force element type (expected tibia_compliance_spring, ankle_soft_stop, achilles_cable, pad_contact, "
-         "tibia_skin, joint_friction, joint_spring, sensor_calibration, bushing_damper from the file's plugins)"},
+         "tibia_skin, joint_friction, joint_spring, sensor_calibration, sensor_cross_talk, sensor_dynamics, "
+         "soft_stop_deviation, mount_compliance, link_mass_error, contact_deviation, impactor_deviation, bushing_damper, "
+         "bushing_spring "
+         "from the file's plugins)"},
         {damperBlock(-5), "outside its valid range"},
     };
     fs::create_directories(dir);
@@ -194,4 +197,49 @@ TEST(EffectPlugin, CandidateDeclarationsAreChecked) {
     } catch (const Error& e) {
         EXPECT_NE(std::string(e.what()).find("a candidate must be zero in the base model"), std::string::npos) << e.what();
     }
+}
+
+// A plugin's effect with a curve of its own (the example's bushing_spring): the force
+// follows the curve, the energy balance closes, and a missing curve is refused by name.
+TEST(EffectPlugin, AnEffectTakesACurveOfItsOwn) {
+    auto block = [](bool with_curve) {
+        std::string b =
+            "  <thorlx:plugin name=\"bushing\" library=\"thorlx_bushing_damper\" source=\"libthorlx example plugin\"/>\n"
+            "  <thorlx:force type=\"bushing_spring\" name=\"tibia_bushing_spring\" joint=\"tibia_slider\">\n"
+            "    <thorlx:param name=\"scale\" value=\"1\" unit=\"1\" source=\"test\"/>\n";
+        if (with_curve)
+            b += "    <thorlx:curve name=\"force\" x_unit=\"mm\" y_unit=\"N\" source=\"test\">\n"
+                 "      <thorlx:point x=\"-5\" y=\"-2000\"/><thorlx:point x=\"0\" y=\"0\"/><thorlx:point x=\"5\" y=\"2000\"/>\n"
+                 "    </thorlx:curve>\n";
+        return b + "  </thorlx:force>\n";
+    };
+    const ModelDescription base = readModelFile(sourcePath("models/thorlx_left.urdf"));
+    const ModelDescription with = readModelFile(modelWith(tempDir("curve"), block(true)));
+    const RunResult a = run(base, "heel1"), b = run(with, "heel1");
+    ASSERT_TRUE(a.completed && b.completed) << b.failure;
+    EXPECT_LT(b.energy_error, 1e-3);
+    // A stiffer tibia: less compression at its peak.
+    EXPECT_GT(minOf(channelOf(b, "tibia_slider.displacement")), minOf(channelOf(a, "tibia_slider.displacement")));
+    EXPECT_NE(buildError(modelWith(tempDir("nocurve"), block(false))).find("missing curve 'force'"), std::string::npos);
+}
+
+// Hidden-effect data from one's own model file in one command: thorlx-synth --model
+// runs the bundled scenario on that file with its plugin, the hidden strength set.
+TEST(EffectPlugin, TheSynthesizerRunsOnOnesOwnModel) {
+    const fs::path dir = tempDir("synth");
+    const std::string model = modelWith(dir, damperBlock(0));
+    auto synth = [&](const std::string& model_arg, const std::string& out) {
+        const std::string cmd = std::string("'") + THORLX_SYNTH_EXE + "' '" + sourcePath("data/scenarios/heel1.json") +
+                                "' --model '" + model_arg + "' --set tibia_bushing_damper.damping=150 --out '" +
+                                (dir / out).string() + "' >'" + (dir / "log").string() + "' 2>&1";
+        return std::system(cmd.c_str());
+    };
+    EXPECT_EQ(synth(model, "data"), 0) << readText((dir / "log").string());
+    EXPECT_TRUE(fs::exists(dir / "data" / "heel1" / "heel1.mme")) << readText((dir / "log").string());
+    // On the bundled model the hidden parameter does not exist: an error naming it.
+    EXPECT_NE(synth(sourcePath("models/thorlx_left.urdf"), "wrong"), 0);
+    EXPECT_NE(readText((dir / "log").string()).find("tibia_bushing_damper"), std::string::npos) << readText((dir / "log").string());
+    EXPECT_NE(synth((dir / "no_such.urdf").string(), "none"), 0);
+    EXPECT_NE(readText((dir / "log").string()).find("no_such.urdf"), std::string::npos);
+    EXPECT_FALSE(fs::exists(dir / "none"));
 }

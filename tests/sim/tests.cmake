@@ -8,9 +8,10 @@ target_compile_definitions(sim_benchmark PRIVATE THORLX_SOURCE_DIR="${PROJECT_SO
 thorlx_add_test(test_sim_catalogue sim/catalogue_test.cpp)
 # Effect plugins: the example plugin named by a model file, and the tools finding it.
 thorlx_add_test(test_sim_effect_plugin sim/effect_plugin_test.cpp)
-add_dependencies(test_sim_effect_plugin thorlx_bushing_damper thorlx-sim)
+add_dependencies(test_sim_effect_plugin thorlx_bushing_damper thorlx-sim thorlx-synth)
 target_link_libraries(test_sim_effect_plugin PRIVATE thorlx::thorlx)
 target_compile_definitions(test_sim_effect_plugin PRIVATE THORLX_SIM_EXE="$<TARGET_FILE:thorlx-sim>"
+  THORLX_SYNTH_EXE="$<TARGET_FILE:thorlx-synth>"
   THORLX_BUSHING_PLUGIN_FILE="$<TARGET_FILE:thorlx_bushing_damper>" THORLX_LIBTHORLX_FILE="$<TARGET_FILE:thorlx>")
 # The ten tests against reference channels from before dense output (Debian's Simbody).
 thorlx_add_test(test_sim_reference_channels sim/reference_channels_test.cpp)

@@ -29,6 +29,11 @@
 /// stored energy (calcPotentialEnergy) and dissipated power
 /// (calcDissipatedPower) so that the leg's energy balance still closes.
 ///
+/// An effect type may take curves (`curves`, read with EffectBuildContext::curve)
+/// and read the whole model (EffectBuildContext::model). Out of tree, build it
+/// with the installed package's thorlx_add_effect_plugin(NAME sources...)
+/// (docs/diagnose.md, "Effects of your own").
+///
 /// Compatibility: a plugin is C++ and must be built against the same libthorlx
 /// headers (THORLX_EFFECT_PLUGIN_ABI_VERSION) and the same Simbody with the
 /// same compiler; the loader refuses another ABI version by name.
@@ -40,10 +45,11 @@
 #include <Simbody.h>
 
 #include "thorlx/forces/force_element.h"
+#include "thorlx/forces/tabulated_curve.h"
 #include "thorlx/model_description.h"
 
 /// Changes whenever this header changes incompatibly.
-#define THORLX_EFFECT_PLUGIN_ABI_VERSION 1
+#define THORLX_EFFECT_PLUGIN_ABI_VERSION 2
 
 namespace thorlx {
 
@@ -63,6 +69,12 @@ public:
     virtual const SimTK::MobilizedBody* jointBody(const std::string& attribute) const = 0;
     /// The body a site (named by attribute `attribute`) is fixed on, and the site's frame on it.
     virtual const SimTK::MobilizedBody& siteBody(const std::string& attribute, SimTK::Transform& X_BS) const = 0;
+    /// A declared curve of the element (<thorlx:curve name=...> inside it), in SI, as
+    /// the library's monotone-cubic table (thorlx/forces/tabulated_curve.h).
+    virtual TabulatedCurve curve(const std::string& name) const = 0;
+    /// The whole model as built (the file's elements, parameters and curves, overrides
+    /// applied): an effect may read another element's curve, e.g. a stop's.
+    virtual const ModelDescription& model() const = 0;
     virtual SimTK::GeneralForceSubsystem& forces() const = 0;
     virtual const ForceElementOptions& options() const = 0;
     /// Throws an Error naming the file, element and line, followed by `what`.
@@ -85,6 +97,7 @@ struct EffectType {
     /// Builds the element (Simbody owns it from then on), or returns nullptr
     /// when it has no effect (zero strength, or nothing to act on).
     std::function<ForceElement*(const EffectBuildContext&)> build;
+    std::vector<std::string> curves;              ///< exactly these curves (none if empty)
 };
 
 /// The types one plugin registers.

@@ -7,11 +7,17 @@
 // dissipated power c u^2 >= 0, nothing stored. At c = 0 no element is built,
 // so the leg is the base model bit for bit.
 //
+// A second type, bushing_spring, shows an effect with a curve of its own: the
+// bushing's elastic force as a tabulated force-displacement curve F(q) (through
+// the origin, non-decreasing), f = -F(q), stored integral_0^q F.
+//
 // Built as libthorlx_bushing_damper.so; a model file uses it with
 //   <thorlx:plugin name="bushing" library="thorlx_bushing_damper" source="..."/>
 //   <thorlx:force type="bushing_damper" name="tibia_bushing_damper" joint="tibia_slider">
 //     <thorlx:param name="damping" value="0" unit="N*s/m" source="..."/>
 //   </thorlx:force>
+
+#include <cmath>
 
 #include "thorlx/effect_plugin.h"
 
@@ -35,9 +41,41 @@ private:
     double c_;
 };
 
+class BushingSpring : public thorlx::ForceElement {
+public:
+    BushingSpring(std::string name, const MobilizedBody& joint, thorlx::TabulatedCurve force)
+        : ForceElement(std::move(name)), joint_(joint), F_(std::move(force)) {}
+
+    void calcForce(const State& s, Vector_<SpatialVec>&, Vector_<Vec3>&, Vector& mobilityForces) const override {
+        joint_.applyOneMobilityForce(s, 0, -F_.value(joint_.getOneQ(s, 0)), mobilityForces);
+    }
+    Real calcPotentialEnergy(const State& s) const override { return F_.integralFromZero(joint_.getOneQ(s, 0)); }
+
+private:
+    MobilizedBody joint_;
+    thorlx::TabulatedCurve F_;
+};
+
 }  // namespace
 
 THORLX_EFFECT_PLUGIN(registry) {
+    registry.add({"bushing_spring",
+                  "the elastic force of a bushing on a joint, a tabulated curve: f = -F(q)",
+                  {{"scale", "1"}},
+                  {"joint"},
+                  [](const thorlx::EffectBuildContext& c) -> thorlx::ForceElement* {
+                      const double scale = c.parameter("scale", 0);
+                      thorlx::TabulatedCurve F = c.curve("force");
+                      if (!F.isNonDecreasing() || std::abs(F.value(0)) > 1e-9)
+                          c.fail("curve 'force' must pass through (0, 0) and not decrease");
+                      const MobilizedBody* joint = c.jointBody("joint");
+                      if (scale == 0 || !joint) return nullptr;  // zero strength or a locked joint: none
+                      const thorlx::CurveTable& t = c.element().curve("force");
+                      std::vector<double> y = t.y;
+                      for (double& v : y) v *= scale;
+                      return new BushingSpring(c.element().name, *joint, thorlx::TabulatedCurve(t.x, y));
+                  },
+                  {"force"}});
     registry.add({"bushing_damper",
                   "viscous damping of an elastomer bushing on a joint: f = -c u",
                   {{"damping", "N*s/m"}},

@@ -449,9 +449,10 @@ Diagnosis diagnose(const ModelDescription& model, const std::vector<DiagnosisTes
         calibrate::CalibrationResult winner_fit;
         d.screening_order.emplace_back();
         // The named catalogue first; the families only when none of it passes.
-        // The named catalogue first; the families when none of it passes, or when one of
-        // them explains far more than the catalogue's winner (a faster impactor is not an
-        // Achilles cell's gain error just because the gain comes first).
+        // The named catalogue first; the families when none of it passes, or when the
+        // catalogue's winner leaves the cost above the floor and one of them explains far
+        // more (a faster impactor is not an Achilles cell's gain error just because the
+        // gain comes first).
         auto screenGroup = [&](const std::vector<const CandidateEffect*>& group, const char* label) {
             std::vector<CandidateResult> g = r.screen(group, round);
             std::string line = "round " + std::to_string(round) + " " + label + ":";
@@ -470,7 +471,9 @@ Diagnosis diagnose(const ModelDescription& model, const std::vector<DiagnosisTes
         calibrate::CalibrationResult fit_n, fit_f;
         const int wn = named.empty() ? -1 : r.refit(gn = screenGroup(named, "catalogue"), fit_n, say);
         int wf = -1;
-        if (!generic.empty()) {
+        // A catalogue winner that takes the cost to the floor leaves nothing for a family to claim.
+        const bool winner_at_floor = wn >= 0 && fit_n.cost_after <= o.noise_multiple * d.noise_floor;
+        if (!generic.empty() && !winner_at_floor) {
             gf = screenGroup(generic, "families");
             const double sn = wn >= 0 ? gn[std::size_t(wn)].explained_share : 0, sf = bestShare(gf);
             const bool challenge = wn < 0 || (sf > 1.5 * sn && sf > sn + 0.1);

@@ -136,6 +136,12 @@ public:
     const MobilizedBody& siteBody(const std::string& attribute, Transform& X_BS) const override {
         return r_.site(attribute, X_BS);
     }
+    TabulatedCurve curve(const std::string& name) const override {
+        if (!r_.element().curves.count(name)) r_.fail("the plugin asked for curve '" + name + "', which it did not declare");
+        const CurveTable& c = r_.element().curve(name);
+        return TabulatedCurve(c.x, c.y);
+    }
+    const ModelDescription& model() const override { return r_.leg().model; }
     GeneralForceSubsystem& forces() const override { return forces_; }
     const ForceElementOptions& options() const override { return o_; }
     [[noreturn]] void fail(const std::string& what) const override { r_.fail(what); }
@@ -341,7 +347,7 @@ void Leg::Impl::buildForces() {
             r.get("gain_error", -0.5, 0.5);
         } else if (auto it = plugin_types.find(fe.type); it != plugin_types.end()) {
             const EffectType& t = *it->second;
-            r.expect(t.parameters, {}, t.attributes);
+            r.expect(t.parameters, t.curves, t.attributes);
             PluginBuildContext context(r, forces, matter, opt);
             ForceElement* e = nullptr;
             try {
