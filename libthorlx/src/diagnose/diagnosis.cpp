@@ -448,7 +448,6 @@ Diagnosis diagnose(const ModelDescription& model, const std::vector<DiagnosisTes
         int winner = -1;
         calibrate::CalibrationResult winner_fit;
         d.screening_order.emplace_back();
-        // The named catalogue first; the families only when none of it passes.
         // The named catalogue first; the families when none of it passes, or when the
         // catalogue's winner leaves the cost above the floor and one of them explains far
         // more (a faster impactor is not an Achilles cell's gain error just because the
