@@ -149,8 +149,8 @@ TEST(EffectPlugin, MistakesAreErrorsNamingTheFileAndLine) {
         {replaced(damperBlock(0), "type=\"bushing_damper\"", "type=\"bushing_dampr\""),
          "unknown force element type (expected tibia_compliance_spring, ankle_soft_stop, achilles_cable, pad_contact, "
          "tibia_skin, joint_friction, joint_spring, sensor_calibration, sensor_cross_talk, sensor_dynamics, "
-         "soft_stop_deviation, mount_compliance, link_mass_error, contact_deviation, impactor_deviation, bushing_damper, "
-         "bushing_spring "
+         "soft_stop_deviation, mount_compliance, link_mass_error, contact_deviation, impactor_deviation, "
+         "amplifier_saturation, bushing_damper, bushing_spring "
          "from the file's plugins)"},
         {damperBlock(-5), "outside its valid range"},
     };
@@ -242,4 +242,27 @@ TEST(EffectPlugin, TheSynthesizerRunsOnOnesOwnModel) {
     EXPECT_NE(synth((dir / "no_such.urdf").string(), "none"), 0);
     EXPECT_NE(readText((dir / "log").string()).find("no_such.urdf"), std::string::npos);
     EXPECT_FALSE(fs::exists(dir / "none"));
+}
+
+// A plugin's sensor effect acts on the recorded channel (the example's amplifier
+// saturation): the lower cell's Fz clipped at 1 kN; at zero limit, bit for bit.
+TEST(EffectPlugin, ASensorEffectActsOnTheRecordedReading) {
+    auto block = [](double limit) {
+        std::ostringstream os;
+        os << "  <thorlx:plugin name=\"bushing\" library=\"thorlx_bushing_damper\" source=\"libthorlx example plugin\"/>\n"
+           << "  <thorlx:force type=\"amplifier_saturation\" name=\"fz_amplifier\" quantity=\"lower_load_cell.Fz\">\n"
+           << "    <thorlx:param name=\"limit\" value=\"" << limit << "\" unit=\"N\" source=\"test\"/>\n"
+           << "  </thorlx:force>\n";
+        return os.str();
+    };
+    const ModelDescription base = readModelFile(sourcePath("models/thorlx_left.urdf"));
+    const RunResult a = run(base, "heel1");
+    const RunResult b = run(readModelFile(modelWith(tempDir("saturation"), block(1000))), "heel1");
+    const RunResult z = run(readModelFile(modelWith(tempDir("saturation0"), block(0))), "heel1");
+    ASSERT_TRUE(a.completed && b.completed && z.completed);
+    EXPECT_LT(minOf(channelOf(a, "lower_load_cell.Fz")), -1500.0);
+    EXPECT_DOUBLE_EQ(minOf(channelOf(b, "lower_load_cell.Fz")), -1000.0);
+    EXPECT_EQ(channelOf(a, "lower_load_cell.Fz"), channelOf(z, "lower_load_cell.Fz"));
+    // The mechanics are untouched: the tibia compresses as before.
+    EXPECT_EQ(channelOf(a, "tibia_slider.displacement"), channelOf(b, "tibia_slider.displacement"));
 }

@@ -29,8 +29,9 @@
 /// stored energy (calcPotentialEnergy) and dissipated power
 /// (calcDissipatedPower) so that the leg's energy balance still closes.
 ///
-/// An effect type may take curves (`curves`, read with EffectBuildContext::curve)
-/// and read the whole model (EffectBuildContext::model). Out of tree, build it
+/// An effect type may take curves (`curves`, read with EffectBuildContext::curve),
+/// read the whole model (EffectBuildContext::model), and act on a measured
+/// channel instead of the mechanics (`reading`). Out of tree, build it
 /// with the installed package's thorlx_add_effect_plugin(NAME sources...)
 /// (docs/diagnose.md, "Effects of your own").
 ///
@@ -88,6 +89,11 @@ struct EffectParameterSpec {
     std::string dimension;
 };
 
+/// A reading effect's filter for one run: the recorded value of its quantity at
+/// output time t (s) from the value the leg gives, sample by sample in time order
+/// (causal; it may keep state: a fresh one is made for every run).
+using ReadingFilter = std::function<double(double t, double value)>;
+
 /// A force element type a plugin adds.
 struct EffectType {
     std::string type;                             ///< the model file's type="..."
@@ -98,6 +104,11 @@ struct EffectType {
     /// when it has no effect (zero strength, or nothing to act on).
     std::function<ForceElement*(const EffectBuildContext&)> build;
     std::vector<std::string> curves;              ///< exactly these curves (none if empty)
+    /// A sensor effect (an amplifier's saturation, a drift ...): given the element as
+    /// built (SI values), makes the run's filter of the recorded reading of the quantity
+    /// its attribute "quantity" names (declare it in `attributes`); an empty filter is
+    /// none (zero strength). `build` still checks the element and returns nullptr.
+    std::function<ReadingFilter(const ForceElementDescription& element)> reading;
 };
 
 /// The types one plugin registers.

@@ -108,6 +108,9 @@ public:
     const LegConfiguration& getConfiguration() const;
     /// Whether an element of getModel() is part of this leg (its model option is on).
     bool isForceEnabled(const ForceElementDescription& fe) const;
+    /// The plugins' reading effects for one run: (quantity, filter) pairs, fresh filters
+    /// each call, in model-file order (thorlx/effect_plugin.h, EffectType::reading).
+    std::vector<std::pair<std::string, std::function<double(double, double)>>> makeReadingFilters() const;
 
     /// Total mass of the leg's bodies (impactor excluded), kg.
     double calcLegMass() const;

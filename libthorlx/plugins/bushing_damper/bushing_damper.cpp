@@ -11,12 +11,17 @@
 // bushing's elastic force as a tabulated force-displacement curve F(q) (through
 // the origin, non-decreasing), f = -F(q), stored integral_0^q F.
 //
+// A third, amplifier_saturation, is a sensor effect (EffectType::reading): the
+// recorded reading of a quantity clipped at +-limit, as an amplifier's range does;
+// limit = 0 is no effect.
+//
 // Built as libthorlx_bushing_damper.so; a model file uses it with
 //   <thorlx:plugin name="bushing" library="thorlx_bushing_damper" source="..."/>
 //   <thorlx:force type="bushing_damper" name="tibia_bushing_damper" joint="tibia_slider">
 //     <thorlx:param name="damping" value="0" unit="N*s/m" source="..."/>
 //   </thorlx:force>
 
+#include <algorithm>
 #include <cmath>
 
 #include "thorlx/effect_plugin.h"
@@ -76,6 +81,20 @@ THORLX_EFFECT_PLUGIN(registry) {
                       return new BushingSpring(c.element().name, *joint, thorlx::TabulatedCurve(t.x, y));
                   },
                   {"force"}});
+    registry.add({"amplifier_saturation",
+                  "a channel's amplifier saturating: the recorded reading clipped at +-limit",
+                  {{"limit", "N"}},
+                  {"quantity"},
+                  [](const thorlx::EffectBuildContext& c) -> thorlx::ForceElement* {
+                      c.parameter("limit", 0);  // checked here; the effect is on the reading
+                      return nullptr;
+                  },
+                  {},
+                  [](const thorlx::ForceElementDescription& e) -> thorlx::ReadingFilter {
+                      const double limit = e.value("limit");
+                      if (limit == 0) return {};  // zero strength: the reading itself
+                      return [limit](double, double v) { return std::clamp(v, -limit, limit); };
+                  }});
     registry.add({"bushing_damper",
                   "viscous damping of an elastomer bushing on a joint: f = -c u",
                   {{"damping", "N*s/m"}},

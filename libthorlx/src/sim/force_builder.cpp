@@ -358,6 +358,11 @@ void Leg::Impl::buildForces() {
                 r.fail(std::string("the plugin's effect type '") + t.type + "' failed to build: " + ex.what());
             }
             if (e) add(e);
+            if (t.reading) {
+                if (std::find(t.attributes.begin(), t.attributes.end(), "quantity") == t.attributes.end())
+                    r.fail("the plugin's reading effect '" + t.type + "' must declare the attribute 'quantity'");
+                plugin_readings.push_back({fe.ref("quantity"), &fe, &t});
+            }
         } else {
             std::string types;
             for (const std::string& t : sim::builtinForceElementTypes()) types += (types.empty() ? "" : ", ") + t;

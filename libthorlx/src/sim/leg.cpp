@@ -350,6 +350,22 @@ const SimbodyMatterSubsystem& Leg::getMatter() const { return impl_->matter; }
 const State& Leg::getInitialState() const { return impl_->initial_state; }
 const ModelDescription& Leg::getModel() const { return impl_->model; }
 bool Leg::isForceEnabled(const ForceElementDescription& fe) const { return impl_->forceEnabled(fe); }
+
+std::vector<std::pair<std::string, std::function<double(double, double)>>> Leg::makeReadingFilters() const {
+    std::vector<std::pair<std::string, std::function<double(double, double)>>> out;
+    for (const Impl::PluginReading& r : impl_->plugin_readings) {
+        ReadingFilter f;
+        try {
+            f = r.type->reading(*r.element);
+        } catch (const Error&) {
+            throw;
+        } catch (const std::exception& e) {
+            impl_->fail(r.element->where() + ": the plugin's reading effect failed: " + e.what());
+        }
+        if (f) out.push_back({r.quantity, std::move(f)});
+    }
+    return out;
+}
 const LegConfiguration& Leg::getConfiguration() const { return impl_->config; }
 double Leg::calcLegMass() const { return impl_->leg_mass; }
 bool Leg::hasLink(const std::string& l) const { return impl_->links.count(l) > 0; }

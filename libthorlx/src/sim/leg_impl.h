@@ -20,6 +20,7 @@
 #include "thorlx/forces/joint_spring.h"
 #include "thorlx/forces/soft_stop_deviation.h"
 #include "thorlx/forces/tibia_skin.h"
+#include "thorlx/effect_plugin.h"
 #include "thorlx/leg.h"
 
 namespace thorlx {
@@ -65,6 +66,13 @@ struct Leg::Impl {
     std::vector<const ForceElement*> elements;
     std::vector<const AppliedMoment*> applied;
     const sim::EnergyLedger* ledger = nullptr;
+    // Plugins' reading effects (EffectType::reading): the quantity, the element, its type.
+    struct PluginReading {
+        std::string quantity;
+        const ForceElementDescription* element;
+        const EffectType* type;
+    };
+    std::vector<PluginReading> plugin_readings;
     double initial_energy = 0;
     SimTK::Vec3 gravity{0};  // what the accelerometers subtract
 

@@ -80,6 +80,10 @@ RunResult simulate(const Leg& leg, const ChannelTable& table, const RunOptions& 
         for (std::size_t k = 0; k < specs.size(); ++k)
             if (specs[k].quantity == fe.ref("quantity")) dynamics[k].emplace_back(lag, tc, dt);
     }
+    std::vector<std::vector<std::function<double(double, double)>>> reading_filters(specs.size());  // plugins'
+    for (auto& [quantity, filter] : leg.makeReadingFilters())
+        for (std::size_t k = 0; k < specs.size(); ++k)
+            if (specs[k].quantity == quantity) reading_filters[k].push_back(filter);
     std::vector<double> row(sampled.size());
     double max_balance = 0, max_work = 0;
     sys.realize(integ->getState(), Stage::Velocity);
@@ -97,7 +101,10 @@ RunResult simulate(const Leg& leg, const ChannelTable& table, const RunOptions& 
         sys.realize(s, Stage::Acceleration);
         sampler.sample(s, row.data());
         for (std::size_t k = 0; k < specs.size(); ++k)
+        {
             for (sim::SensorDynamics& d : dynamics[k]) row[k] = d.next(row[k]);
+            for (auto& f : reading_filters[k]) row[k] = f(t, row[k]);
+        }
         for (std::size_t k = 0; k < specs.size(); ++k) {
             if (!std::isfinite(row[k]))
                 throw Error("channel " + specs[k].iso_code + " (" + specs[k].quantity + ") became non-finite at t = " +
