@@ -332,9 +332,11 @@ void Leg::Impl::buildForces() {
         } else if (fe.type == "impactor_deviation") {
             // Not a force: the impactor as it was (applied before the leg is built, leg.cpp).
             r.expect({{"mass_error", "kg"}, {"speed_error", "m/s"}, {"aim_offset_x", "m"}, {"aim_offset_y", "m"}}, {}, {});
-            if (config.impactor) {
-                r.get("mass_error", -0.9 * (config.impactor->mass - r.get("mass_error")), 100);
-                r.get("speed_error", -config.impactor->speed + r.get("speed_error"), 100);
+            if (config.impactor) {  // config.impactor already carries the errors: the scenario's values are these less them
+                const double mass = config.impactor->mass - fe.value("mass_error");
+                const double speed = config.impactor->speed - fe.value("speed_error");
+                r.get("mass_error", -0.9 * mass, 100);  // at least a tenth of the mass remains
+                r.get("speed_error", -speed, 100);      // the impactor still moves toward the leg
             }
             r.get("aim_offset_x", -0.1, 0.1);
             r.get("aim_offset_y", -0.1, 0.1);
