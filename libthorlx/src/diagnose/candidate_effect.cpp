@@ -4,6 +4,11 @@
 
 namespace thorlx::diagnose {
 
+void applyEffect(LegConfiguration& cfg, const CandidateEffect& e) {
+    if (!e.option.empty()) cfg.options[e.option] = true;
+    for (const ForceElementDescription& fe : e.adds) cfg.extra_forces.push_back(fe);
+}
+
 std::vector<CandidateEffect> builtinCatalogue() {
     // Look-alike pairs from reference.md section 5: sensor offset vs preload,
     // joint damping vs rate-dependent stiffness, added mass vs sensor gain.

@@ -9,6 +9,7 @@
 
 #include <Eigen/Dense>
 
+#include "thorlx/compare/channel_matching.h"
 #include "thorlx/compare/totals.h"
 #include "thorlx/diagnose/discrepancy_families.h"
 #include "thorlx/diagnose/noise_floor.h"
@@ -62,8 +63,7 @@ calibrate::CalibrationParameter strengthParameter(const CandidateEffect& e, doub
 
 // The scenario with the effect's model option on and the elements it adds (families).
 Scenario withEffect(Scenario sc, const CandidateEffect& e) {
-    if (!e.option.empty()) sc.leg.options[e.option] = true;
-    for (const ForceElementDescription& fe : e.adds) sc.leg.extra_forces.push_back(fe);
+    applyEffect(sc.leg, e);
     return sc;
 }
 
@@ -117,7 +117,7 @@ std::vector<MeasuredQuantity> measuredQuantities(const Blocks& blocks, const Cha
     for (const auto& b : blocks)
         for (const auto& ch : b->channelLayout()) {
             auto row = std::find_if(rows.begin(), rows.end(), [&](const ChannelSpec& r) {
-                return r.iso_code.substr(0, 15) == ch.code.substr(0, 15);
+                return compare::matchKey(r.iso_code) == compare::matchKey(ch.code);
             });
             if (row == rows.end()) continue;
             const double peak = ch.weight > 0 ? 1 / ch.weight : 0;  // the residual's normaliser (the peak)

@@ -8,6 +8,8 @@
 
 #include <Eigen/Dense>
 
+#include "thorlx/compare/channel_matching.h"
+
 namespace thorlx::diagnose {
 
 namespace {
@@ -23,7 +25,7 @@ bool stateFeatures(const compare::TestComparison& tc, const std::string& quantit
     const compare::ChannelComparison* ch = nullptr;
     for (const auto& c : tc.channels) {
         auto row = std::find_if(rows.begin(), rows.end(), [&](const ChannelSpec& r) {
-            return r.iso_code.substr(0, 15) == c.sim_code.substr(0, 15);
+            return compare::matchKey(r.iso_code) == compare::matchKey(c.sim_code);
         });
         if (row != rows.end() && row->quantity == quantity) ch = &c;
     }

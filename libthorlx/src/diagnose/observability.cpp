@@ -32,8 +32,7 @@ RunResult ExcitationRanker::run(const Scenario& sc, const CandidateEffect* e) co
     try {
         LegConfiguration cfg = sc.leg;
         if (e) {
-            if (!e->option.empty()) cfg.options[e->option] = true;
-            for (const auto& fe : e->adds) cfg.extra_forces.push_back(fe);
+            applyEffect(cfg, *e);
             cfg.parameters[e->strength] = e->probe;
         }
         const Leg leg(model_, cfg);

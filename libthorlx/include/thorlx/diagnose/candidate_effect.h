@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "thorlx/leg.h"
 #include "thorlx/model_description.h"
 
 namespace thorlx::diagnose {
@@ -30,6 +31,11 @@ struct CandidateEffect {
     std::string family;
     std::vector<ForceElementDescription> adds;
 };
+
+/// The leg configuration with the effect present: its model option on and the
+/// elements it adds (at the strengths they carry). The strength itself is a
+/// parameter override the caller sets (configuration.parameters[e.strength]).
+void applyEffect(LegConfiguration& configuration, const CandidateEffect& e);
 
 /// The built-in catalogue (see docs/diagnose.md for each effect's physics).
 std::vector<CandidateEffect> builtinCatalogue();
