@@ -325,7 +325,7 @@ std::vector<ChannelNoise> channelNoise(const Blocks& blocks, const std::vector<d
         for (const auto& ch : b->channelLayout()) {
             const std::vector<double> seg(r0.begin() + off + ch.offset, r0.begin() + off + ch.offset + ch.length);
             const NoiseEstimate e = estimateNoise(seg, ch.base.dt, ch.cfc);
-            out.push_back({b->name(), ch.code, ch.weight > 0 ? e.sigma / ch.weight : 0, e.sigma, ch.length, e.band_low_hz,
+            out.push_back({b->name(), ch.code, ch.weight > 0 ? e.sigma / ch.weight : 0, ch.length, e.band_low_hz,
                            e.band_high_hz, e.variance});
         }
         off += b->size();

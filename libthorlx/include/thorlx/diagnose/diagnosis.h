@@ -106,7 +106,6 @@ struct ResidualDescription {
 struct ChannelNoise {
     std::string test, channel;  ///< test name, measured ISO code
     double sigma = 0;           ///< standard deviation of the noise, channel units (SI)
-    double sigma_residual = 0;  ///< the same in residual units (weighted)
     int samples = 0;
     double band_low_hz = 0, band_high_hz = 0;
     /// The noise's variance at each sample (residual units squared), the filter's
