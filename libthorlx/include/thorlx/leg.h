@@ -108,9 +108,10 @@ public:
     const LegConfiguration& getConfiguration() const;
     /// Whether an element of getModel() is part of this leg (its model option is on).
     bool isForceEnabled(const ForceElementDescription& fe) const;
-    /// The plugins' reading effects for one run: (quantity, filter) pairs, fresh filters
-    /// each call, in model-file order (thorlx/effect_plugin.h, EffectType::reading).
-    std::vector<std::pair<std::string, std::function<double(double, double)>>> makeReadingFilters() const;
+    /// The elements' filters of recorded readings for one run, output interval
+    /// @p sample_interval (s): (quantity, filter) pairs, fresh filters each call, in
+    /// model-file order (thorlx/element_type.h, ElementType::reading).
+    std::vector<std::pair<std::string, std::function<double(double, double)>>> makeReadingFilters(double sample_interval) const;
 
     /// Total mass of the leg's bodies (impactor excluded), kg.
     double calcLegMass() const;

@@ -11,7 +11,7 @@
 // bushing's elastic force as a tabulated force-displacement curve F(q) (through
 // the origin, non-decreasing), f = -F(q), stored integral_0^q F.
 //
-// A third, amplifier_saturation, is a sensor effect (EffectType::reading): the
+// A third, amplifier_saturation, is a sensor effect (ElementType::reading): the
 // recorded reading of a quantity clipped at +-limit, as an amplifier's range does;
 // limit = 0 is no effect.
 //
@@ -68,7 +68,7 @@ THORLX_EFFECT_PLUGIN(registry) {
                   "the elastic force of a bushing on a joint, a tabulated curve: f = -F(q)",
                   {{"scale", "1"}},
                   {"joint"},
-                  [](const thorlx::EffectBuildContext& c) -> thorlx::ForceElement* {
+                  [](const thorlx::ElementBuildContext& c) -> thorlx::ForceElement* {
                       const double scale = c.parameter("scale", 0);
                       thorlx::TabulatedCurve F = c.curve("force");
                       if (!F.isNonDecreasing() || std::abs(F.value(0)) > 1e-9)
@@ -85,13 +85,13 @@ THORLX_EFFECT_PLUGIN(registry) {
                   "a channel's amplifier saturating: the recorded reading clipped at +-limit",
                   {{"limit", "N"}},
                   {"quantity"},
-                  [](const thorlx::EffectBuildContext& c) -> thorlx::ForceElement* {
+                  [](const thorlx::ElementBuildContext& c) -> thorlx::ForceElement* {
                       c.parameter("limit", 0);  // checked here; the effect is on the reading
                       return nullptr;
                   },
                   {},
-                  [](const thorlx::ForceElementDescription& e) -> thorlx::ReadingFilter {
-                      const double limit = e.value("limit");
+                  [](const thorlx::ElementContext& c, double) -> thorlx::ReadingFilter {
+                      const double limit = c.parameter("limit", 0);
                       if (limit == 0) return {};  // zero strength: the reading itself
                       return [limit](double, double v) { return std::clamp(v, -limit, limit); };
                   }});
@@ -99,7 +99,7 @@ THORLX_EFFECT_PLUGIN(registry) {
                   "viscous damping of an elastomer bushing on a joint: f = -c u",
                   {{"damping", "N*s/m"}},
                   {"joint"},
-                  [](const thorlx::EffectBuildContext& c) -> thorlx::ForceElement* {
+                  [](const thorlx::ElementBuildContext& c) -> thorlx::ForceElement* {
                       const double damping = c.parameter("damping", 0);
                       const MobilizedBody* joint = c.jointBody("joint");
                       // Zero strength, a locked joint or a conservative run: no element at all.

@@ -10,6 +10,7 @@
 #include <sstream>
 #include <vector>
 
+#include "sim/element_types.h"
 #include "thorlx/error.h"
 
 namespace thorlx::sim {
@@ -48,21 +49,21 @@ fs::path findLibrary(const ModelDescription& model, const PluginReference& ref, 
 
 struct LoadedPlugin {
     void* handle = nullptr;
-    EffectRegistry registry;
+    ElementTypeRegistry registry;
 };
 
 // One registry per library file for the whole process.
 std::mutex g_mutex;
 std::map<std::string, std::unique_ptr<LoadedPlugin>> g_loaded;
 
-const EffectRegistry& load(const fs::path& file, const std::string& where) {
+const ElementTypeRegistry& load(const fs::path& file, const std::string& where) {
     std::lock_guard<std::mutex> lock(g_mutex);
     auto it = g_loaded.find(file.string());
     if (it != g_loaded.end()) return it->second->registry;
     void* h = dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
     if (!h) throw Error(where + "cannot load '" + file.string() + "': " + dlerror());
     using AbiFn = int (*)();
-    using RegisterFn = void (*)(EffectRegistry&);
+    using RegisterFn = void (*)(ElementTypeRegistry&);
     auto abi = reinterpret_cast<AbiFn>(dlsym(h, "thorlx_effect_plugin_abi_version"));
     auto reg = reinterpret_cast<RegisterFn>(dlsym(h, "thorlx_register_effects"));
     if (!abi || !reg) {
@@ -85,15 +86,16 @@ const EffectRegistry& load(const fs::path& file, const std::string& where) {
     } catch (const std::exception& e) {
         throw Error(where + "'" + file.string() + "' failed to register its effects: " + e.what());
     }
-    for (const EffectType& t : p->registry.types())
-        if (!t.build) throw Error(where + "effect type '" + t.type + "' has no build function");
+    for (const ElementType& t : p->registry.types())
+        if (!t.build && !t.reading && !t.sensor_law && !t.set_up && !t.mass_scale && !t.root_axis)
+            throw Error(where + "effect type '" + t.type + "' sets none of the hooks (build, reading, sensor_law, set_up, mass_scale, root_axis)");
     return g_loaded.emplace(file.string(), std::move(p)).first->second->registry;
 }
 
 }  // namespace
 
-std::map<std::string, const EffectType*> loadEffectPlugins(const ModelDescription& model) {
-    std::map<std::string, const EffectType*> types;
+std::map<std::string, const ElementType*> loadEffectPlugins(const ModelDescription& model) {
+    std::map<std::string, const ElementType*> types;
     std::map<std::string, std::string> owner;
     for (const PluginReference& ref : model.plugins) {
         const std::string where = model.file + ":" + std::to_string(ref.line) + ": plugin '" + ref.name + "': ";
@@ -102,9 +104,8 @@ std::map<std::string, const EffectType*> loadEffectPlugins(const ModelDescriptio
         if (file.empty())
             throw Error(where + "library '" + ref.library + "' not found (looked for " + looked +
                         "; set THORLX_PLUGIN_PATH to add directories)");
-        for (const EffectType& t : load(file, where).types()) {
-            const auto& builtin = builtinForceElementTypes();
-            if (std::find(builtin.begin(), builtin.end(), t.type) != builtin.end())
+        for (const ElementType& t : load(file, where).types()) {
+            if (builtinElementTypes().find(t.type))
                 throw Error(where + "effect type '" + t.type + "' is a built-in type: give it another name");
             if (owner.count(t.type))
                 throw Error(where + "effect type '" + t.type + "' is also registered by plugin '" + owner[t.type] + "'");

@@ -10,15 +10,11 @@
 
 namespace thorlx::sim {
 
-/// The force element types libthorlx builds itself (force_builder.cpp), in the
-/// order its error messages list them; a plugin may not redefine them.
-const std::vector<std::string>& builtinForceElementTypes();
-
 /// The types every plugin of @p model registers, by type name. A library is
 /// loaded once per process and never unloaded (the elements Simbody owns run
 /// its code). Throws an Error naming the model file, the <thorlx:plugin> line
 /// and what went wrong (not found: where it looked; not a plugin; another ABI
-/// version; a type registered twice or named like a built-in type).
-std::map<std::string, const EffectType*> loadEffectPlugins(const ModelDescription& model);
+/// version; a type registered twice or named like a built-in type: sim/element_types.h).
+std::map<std::string, const ElementType*> loadEffectPlugins(const ModelDescription& model);
 
 }  // namespace thorlx::sim

@@ -5,7 +5,9 @@
 #include <functional>
 #include <sstream>
 
+#include "sim/element_context.h"
 #include "sim/leg_impl.h"
+#include "thorlx/forces/pad_contact.h"
 #include "thorlx/host_knee_mount.h"
 #include "thorlx/knee_motion_prescription.h"
 #include "thorlx/error.h"
@@ -88,29 +90,32 @@ void Leg::Impl::buildBodies() {
         if (locked_joints.count(j.name)) return true;
         return j.type == JointType::Fixed && !isLoadCell(j.name);
     };
-    // A compliant knee fixture replaces the weld to Ground; at zero compliance there is none.
-    const ForceElementDescription* mount = nullptr;
-    UnitVec3 mount_axis(1, 0, 0);
-    for (const ForceElementDescription& fe : model.forces) {
-        if (fe.type != "mount_compliance" || !forceEnabled(fe) || !fe.params.count("compliance") ||
-            fe.value("compliance") == 0)
-            continue;
-        if (mount) fail(fe.where() + ": a second mount_compliance (the first is " + mount->where() + "): the knee has one fixture");
+    // A degree of freedom at the root (an element type's root_axis, e.g. a
+    // compliant knee fixture): the knee slides along that Ground axis instead of
+    // the weld. One per leg, and only while the knee is mounted on Ground.
+    const ForceElementDescription* root_dof = nullptr;
+    UnitVec3 root_axis(1, 0, 0);
+    for (const TypedElement& te : typed_elements) {
+        if (!te.type->root_axis) continue;
+        sim::LegElementContext context(*this, *te.element);
+        const Vec3 axis = context.guarded(*te.type, "root_axis", [&] { return te.type->root_axis(context); });
+        if (axis.norm() == 0) continue;  // zero strength: the weld
+        if (!std::isfinite(axis.norm())) context.fail("its root axis is not finite");
+        if (root_dof)
+            context.fail("a second degree of freedom at the root (the first is " + root_dof->where() + "): the knee has one fixture");
         if (config.knee_motion || config.host_knee_mount)
-            fail(fe.where() + ": a compliant fixture needs the knee mounted on Ground; this test moves the knee (knee motion or a host's mount)");
-        const std::string axis = fe.refs.count("axis") ? fe.refs.at("axis") : "";
-        if (axis != "x" && axis != "y" && axis != "z")
-            fail(fe.where() + ": attribute 'axis' must be x, y or z (the Ground axis the fixture gives along), got '" + axis + "'");
-        mount_axis = UnitVec3(axis == "x" ? Vec3(1, 0, 0) : axis == "y" ? Vec3(0, 1, 0) : Vec3(0, 0, 1));
-        mount = &fe;
+            context.fail("a degree of freedom at the root needs the knee mounted on Ground; this test moves the knee (knee motion or a host's mount)");
+        root_axis = UnitVec3(axis);
+        root_dof = te.element;
     }
-    // Mass errors (link_mass_error): 1 + the sum of the scale errors naming a link.
+    // A link's mass and inertia factor: the product of its elements' mass_scale hooks.
     auto massScale = [&](const std::string& link) {
         double s = 1;
-        for (const ForceElementDescription& fe : model.forces)
-            if (fe.type == "link_mass_error" && forceEnabled(fe) && fe.refs.count("link") && fe.refs.at("link") == link &&
-                fe.params.count("scale_error"))
-                s += fe.value("scale_error");
+        for (const TypedElement& te : typed_elements)
+            if (te.type->mass_scale) {
+                sim::LegElementContext context(*this, *te.element);
+                s *= context.guarded(*te.type, "mass_scale", [&] { return te.type->mass_scale(context, link); });
+            }
         if (!(s > 0.05)) fail("link '" + link + "': its mass errors leave " + std::to_string(s) + " of its mass (at least 5 % must remain)");
         return s;
     };
@@ -169,9 +174,9 @@ void Leg::Impl::buildBodies() {
                 Motion::Custom(mb, new KneeMotionPrescription(*config.knee_motion));
                 index = mb.getMobilizedBodyIndex();
                 knee_mount = index;
-            } else if (!parent && mount) {
-                // A compliant fixture (mount_compliance): the knee slides along one Ground axis on a spring.
-                const Rotation R_GX(mount_axis, XAxis);  // Slider moves along X
+            } else if (!parent && root_dof) {
+                // A degree of freedom at the root: the knee slides along one Ground axis.
+                const Rotation R_GX(root_axis, XAxis);  // Slider moves along X
                 MobilizedBody::Slider mb(matter.updGround(), Transform(R_GX), body, Transform(R_GX));
                 index = mb.getMobilizedBodyIndex();
                 knee_mount = index;
@@ -270,15 +275,8 @@ Leg::Leg(ModelDescription model, LegConfiguration config) : impl_(new Impl) {
         if (kv.second != want)
             m.fail("position of joint '" + j->name + "': given in a unit of " + kv.second + ", the joint needs " + want);
     }
-    // The test set-up as it was, not as the scenario says (impactor_deviation elements).
-    for (const ForceElementDescription& fe : m.model.forces) {
-        if (fe.type != "impactor_deviation" || !m.forceEnabled(fe) || !m.config.impactor) continue;
-        ImpactorSpec& sp = *m.config.impactor;
-        auto v = [&](const char* p) { return fe.params.count(p) ? fe.value(p) : 0.0; };
-        sp.mass += v("mass_error");
-        sp.speed += v("speed_error");
-        sp.aim_offset += Vec3(v("aim_offset_x"), v("aim_offset_y"), 0);
-    }
+    m.resolveElementTypes();
+    m.applySetUpHooks();  // the test set-up as it was, not as the scenario says
     m.buildBodies();
     m.buildImpactor();
     m.buildForces();
@@ -301,15 +299,9 @@ void Leg::Impl::positionInitialState() {
     }
     system.realize(s, Stage::Position);
 
-    // The Achilles cable is re-routed for the positioned foot (Appendix II):
-    // its free length follows the positioned path, plus the model's slack.
-    for (const ForceElement* e : elements)
-        if (auto* cable = dynamic_cast<const AchillesCable*>(e)) {
-            const double slack = model.findForce(cable->name())->value("slack_at_position");
-            const_cast<AchillesCable*>(cable)->setFreeLength(cable->getLength(s) + slack);
-        } else if (auto* skin = dynamic_cast<const TibiaSkin*>(e)) {
-            const_cast<TibiaSkin*>(skin)->setRestLength(skin->getLength(s));
-        }
+    // Rest states that follow the positioned leg (the re-routed Achilles cable,
+    // Appendix II; the skin sleeve).
+    for (ForceElement* e : elements) e->adoptInitialPose(s);
 
     if (impactor.isValid()) {
         // Place the face initial_gap short of the first pad along the travel line.
@@ -351,18 +343,13 @@ const State& Leg::getInitialState() const { return impl_->initial_state; }
 const ModelDescription& Leg::getModel() const { return impl_->model; }
 bool Leg::isForceEnabled(const ForceElementDescription& fe) const { return impl_->forceEnabled(fe); }
 
-std::vector<std::pair<std::string, std::function<double(double, double)>>> Leg::makeReadingFilters() const {
+std::vector<std::pair<std::string, std::function<double(double, double)>>> Leg::makeReadingFilters(double sample_interval) const {
     std::vector<std::pair<std::string, std::function<double(double, double)>>> out;
-    for (const Impl::PluginReading& r : impl_->plugin_readings) {
-        ReadingFilter f;
-        try {
-            f = r.type->reading(*r.element);
-        } catch (const Error&) {
-            throw;
-        } catch (const std::exception& e) {
-            impl_->fail(r.element->where() + ": the plugin's reading effect failed: " + e.what());
-        }
-        if (f) out.push_back({r.quantity, std::move(f)});
+    for (const Impl::TypedElement& te : impl_->typed_elements) {
+        if (!te.type->reading) continue;
+        sim::LegElementContext context(*impl_, *te.element);
+        ReadingFilter f = context.guarded(*te.type, "reading", [&] { return te.type->reading(context, sample_interval); });
+        if (f) out.push_back({te.element->ref("quantity"), std::move(f)});
     }
     return out;
 }

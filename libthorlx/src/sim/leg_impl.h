@@ -10,17 +10,9 @@
 #include <vector>
 
 #include "sim/energy_ledger.h"
-#include "thorlx/forces/achilles_cable.h"
-#include "thorlx/forces/ankle_soft_stop.h"
+#include "thorlx/element_type.h"
 #include "thorlx/forces/applied_joint_moment.h"
 #include "thorlx/forces/host_loads.h"
-#include "thorlx/forces/pad_contact.h"
-#include "thorlx/forces/tibia_compliance_spring.h"
-#include "thorlx/forces/joint_friction.h"
-#include "thorlx/forces/joint_spring.h"
-#include "thorlx/forces/soft_stop_deviation.h"
-#include "thorlx/forces/tibia_skin.h"
-#include "thorlx/effect_plugin.h"
 #include "thorlx/leg.h"
 
 namespace thorlx {
@@ -62,17 +54,18 @@ struct Leg::Impl {
     SimTK::Vec3 impactor_line_origin{0};               // a point of the impactor's guide line, Ground
     double leg_mass = 0;
 
+    // The model's enabled force element entries with their types (built-in or a
+    // plugin's), in file order, each checked against its type's declaration.
+    struct TypedElement {
+        const ForceElementDescription* element;
+        const ElementType* type;
+    };
+    std::vector<TypedElement> typed_elements;
+    ForceElementOptions element_options;
     // Force elements, owned by Simbody (Force::Custom takes the pointer).
-    std::vector<const ForceElement*> elements;
+    std::vector<ForceElement*> elements;
     std::vector<const AppliedMoment*> applied;
     const sim::EnergyLedger* ledger = nullptr;
-    // Plugins' reading effects (EffectType::reading): the quantity, the element, its type.
-    struct PluginReading {
-        std::string quantity;
-        const ForceElementDescription* element;
-        const EffectType* type;
-    };
-    std::vector<PluginReading> plugin_readings;
     double initial_energy = 0;
     SimTK::Vec3 gravity{0};  // what the accelerometers subtract
 
@@ -103,15 +96,12 @@ struct Leg::Impl {
     const SimTK::MobilizedBody& bodyOf(const std::string& link, SimTK::Transform* X_BL = nullptr) const;
     /// A site as (body, transform of the site frame in the body).
     const SimTK::MobilizedBody& siteOn(const std::string& site, SimTK::Transform& X_BS) const;
-    template <class T> const T* findElement(const std::string& name) const {
-        for (const ForceElement* e : elements)
-            if (e->name() == name) return dynamic_cast<const T*>(e);
-        return nullptr;
-    }
     [[noreturn]] void fail(const std::string& what) const;
 
+    void resolveElementTypes();  // force_builder.cpp
+    void applySetUpHooks();      // force_builder.cpp
     void buildBodies();
-    void buildForces();   // force_builder.cpp
+    void buildForces();          // force_builder.cpp
     void buildImpactor();
     SimTK::Transform linkInGroundAtZero(const std::string& link) const;
     void positionInitialState();

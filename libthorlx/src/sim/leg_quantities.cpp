@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/element_context.h"
 #include "sim/leg_impl.h"
 #include "thorlx/error.h"
 
@@ -76,25 +77,9 @@ void Leg::Impl::buildQuantities() {
         }
     }
 
-    for (const ForceElement* e : elements) {
-        const std::string p = e->name() + ".";
-        using R = const SampleInputs&;
-        if (auto* t = dynamic_cast<const TibiaComplianceSpring*>(e)) {
-            addQuantity(p + "force", [t](const State& s, R) { return t->getSpringForce(s); });
-        } else if (auto* a = dynamic_cast<const AnkleSoftStop*>(e)) {
-            addQuantity(p + "moment", [a](const State& s, R) { return -a->getResistiveMoment(s); });
-        } else if (auto* c = dynamic_cast<const AchillesCable*>(e)) {
-            addQuantity(p + "tension", [c](const State& s, R) { return c->getTension(s); });
-            addQuantity(p + "stretch", [c](const State& s, R) { return c->getStretch(s); });
-            addQuantity(p + "stretch_rate", [c](const State& s, R) { return c->getStretchRate(s); });
-            addQuantity(p + "wrap_angle", [c](const State& s, R) { return c->getWrapAngle(s); });
-        } else if (auto* pc = dynamic_cast<const PadContact*>(e)) {
-            addQuantity(p + "force", [pc](const State& s, R) { return pc->getNormalForce(s); });
-            addQuantity(p + "penetration", [pc](const State& s, R) { return pc->getPenetration(s); });
-        } else if (auto* sk = dynamic_cast<const TibiaSkin*>(e)) {
-            addQuantity(p + "force", [sk](const State& s, R) { return sk->getForce(s); });
-        }
-    }
+    for (const ForceElement* e : elements)
+        for (ElementQuantity q : e->quantities())
+            addQuantity(e->name() + "." + q.name, [read = std::move(q.read)](const State& s, const SampleInputs&) { return read(s); });
     for (const AppliedMoment* am : applied)
         addQuantity(am->name() + ".moment", [am](const State& s, const SampleInputs&) { return am->getMoment(s); });
 
@@ -107,31 +92,36 @@ void Leg::Impl::buildQuantities() {
         addQuantity("impactor.displacement", [&b, q0](const State& s, const SampleInputs&) { return b.getOneQ(s, 0) - q0; });
     }
 
-    // Cross-talk (diagnosis family "sensor_cross_talk"): reading = x + c y, y another
-    // reading of the same transducer, as recorded (raw, before any calibration error).
-    const std::vector<Probe> raw_probes = probes;
-    for (const ForceElementDescription& fe : model.forces) {
-        if (fe.type != "sensor_cross_talk" || !forceEnabled(fe)) continue;
-        const int i = quantityIndex(fe.ref("quantity")), j = quantityIndex(fe.ref("source"));
-        if (i < 0 || j < 0) continue;  // an instrument that is not part of this configuration
-        if (i == j) fail(fe.where() + ": a reading cannot pick itself up (quantity and source are both '" + fe.ref("source") + "')");
-        const double c = fe.value("coefficient");
-        if (c == 0) continue;  // zero strength: untouched, bit for bit
-        Probe x = probes[i], y = raw_probes[j];
-        probes[i] = [x, y, c](const State& s, const SampleInputs& in) { return x(s, in) + c * y(s, in); };
-        probe_needs_reactions[i] = probe_needs_reactions[i] || probe_needs_reactions[j];
+    // Instrument errors (element types' sensor_law: sensor_calibration,
+    // sensor_cross_talk): reading = gain (x + c y) + offset, y another reading of
+    // the same transducer as recorded (raw), applied before anything is derived
+    // from it. First every cross-talk term, then every gain and offset.
+    struct Law { int quantity; SensorLaw law; };
+    std::vector<Law> laws;
+    for (const TypedElement& te : typed_elements) {
+        if (!te.type->sensor_law) continue;
+        sim::LegElementContext context(*this, *te.element);
+        const SensorLaw law = context.guarded(*te.type, "sensor_law", [&] { return te.type->sensor_law(context); });
+        const int i = quantityIndex(te.element->ref("quantity"));
+        if (i < 0) continue;  // an instrument that is not part of this configuration
+        if (law.isIdentity()) continue;  // zero strength: the reading is untouched, bit for bit
+        laws.push_back({i, law});
     }
-
-    // Instrument errors (catalogue effect "sensor_calibration"): reading =
-    // (1 + gain_error) x + offset, applied before anything is derived from it.
-    for (const ForceElementDescription& fe : model.forces) {
-        if (fe.type != "sensor_calibration" || !forceEnabled(fe)) continue;
-        const int i = quantityIndex(fe.ref("quantity"));
-        if (i < 0) continue;  // the instrument is not part of this configuration
-        const double g = 1 + fe.value("gain_error"), off = fe.value("offset");
-        if (g == 1 && off == 0) continue;  // zero strength: the reading is untouched, bit for bit
-        Probe raw = probes[i];
-        probes[i] = [raw, g, off](const State& s, const SampleInputs& in) { return g * raw(s, in) + off; };
+    const std::vector<Probe> raw_probes = probes;
+    for (const Law& l : laws) {
+        if (l.law.cross_talk == 0) continue;
+        const int j = quantityIndex(l.law.source);
+        if (j < 0) continue;  // the source is not part of this configuration
+        Probe x = probes[l.quantity], y = raw_probes[j];
+        const double c = l.law.cross_talk;
+        probes[l.quantity] = [x, y, c](const State& s, const SampleInputs& in) { return x(s, in) + c * y(s, in); };
+        probe_needs_reactions[l.quantity] = probe_needs_reactions[l.quantity] || probe_needs_reactions[j];
+    }
+    for (const Law& l : laws) {
+        const double g = l.law.gain, off = l.law.offset;
+        if (g == 1 && off == 0) continue;
+        Probe raw = probes[l.quantity];
+        probes[l.quantity] = [raw, g, off](const State& s, const SampleInputs& in) { return g * raw(s, in) + off; };
     }
 
     // The report's dorsi moment from the lower cell: M = -My - Fx H, with H the

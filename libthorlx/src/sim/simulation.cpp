@@ -6,7 +6,6 @@
 #include <memory>
 
 #include "sim/dense_output.h"
-#include "sim/sensor_dynamics.h"
 #include "thorlx/error.h"
 #include "thorlx/stream/channel_publisher.h"
 
@@ -71,17 +70,9 @@ RunResult simulate(const Leg& leg, const ChannelTable& table, const RunOptions& 
     }
     integ->initialize(leg.getInitialState());
 
-    // Instruments' own dynamics (sensor_dynamics elements) on the channels they read.
-    std::vector<std::vector<sim::SensorDynamics>> dynamics(specs.size());
-    for (const ForceElementDescription& fe : leg.getModel().forces) {
-        if (fe.type != "sensor_dynamics" || !leg.isForceEnabled(fe)) continue;
-        const double lag = fe.value("lag"), tc = fe.value("time_constant");
-        if (lag == 0 && tc == 0) continue;  // zero strength: the reading itself
-        for (std::size_t k = 0; k < specs.size(); ++k)
-            if (specs[k].quantity == fe.ref("quantity")) dynamics[k].emplace_back(lag, tc, dt);
-    }
-    std::vector<std::vector<std::function<double(double, double)>>> reading_filters(specs.size());  // plugins'
-    for (auto& [quantity, filter] : leg.makeReadingFilters())
+    // The elements' filters of recorded readings (an instrument's lag and low-pass, a plugin's saturation ...).
+    std::vector<std::vector<std::function<double(double, double)>>> reading_filters(specs.size());
+    for (auto& [quantity, filter] : leg.makeReadingFilters(dt))
         for (std::size_t k = 0; k < specs.size(); ++k)
             if (specs[k].quantity == quantity) reading_filters[k].push_back(filter);
     std::vector<double> row(sampled.size());
@@ -101,10 +92,7 @@ RunResult simulate(const Leg& leg, const ChannelTable& table, const RunOptions& 
         sys.realize(s, Stage::Acceleration);
         sampler.sample(s, row.data());
         for (std::size_t k = 0; k < specs.size(); ++k)
-        {
-            for (sim::SensorDynamics& d : dynamics[k]) row[k] = d.next(row[k]);
             for (auto& f : reading_filters[k]) row[k] = f(t, row[k]);
-        }
         for (std::size_t k = 0; k < specs.size(); ++k) {
             if (!std::isfinite(row[k]))
                 throw Error("channel " + specs[k].iso_code + " (" + specs[k].quantity + ") became non-finite at t = " +

@@ -2,6 +2,10 @@ list(APPEND THORLX_SOURCES
   src/sim/energy_ledger.cpp
   src/sim/leg.cpp
   src/sim/force_builder.cpp
+  src/sim/element_context.cpp
+  src/sim/element_types.cpp
+  src/sim/builtin_mechanics_types.cpp
+  src/sim/builtin_discrepancy_types.cpp
   src/sim/effect_plugin_loader.cpp
   src/sim/leg_quantities.cpp
   src/sim/solver_options.cpp

@@ -34,7 +34,8 @@ class AchillesCable : public ForceElement {
 public:
     struct Parameters {
         TabulatedCurve canister;      ///< F(e): m -> N, F(0) = 0, non-decreasing
-        double free_length = 0;       ///< m
+        double free_length = 0;       ///< m (set by the leg: adoptInitialPose)
+        double slack_at_position = 0; ///< m, added to the positioned path length
         double damping = 0;           ///< N s/m
         double preload = 0;           ///< N
         double take_up_stiffness = 1e7; ///< N/m
@@ -70,6 +71,16 @@ public:
                    SimTK::Vector&) const override;
     SimTK::Real calcPotentialEnergy(const SimTK::State&) const override;
     SimTK::Real calcDissipatedPower(const SimTK::State&) const override;
+    /// "tension" (N), "stretch" (m), "stretch_rate" (m/s), "wrap_angle" (rad).
+    std::vector<ElementQuantity> quantities() const override {
+        return {{"tension", [this](const SimTK::State& s) { return getTension(s); }},
+                {"stretch", [this](const SimTK::State& s) { return getStretch(s); }},
+                {"stretch_rate", [this](const SimTK::State& s) { return getStretchRate(s); }},
+                {"wrap_angle", [this](const SimTK::State& s) { return getWrapAngle(s); }}};
+    }
+    /// Re-routed for the positioned foot (Appendix II): the free length is the
+    /// positioned path plus slack_at_position.
+    void adoptInitialPose(const SimTK::State& s) override { setFreeLength(getLength(s) + p_.slack_at_position); }
     void realizeTopology(SimTK::State&) const override;
     void realizeAcceleration(const SimTK::State&) const override;
     /// The hysteresis force h, N.

@@ -44,6 +44,11 @@ public:
                    SimTK::Vector& mobilityForces) const override;
     SimTK::Real calcPotentialEnergy(const SimTK::State&) const override;
     SimTK::Real calcDissipatedPower(const SimTK::State&) const override;
+    /// "moment": the moment the stop applies to the foot about the joint axis, N m
+    /// (the negative of getResistiveMoment: the joint reading's sense).
+    std::vector<ElementQuantity> quantities() const override {
+        return {{"moment", [this](const SimTK::State& s) { return -getResistiveMoment(s); }}};
+    }
 
 private:
     SimTK::MobilizedBody pin_;

@@ -9,11 +9,21 @@
 /// integrates it in a state variable per element, so dissipated energy is as
 /// accurate as the motion itself.
 
+#include <functional>
 #include <string>
+#include <vector>
 
 #include <Simbody.h>
 
 namespace thorlx {
+
+/// One quantity an element reports, e.g. {"tension", ...}: the leg lists it as
+/// "<element>.<name>", in SI and SAE J211 polarity, read from a state realized
+/// to Acceleration.
+struct ElementQuantity {
+    std::string name;
+    std::function<double(const SimTK::State&)> read;
+};
 
 class ForceElement : public SimTK::Force::Custom::Implementation {
 public:
@@ -22,6 +32,15 @@ public:
 
     /// Power turned into heat by this element, W (>= 0). Needs Stage::Velocity.
     virtual SimTK::Real calcDissipatedPower(const SimTK::State&) const { return 0; }
+
+    /// The quantities this element reports (channels may record them). The
+    /// element must outlive the readers (Simbody owns it with the leg).
+    virtual std::vector<ElementQuantity> quantities() const { return {}; }
+
+    /// Called once the leg is positioned (its initial state realized to
+    /// Position): an element whose rest state follows the positioned leg (the
+    /// re-routed Achilles cable, the skin sleeve) takes it here.
+    virtual void adoptInitialPose(const SimTK::State&) {}
 
 private:
     std::string name_;

@@ -47,6 +47,11 @@ public:
                    SimTK::Vector&) const override;
     SimTK::Real calcPotentialEnergy(const SimTK::State&) const override;
     SimTK::Real calcDissipatedPower(const SimTK::State&) const override;
+    /// "force" (N, >= 0) and "penetration" (m).
+    std::vector<ElementQuantity> quantities() const override {
+        return {{"force", [this](const SimTK::State& s) { return getNormalForce(s); }},
+                {"penetration", [this](const SimTK::State& s) { return getPenetration(s); }}};
+    }
 
 private:
     struct Contact {

@@ -38,6 +38,10 @@ public:
                    SimTK::Vector& mobilityForces) const override;
     SimTK::Real calcPotentialEnergy(const SimTK::State&) const override;
     SimTK::Real calcDissipatedPower(const SimTK::State&) const override;
+    /// "force": the spring force, N (getSpringForce).
+    std::vector<ElementQuantity> quantities() const override {
+        return {{"force", [this](const SimTK::State& s) { return getSpringForce(s); }}};
+    }
     void realizeTopology(SimTK::State&) const override;
     void realizeAcceleration(const SimTK::State&) const override;
 

@@ -35,6 +35,12 @@ public:
                    SimTK::Vector&) const override;
     SimTK::Real calcPotentialEnergy(const SimTK::State&) const override;
     SimTK::Real calcDissipatedPower(const SimTK::State&) const override;
+    /// "force": the sleeve's axial force, N.
+    std::vector<ElementQuantity> quantities() const override {
+        return {{"force", [this](const SimTK::State& s) { return getForce(s); }}};
+    }
+    /// The sleeve is stress-free in the positioned leg.
+    void adoptInitialPose(const SimTK::State& s) override { setRestLength(getLength(s)); }
 
 private:
     void geometry(const SimTK::State& s, SimTK::Vec3& d_G, SimTK::Real& l, SimTK::Real& ldot) const;

@@ -1,0 +1,208 @@
+// What the diagnosis adds to a model when the base one misses something
+// (docs/diagnose.md, "Families"), as element types: each is the base model bit
+// for bit at zero strength. Most are not forces: they act through the other
+// hooks of an ElementType (the set-up, a link's mass, the root's mobility, a
+// reading), each at its stage of building the leg.
+
+#include <cmath>
+#include <memory>
+#include <string>
+
+#include "sim/element_types.h"
+#include "sim/sensor_dynamics.h"
+#include "thorlx/forces/ankle_soft_stop.h"
+#include "thorlx/forces/joint_spring.h"
+#include "thorlx/forces/soft_stop_deviation.h"
+#include "thorlx/leg.h"
+
+namespace thorlx::sim {
+
+using namespace SimTK;
+
+namespace {
+
+/// A parameter whose unit is that of the quantity it acts on: any dimension, as written.
+ElementParameterSpec asWritten(const ElementContext& c, const std::string& name) {
+    auto it = c.element().params.find(name);
+    return {name, it != c.element().params.end() ? it->second.dimension : "1"};
+}
+
+ElementType sensorCalibration() {
+    ElementType t;
+    t.type = "sensor_calibration";
+    t.description = "an instrument's offset and gain error: reading = (1 + gain_error) x + offset";
+    t.attributes = {"quantity"};
+    t.parameters_of = [](const ElementContext& c) -> std::vector<ElementParameterSpec> {
+        return {asWritten(c, "offset"), {"gain_error", "1"}};
+    };
+    t.sensor_law = [](const ElementContext& c) {
+        SensorLaw law;
+        law.gain = 1 + c.parameter("gain_error", -0.5, 0.5);
+        law.offset = c.parameter("offset");
+        return law;
+    };
+    t.build = [](const ElementBuildContext& c) -> ForceElement* {
+        c.parameter("gain_error", -0.5, 0.5);
+        c.parameter("offset");
+        return nullptr;
+    };
+    return t;
+}
+
+ElementType sensorCrossTalk() {
+    ElementType t;
+    t.type = "sensor_cross_talk";
+    t.description = "part of another reading of the same transducer picked up: reading = x + coefficient y";
+    t.attributes = {"quantity", "source"};
+    t.parameters_of = [](const ElementContext& c) -> std::vector<ElementParameterSpec> {
+        return {asWritten(c, "coefficient")};
+    };
+    t.sensor_law = [](const ElementContext& c) {
+        if (c.element().ref("quantity") == c.element().ref("source"))
+            c.fail("a reading cannot pick itself up (quantity and source are both '" + c.element().ref("source") + "')");
+        SensorLaw law;
+        law.source = c.element().ref("source");
+        law.cross_talk = c.parameter("coefficient");
+        return law;
+    };
+    t.build = [](const ElementBuildContext& c) -> ForceElement* {
+        c.parameter("coefficient");
+        return nullptr;
+    };
+    return t;
+}
+
+ElementType sensorDynamics() {
+    ElementType t;
+    t.type = "sensor_dynamics";
+    t.description = "an instrument's own dynamics: a pure lag, then a first-order low-pass (sim/sensor_dynamics.h)";
+    t.parameters = {{"lag", "s"}, {"time_constant", "s"}};
+    t.attributes = {"quantity"};
+    t.build = [](const ElementBuildContext& c) -> ForceElement* {
+        c.parameter("lag", 0, 0.1);
+        c.parameter("time_constant", 0, 0.1);
+        return nullptr;
+    };
+    t.reading = [](const ElementContext& c, double dt) -> ReadingFilter {
+        const double lag = c.parameter("lag", 0, 0.1), tc = c.parameter("time_constant", 0, 0.1);
+        if (lag == 0 && tc == 0) return {};  // zero strength: the reading itself
+        auto d = std::make_shared<SensorDynamics>(lag, tc, dt);
+        return [d](double, double x) { return d->next(x); };
+    };
+    return t;
+}
+
+ElementType softStopDeviation() {
+    ElementType t;
+    t.type = "soft_stop_deviation";
+    t.description = "an ankle stop's curve as built: free play, a shift, and each side's scale (forces/soft_stop_deviation.h)";
+    t.parameters = {{"free_play", "rad"}, {"shift", "rad"}, {"positive_scale_error", "1"}, {"negative_scale_error", "1"}};
+    t.attributes = {"stop"};
+    t.build = [](const ElementBuildContext& c) -> ForceElement* {
+        const ForceElementDescription& fe = c.element();
+        SoftStopDeviation::Parameters p{c.parameter("free_play", 0, 1), c.parameter("shift", -1, 1),
+                                        c.parameter("positive_scale_error", -0.99), c.parameter("negative_scale_error", -0.99)};
+        const ForceElementDescription* stop = c.model().findForce(fe.ref("stop"));
+        if (!stop || stop->type != "ankle_soft_stop")
+            c.fail("attribute 'stop': '" + fe.ref("stop") + "' is not an ankle_soft_stop of this model");
+        if (stop->line > fe.line && fe.line > 0)
+            c.fail("attribute 'stop': the stop '" + stop->name + "' must be written before the deviation that changes it");
+        const auto* built = dynamic_cast<const AnkleSoftStop*>(c.builtElement(stop->name));
+        if (!built || p.isZero()) return nullptr;  // the stop is locked or switched off, or zero strength
+        return new SoftStopDeviation(fe.name, *built, p);
+    };
+    return t;
+}
+
+ElementType mountCompliance() {
+    ElementType t;
+    t.type = "mount_compliance";
+    t.description = "a compliant knee fixture: the knee slides along one Ground axis on a spring-damper";
+    t.parameters = {{"compliance", "m/N"}, {"damping_ratio", "1"}};
+    t.attributes = {"axis"};
+    t.root_axis = [](const ElementContext& c) -> Vec3 {
+        if (c.parameter("compliance", 0) == 0) return Vec3(0);  // zero strength: the weld
+        const std::string& axis = c.element().ref("axis");
+        if (axis != "x" && axis != "y" && axis != "z")
+            c.fail("attribute 'axis' must be x, y or z (the Ground axis the fixture gives along), got '" + axis + "'");
+        return axis == "x" ? Vec3(1, 0, 0) : axis == "y" ? Vec3(0, 1, 0) : Vec3(0, 0, 1);
+    };
+    t.build = [](const ElementBuildContext& c) -> ForceElement* {
+        const double compliance = c.parameter("compliance", 0), zeta = c.parameter("damping_ratio", 0, 10);
+        if (compliance == 0) return nullptr;
+        const double k = 1 / compliance;  // the damping as a ratio of the leg's critical on the fixture
+        JointSpring::Parameters p{k, 2 * zeta * std::sqrt(k * c.legMass())};
+        return new JointSpring(c.element().name, c.rootBody(), p, c.options());
+    };
+    return t;
+}
+
+ElementType linkMassError() {
+    ElementType t;
+    t.type = "link_mass_error";
+    t.description = "a link's mass and inertia scaled by 1 + scale_error";
+    t.parameters = {{"scale_error", "1"}};
+    t.attributes = {"link"};
+    t.mass_scale = [](const ElementContext& c, const std::string& link) {
+        return c.element().ref("link") == link ? 1 + c.parameter("scale_error", -0.95, 10) : 1.0;
+    };
+    t.build = [](const ElementBuildContext& c) -> ForceElement* {
+        c.parameter("scale_error", -0.95, 10);
+        if (!c.model().findLink(c.element().ref("link")))
+            c.fail("attribute 'link': no link '" + c.element().ref("link") + "' in this model");
+        return nullptr;
+    };
+    return t;
+}
+
+ElementType contactDeviation() {
+    ElementType t;
+    t.type = "contact_deviation";
+    t.description = "a pad contact's law as built: stiffness scaled by 1 + stiffness_scale_error, damping + damping_error";
+    t.parameters = {{"stiffness_scale_error", "1"}, {"damping_error", "s/m"}};
+    t.attributes = {"contact"};
+    t.build = [](const ElementBuildContext& c) -> ForceElement* {  // the pad_contact applies it where it is built
+        c.parameter("stiffness_scale_error", -0.95, 10);
+        c.parameter("damping_error", -10, 10);
+        const ForceElementDescription* pad = c.model().findForce(c.element().ref("contact"));
+        if (!pad || pad->type != "pad_contact")
+            c.fail("attribute 'contact': '" + c.element().ref("contact") + "' is not a pad_contact of this model");
+        return nullptr;
+    };
+    return t;
+}
+
+ElementType impactorDeviation() {
+    ElementType t;
+    t.type = "impactor_deviation";
+    t.description = "the impactor as it was, not as the scenario says: mass, speed and aim errors";
+    t.parameters = {{"mass_error", "kg"}, {"speed_error", "m/s"}, {"aim_offset_x", "m"}, {"aim_offset_y", "m"}};
+    t.set_up = [](const ElementContext& c, LegConfiguration& config) {
+        const double dx = c.parameter("aim_offset_x", -0.1, 0.1), dy = c.parameter("aim_offset_y", -0.1, 0.1);
+        if (!config.impactor) {
+            c.parameter("mass_error");
+            c.parameter("speed_error");
+            return;
+        }
+        ImpactorSpec& sp = *config.impactor;
+        sp.mass += c.parameter("mass_error", -0.9 * sp.mass, 100);  // at least a tenth of the mass remains
+        sp.speed += c.parameter("speed_error", -sp.speed, 100);     // the impactor still moves toward the leg
+        sp.aim_offset += Vec3(dx, dy, 0);
+    };
+    return t;
+}
+
+}  // namespace
+
+void addDiscrepancyTypes(ElementTypeRegistry& registry) {
+    registry.add(sensorCalibration());
+    registry.add(sensorCrossTalk());
+    registry.add(sensorDynamics());
+    registry.add(softStopDeviation());
+    registry.add(mountCompliance());
+    registry.add(linkMassError());
+    registry.add(contactDeviation());
+    registry.add(impactorDeviation());
+}
+
+}  // namespace thorlx::sim

@@ -1,0 +1,31 @@
+#pragma once
+// The element types a model file may use: the library's own, registered as
+// ElementType entries exactly as a plugin's are (thorlx/element_type.h), and
+// those of the plugins the file names.
+
+#include <map>
+#include <string>
+
+#include "thorlx/element_type.h"
+#include "thorlx/model_description.h"
+
+namespace thorlx::sim {
+
+/// The mechanics of the seed's model: tibia_compliance_spring, ankle_soft_stop,
+/// achilles_cable, pad_contact, tibia_skin, joint_friction, joint_spring
+/// (builtin_mechanics_types.cpp).
+void addMechanicsTypes(ElementTypeRegistry& registry);
+
+/// What the diagnosis adds to a model: instrument errors, stop and contact
+/// deviations, mass errors, the compliant fixture, the set-up's errors
+/// (builtin_discrepancy_types.cpp).
+void addDiscrepancyTypes(ElementTypeRegistry& registry);
+
+/// The library's own types, registered once.
+const ElementTypeRegistry& builtinElementTypes();
+
+/// Every type @p model's elements may use, by name: the built-ins and the types
+/// of the plugins it names (loaded on first use; errors as loadEffectPlugins).
+std::map<std::string, const ElementType*> elementTypesOf(const ModelDescription& model);
+
+}  // namespace thorlx::sim
