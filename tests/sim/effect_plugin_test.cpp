@@ -150,7 +150,7 @@ TEST(EffectPlugin, MistakesAreErrorsNamingTheFileAndLine) {
          "unknown force element type (expected tibia_compliance_spring, ankle_soft_stop, achilles_cable, pad_contact, "
          "tibia_skin, joint_friction, joint_spring, sensor_calibration, sensor_cross_talk, sensor_dynamics, "
          "soft_stop_deviation, mount_compliance, link_mass_error, contact_deviation, impactor_deviation, "
-         "amplifier_saturation, bushing_damper, bushing_spring "
+         "amplifier_saturation, bushing_damper, bushing_spring, knee_fixture "
          "from the file's plugins)"},
         {damperBlock(-5), "outside its valid range"},
     };
@@ -265,4 +265,47 @@ TEST(EffectPlugin, ASensorEffectActsOnTheRecordedReading) {
     EXPECT_EQ(channelOf(a, "lower_load_cell.Fz"), channelOf(z, "lower_load_cell.Fz"));
     // The mechanics are untouched: the tibia compresses as before.
     EXPECT_EQ(channelOf(a, "tibia_slider.displacement"), channelOf(b, "tibia_slider.displacement"));
+}
+
+// A plugin's degree of freedom at the root (the example's knee_fixture): the knee
+// clevis slides on a spring instead of the weld. At zero stiffness, bit for bit;
+// on, the clevis moves, the slide is a quantity and the energy balance closes.
+TEST(EffectPlugin, AnEffectAddsADegreeOfFreedomAtTheRoot) {
+    auto block = [](double stiffness) {
+        std::ostringstream os;
+        os << "  <thorlx:plugin name=\"bushing\" library=\"thorlx_bushing_damper\" source=\"libthorlx example plugin\"/>\n"
+           << "  <thorlx:force type=\"knee_fixture\" name=\"knee_fixture\" axis=\"x\">\n"
+           << "    <thorlx:param name=\"stiffness\" value=\"" << stiffness << "\" unit=\"N/m\" source=\"test\"/>\n"
+           << "    <thorlx:param name=\"damping\" value=\"200\" unit=\"N*s/m\" source=\"test\"/>\n"
+           << "  </thorlx:force>\n";
+        return os.str();
+    };
+    const ModelDescription base = readModelFile(sourcePath("models/thorlx_left.urdf"));
+    const ModelDescription zero = readModelFile(modelWith(tempDir("root0"), block(0)));
+    const ModelDescription on = readModelFile(modelWith(tempDir("root1"), block(2e5)));
+    const RunResult a = run(base, "ball3"), z = run(zero, "ball3"), b = run(on, "ball3");
+    ASSERT_TRUE(a.completed && z.completed && b.completed) << b.failure;
+    for (std::size_t k = 0; k < a.channels.channels.size(); ++k)
+        EXPECT_EQ(a.channels.channels[k].values, z.channels.channels[k].values) << a.channels.channels[k].iso_code;
+    const Leg leg(on, bundledScenario("ball3").leg);
+    ASSERT_TRUE(leg.hasQuantity("knee_fixture.displacement"));
+    EXPECT_EQ(leg.getKneeMountBody().getNumU(leg.getInitialState()), 1);
+    EXPECT_FALSE(Leg(zero, bundledScenario("ball3").leg).hasQuantity("knee_fixture.displacement"));
+    // The impact pushes the knee along x; the tibia's load changes with it.
+    SimTK::RungeKuttaMersonIntegrator integ(leg.getSystem());
+    integ.setAccuracy(1e-6);
+    SimTK::TimeStepper ts(leg.getSystem(), integ);
+    ts.initialize(leg.getInitialState());
+    ts.stepTo(0.01);
+    SimTK::State s = integ.getState();
+    leg.getSystem().realize(s, SimTK::Stage::Acceleration);
+    EXPECT_GT(std::abs(leg.calcQuantity(s, "knee_fixture.displacement")), 1e-5);
+    EXPECT_NE(channelOf(a, "lower_load_cell.Fz"), channelOf(b, "lower_load_cell.Fz"));
+    EXPECT_LT(b.energy_error, 1e-3);
+    // The root takes one such degree of freedom, and only with the knee on Ground.
+    const std::string two = modelWith(tempDir("root2"), block(2e5) + replaced(replaced(block(1e5), "name=\"knee_fixture\"",
+                                                                             "name=\"second_fixture\""),
+                                                                    "<thorlx:plugin name=\"bushing\" library=\"thorlx_bushing_damper\" source=\"libthorlx example plugin\"/>\n", ""));
+    EXPECT_NE(buildError(two).find("a second degree of freedom at the root"), std::string::npos) << buildError(two);
+    EXPECT_NE(buildError(two).find("second_fixture"), std::string::npos) << buildError(two);
 }

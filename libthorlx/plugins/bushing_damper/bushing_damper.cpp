@@ -15,6 +15,12 @@
 // recorded reading of a quantity clipped at +-limit, as an amplifier's range does;
 // limit = 0 is no effect.
 //
+// A fourth, knee_fixture, adds a degree of freedom at the root (ElementType::root_axis):
+// the knee clevis, welded to Ground in the base model, slides along one Ground axis
+// on a spring-damper, f = -k x - c dx/dt (x the slide, m); stored k x^2 / 2,
+// dissipated c (dx/dt)^2. It reports its slide as the quantity
+// "<name>.displacement" (m). k = 0 is the weld, bit for bit.
+//
 // Built as libthorlx_bushing_damper.so; a model file uses it with
 //   <thorlx:plugin name="bushing" library="thorlx_bushing_damper" source="..."/>
 //   <thorlx:force type="bushing_damper" name="tibia_bushing_damper" joint="tibia_slider">
@@ -61,49 +67,92 @@ private:
     thorlx::TabulatedCurve F_;
 };
 
+class KneeFixture : public thorlx::ForceElement {
+public:
+    KneeFixture(std::string name, const MobilizedBody& root, double k, double c, bool dissipation)
+        : ForceElement(std::move(name)), root_(root), k_(k), c_(dissipation ? c : 0) {}
+
+    void calcForce(const State& s, Vector_<SpatialVec>&, Vector_<Vec3>&, Vector& mobilityForces) const override {
+        root_.applyOneMobilityForce(s, 0, -k_ * root_.getOneQ(s, 0) - c_ * root_.getOneU(s, 0), mobilityForces);
+    }
+    Real calcPotentialEnergy(const State& s) const override { return 0.5 * k_ * square(root_.getOneQ(s, 0)); }
+    Real calcDissipatedPower(const State& s) const override { return c_ * square(root_.getOneU(s, 0)); }
+    std::vector<thorlx::ElementQuantity> quantities() const override {
+        return {{"displacement", [this](const State& s) { return root_.getOneQ(s, 0); }}};
+    }
+
+private:
+    MobilizedBody root_;
+    double k_, c_;
+};
+
 }  // namespace
 
 THORLX_EFFECT_PLUGIN(registry) {
-    registry.add({"bushing_spring",
-                  "the elastic force of a bushing on a joint, a tabulated curve: f = -F(q)",
-                  {{"scale", "1"}},
-                  {"joint"},
-                  [](const thorlx::ElementBuildContext& c) -> thorlx::ForceElement* {
-                      const double scale = c.parameter("scale", 0);
-                      thorlx::TabulatedCurve F = c.curve("force");
-                      if (!F.isNonDecreasing() || std::abs(F.value(0)) > 1e-9)
-                          c.fail("curve 'force' must pass through (0, 0) and not decrease");
-                      const MobilizedBody* joint = c.jointBody("joint");
-                      if (scale == 0 || !joint) return nullptr;  // zero strength or a locked joint: none
-                      const thorlx::CurveTable& t = c.element().curve("force");
-                      std::vector<double> y = t.y;
-                      for (double& v : y) v *= scale;
-                      return new BushingSpring(c.element().name, *joint, thorlx::TabulatedCurve(t.x, y));
-                  },
-                  {"force"}});
-    registry.add({"amplifier_saturation",
-                  "a channel's amplifier saturating: the recorded reading clipped at +-limit",
-                  {{"limit", "N"}},
-                  {"quantity"},
-                  [](const thorlx::ElementBuildContext& c) -> thorlx::ForceElement* {
-                      c.parameter("limit", 0);  // checked here; the effect is on the reading
-                      return nullptr;
-                  },
-                  {},
-                  [](const thorlx::ElementContext& c, double) -> thorlx::ReadingFilter {
-                      const double limit = c.parameter("limit", 0);
-                      if (limit == 0) return {};  // zero strength: the reading itself
-                      return [limit](double, double v) { return std::clamp(v, -limit, limit); };
-                  }});
-    registry.add({"bushing_damper",
-                  "viscous damping of an elastomer bushing on a joint: f = -c u",
-                  {{"damping", "N*s/m"}},
-                  {"joint"},
-                  [](const thorlx::ElementBuildContext& c) -> thorlx::ForceElement* {
-                      const double damping = c.parameter("damping", 0);
-                      const MobilizedBody* joint = c.jointBody("joint");
-                      // Zero strength, a locked joint or a conservative run: no element at all.
-                      if (damping == 0 || !joint || !c.options().dissipation) return nullptr;
-                      return new BushingDamper(c.element().name, *joint, damping);
-                  }});
+    thorlx::ElementType fixture;
+    fixture.type = "knee_fixture";
+    fixture.description = "a compliant knee fixture: the knee slides along a Ground axis on a spring-damper";
+    fixture.parameters = {{"stiffness", "N/m"}, {"damping", "N*s/m"}};
+    fixture.attributes = {"axis"};
+    fixture.root_axis = [](const thorlx::ElementContext& c) -> Vec3 {
+        if (c.parameter("stiffness", 0) == 0) return Vec3(0);  // zero strength: welded
+        const std::string& axis = c.element().ref("axis");
+        if (axis != "x" && axis != "y" && axis != "z") c.fail("attribute 'axis' must be x, y or z, got '" + axis + "'");
+        return axis == "x" ? Vec3(1, 0, 0) : axis == "y" ? Vec3(0, 1, 0) : Vec3(0, 0, 1);
+    };
+    fixture.build = [](const thorlx::ElementBuildContext& c) -> thorlx::ForceElement* {
+        const double k = c.parameter("stiffness", 0), damping = c.parameter("damping", 0);
+        if (k == 0) return nullptr;
+        return new KneeFixture(c.element().name, c.rootBody(), k, damping, c.options().dissipation);
+    };
+    registry.add(fixture);
+
+    thorlx::ElementType spring;
+    spring.type = "bushing_spring";
+    spring.description = "the elastic force of a bushing on a joint, a tabulated curve: f = -F(q)";
+    spring.parameters = {{"scale", "1"}};
+    spring.attributes = {"joint"};
+    spring.curves = {"force"};
+    spring.build = [](const thorlx::ElementBuildContext& c) -> thorlx::ForceElement* {
+        const double scale = c.parameter("scale", 0);
+        thorlx::TabulatedCurve F = c.curve("force");
+        if (!F.isNonDecreasing() || std::abs(F.value(0)) > 1e-9) c.fail("curve 'force' must pass through (0, 0) and not decrease");
+        const MobilizedBody* joint = c.jointBody("joint");
+        if (scale == 0 || !joint) return nullptr;  // zero strength or a locked joint: none
+        const thorlx::CurveTable& t = c.element().curve("force");
+        std::vector<double> y = t.y;
+        for (double& v : y) v *= scale;
+        return new BushingSpring(c.element().name, *joint, thorlx::TabulatedCurve(t.x, y));
+    };
+    registry.add(spring);
+
+    thorlx::ElementType saturation;
+    saturation.type = "amplifier_saturation";
+    saturation.description = "a channel's amplifier saturating: the recorded reading clipped at +-limit";
+    saturation.parameters = {{"limit", "N"}};
+    saturation.attributes = {"quantity"};
+    saturation.build = [](const thorlx::ElementBuildContext& c) -> thorlx::ForceElement* {
+        c.parameter("limit", 0);  // checked when the leg is built; the effect is on the reading
+        return nullptr;
+    };
+    saturation.reading = [](const thorlx::ElementContext& c, double) -> thorlx::ReadingFilter {
+        const double limit = c.parameter("limit", 0);
+        if (limit == 0) return {};  // zero strength: the reading itself
+        return [limit](double, double v) { return std::clamp(v, -limit, limit); };
+    };
+    registry.add(saturation);
+
+    thorlx::ElementType damper;
+    damper.type = "bushing_damper";
+    damper.description = "viscous damping of an elastomer bushing on a joint: f = -c u";
+    damper.parameters = {{"damping", "N*s/m"}};
+    damper.attributes = {"joint"};
+    damper.build = [](const thorlx::ElementBuildContext& c) -> thorlx::ForceElement* {
+        const double damping = c.parameter("damping", 0);
+        const MobilizedBody* joint = c.jointBody("joint");
+        // Zero strength, a locked joint or a conservative run: no element at all.
+        if (damping == 0 || !joint || !c.options().dissipation) return nullptr;
+        return new BushingDamper(c.element().name, *joint, damping);
+    };
+    registry.add(damper);
 }
