@@ -5,7 +5,9 @@
 //              [--fixed-step S] [--channels TABLE.csv] [--quiet] [--lcm URL [--lcm-every K]]
 //
 // One scenario writes into DIR; several write into DIR/<scenario name>/.
-// A run that fails writes nothing and exits with status 2.
+// Outputs follow the output protocol (thorlx/io/output_folder.h): all runs'
+// files appear together when every run succeeded; a run that fails leaves DIR
+// as it was and exits with status 1 (bad usage or input: 2).
 // --lcm streams every K-th output sample of each run as LCM messages
 // (docs/streaming.md); a URL that is refused or unreachable is an error before
 // anything runs.
@@ -27,6 +29,7 @@
 #include "thorlx/error.h"
 #include "thorlx/io/channel_csv.h"
 #include "thorlx/io/iso_mme.h"
+#include "thorlx/io/output_folder.h"
 #include "thorlx/scenario.h"
 #include "thorlx/simulation.h"
 #include "thorlx/stream/lcm_channel_publisher.h"
@@ -85,21 +88,17 @@ json summaryOf(const thorlx::Scenario& sc, const thorlx::RunResult& r) {
             {"channels", ch}};
 }
 
-// Writes every output of one run into dir; the summary last, so a summary
-// always describes a complete set of files.
-void writeRun(const thorlx::Scenario& sc, const thorlx::RunResult& r, const fs::path& dir) {
-    fs::create_directories(dir);
-    fs::remove(dir / "summary.json");
+// Stages every output of one run under `prefix` ("" or "<scenario>/") of the tool's output folder.
+void writeRun(const thorlx::Scenario& sc, const thorlx::RunResult& r, thorlx::io::OutputFolder& out,
+              const std::string& prefix) {
     thorlx::io::IsoMmeHeader h;
     h.test_number = sc.name;
     h.title = sc.description;
     h.data_source = "simulation";
     h.fields.push_back({"Comments", "libthorlx thorlx-sim, scenario " + sc.file + ", model " + sc.model_file});
-    thorlx::io::writeIsoMme(r.channels, (dir / "iso-mme").string(), h);
-    thorlx::io::writeChannelCsv(r.channels, (dir / "channels.csv").string());
-    const fs::path tmp = dir / "summary.json.tmp";
-    std::ofstream(tmp) << summaryOf(sc, r).dump(2) << "\n";
-    fs::rename(tmp, dir / "summary.json");
+    thorlx::io::writeIsoMme(r.channels, out.stage(prefix + "iso-mme"), h);
+    thorlx::io::writeChannelCsv(r.channels, out.stage(prefix + "channels.csv"));
+    out.write(prefix + "summary.json", summaryOf(sc, r).dump(2) + "\n");
 }
 
 struct TableColumn { const char* header; const char* quantity; double scale; bool use_min; };
@@ -146,6 +145,7 @@ int main(int argc, char** argv) {
     bool lcm = false;
     double accuracy = -1, fixed_step = -1;
     bool quiet = false;
+    bool inputs_read = false;
     try {
         for (int i = 1; i < argc; ++i) {
             const std::string a = argv[i];
@@ -170,7 +170,7 @@ int main(int argc, char** argv) {
             else if (!a.empty() && a[0] == '-') throw thorlx::Error("unknown option " + a);
             else scenarios.push_back(a);
         }
-        if (scenarios.empty() || out.empty()) { usage(); return 1; }
+        if (scenarios.empty() || out.empty()) { usage(); return 2; }
 
         const thorlx::ChannelTable table = thorlx::readChannelTable(table_path);
         std::unique_ptr<thorlx::stream::LcmChannelPublisher> publisher;
@@ -180,11 +180,17 @@ int main(int argc, char** argv) {
             po.on_warning = [](const std::string& w) { std::fprintf(stderr, "thorlx-sim: warning: %s\n", w.c_str()); };
             publisher = std::make_unique<thorlx::stream::LcmChannelPublisher>(po);
         }
+        std::vector<thorlx::Scenario> read;
+        for (const std::string& path : scenarios) {
+            read.push_back(thorlx::readScenarioFile(path));
+            if (scenarios.size() > 1) thorlx::io::checkOutputName(read.back().name, path + ": field 'name'");
+        }
+        thorlx::io::OutputFolder folder(out, "thorlx-sim");  // refuses a second writer before anything runs
+        inputs_read = true;  // from here, a failure is the run's (exit status 1), not the input's
         std::vector<std::pair<thorlx::Scenario, thorlx::RunResult>> runs;
         int failures = 0;
         const bool tty = isatty(2);
-        for (const std::string& path : scenarios) {
-            thorlx::Scenario sc = thorlx::readScenarioFile(path);
+        for (thorlx::Scenario& sc : read) {
             if (!solver.empty()) sc.solver.integrator = solver;
             if (accuracy > 0) sc.solver.accuracy = accuracy;
             if (fixed_step >= 0) sc.solver.fixed_step = fixed_step;
@@ -216,18 +222,24 @@ int main(int argc, char** argv) {
                 ++failures;
                 continue;
             }
-            const fs::path dir = scenarios.size() == 1 ? fs::path(out) : fs::path(out) / sc.name;
-            writeRun(sc, r, dir);
+            const std::string prefix = scenarios.size() == 1 ? "" : sc.name + "/";
+            writeRun(sc, r, folder, prefix);
             if (!quiet)
                 std::fprintf(stderr, "%s: %zu channels, %ld steps, %.1f ms wall (%.3g x real time), energy error %.2e -> %s\n",
                              sc.name.c_str(), r.channels.channels.size(), r.steps, r.wall_s * 1e3, r.wall_s / sc.duration,
-                             r.energy_error, dir.c_str());
+                             r.energy_error, (fs::path(folder.folder()) / prefix).c_str());
             runs.emplace_back(std::move(sc), std::move(r));
         }
+        if (failures) {
+            std::cerr << "thorlx-sim: " << failures << " of " << scenarios.size() << " runs failed: nothing written, '"
+                      << out << "' is as it was\n";
+            return 1;
+        }
+        folder.commit();
         if (runs.size() > 1) printPeaks(runs);
-        return failures ? 2 : 0;
+        return 0;
     } catch (const std::exception& e) {
         std::cerr << "thorlx-sim: " << e.what() << "\n";
-        return 2;
+        return inputs_read ? 1 : 2;
     }
 }

@@ -45,6 +45,9 @@ struct RunOptions {
     /// Account for energy at every sample (RunResult::energy_error); false skips it
     /// (a loop that evaluates residuals, not a run anyone reads the balance of).
     bool check_energy = true;
+    /// Largest output the run may allocate (samples x channels x 8 bytes); a run
+    /// that would need more is refused before it starts.
+    double max_output_bytes = 2e9;
 };
 
 struct RunResult {

@@ -31,6 +31,17 @@ struct SolverOptions {
     /// adaptive step is at most the output interval and a longer fixed step is cut to it.
     bool dense_output = true;
 
+    // The work budget: a run that cannot finish within it fails with a clear
+    // error (RunResult::failure) instead of running on, whatever the input.
+    /// Most integrator steps a run may take (0: no limit). A fixed step that needs
+    /// more for the duration is refused before the run starts.
+    long max_steps = 20'000'000;
+    /// Smallest step an adaptive integrator may take, s: below it the run fails
+    /// as "unable to advance" (a stiffness the accuracy cannot follow).
+    double min_step = 1e-12;
+    /// Wall-clock limit of one run, s (0: none).
+    double wall_limit = 0;
+
     /// Whether a run with this output interval (s) interpolates its samples.
     bool usesDenseOutput(double output_interval) const {
         return dense_output && (fixed_step == 0 || fixed_step > output_interval);

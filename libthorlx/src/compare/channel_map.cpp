@@ -12,7 +12,8 @@
 #include <sstream>
 #include <vector>
 
-#include "compare/atomic_file.h"
+#include "io/text.h"
+#include "thorlx/io/output_folder.h"
 #include "io/text.h"
 #include "thorlx/error.h"
 #include "thorlx/io/channel_csv.h"
@@ -126,7 +127,7 @@ ChannelMap readChannelMap(const std::string& file) {
     if (!any_sign) {
         plain = io::readChannelNameMap(file);
     } else {
-        const std::string tmp = (fs::temp_directory_path() / fs::path(detail::temporarySibling(
+        const std::string tmp = (fs::temp_directory_path() / fs::path(io::temporarySibling(
                                                                   fs::path(file).filename().string()))
                                                                   .filename())
                                     .string();

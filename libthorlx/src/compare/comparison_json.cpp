@@ -4,7 +4,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "compare/atomic_file.h"
+#include "io/text.h"
+#include "thorlx/io/output_folder.h"
 #include "thorlx/compare/event_phases.h"
 #include "thorlx/signal/iso18571.h"
 
@@ -125,7 +126,7 @@ std::string comparisonJson(const Comparison& c, int indent) {
 }
 
 void writeComparisonJson(const Comparison& c, const std::string& path) {
-    detail::writeFileAtomically(path, comparisonJson(c), "comparison JSON");
+    io::writeFileAtomically(path, comparisonJson(c), "comparison JSON");
 }
 
 }  // namespace thorlx::compare

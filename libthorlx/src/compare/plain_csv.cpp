@@ -7,7 +7,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "compare/atomic_file.h"
+#include "io/text.h"
+#include "thorlx/io/output_folder.h"
 #include "thorlx/compare/processing.h"
 #include "io/text.h"
 #include "thorlx/error.h"
@@ -164,15 +165,15 @@ void writePlainCsv(const PlainCsv& csv, const std::string& file) {
     }
     for (std::size_t i = 0; i < csv.time.size(); ++i) {
         if (!std::isfinite(csv.time[i])) throw Error("writing '" + file + "': time of row " + std::to_string(i + 1) + " is not finite");
-        out << detail::formatDouble(csv.time[i]);
+        out << io::text::formatDouble(csv.time[i]);
         for (const auto& c : csv.columns) {
             if (!std::isfinite(c[i]))
                 throw Error("writing '" + file + "': value of row " + std::to_string(i + 1) + " is not finite");
-            out << "," << detail::formatDouble(c[i]);
+            out << "," << io::text::formatDouble(c[i]);
         }
         out << "\n";
     }
-    detail::writeFileAtomically(file, out.str(), "CSV");
+    io::writeFileAtomically(file, out.str(), "CSV");
 }
 
 double uniformStep(const PlainCsv& csv) {
@@ -186,8 +187,8 @@ double uniformStep(const PlainCsv& csv) {
     for (std::size_t i = 0; i < n; ++i)
         if (std::fabs(csv.time[i] - (csv.time.front() + static_cast<double>(i) * dt)) > 1e-6 * dt)
             throw Error(at(csv.file, csv.lines[i], "1 \"" + csv.names[0] + "\"") + ": time " +
-                        detail::formatDouble(csv.time[i]) + " s is off the uniform grid t0 + i*dt (t0 = " +
-                        detail::formatDouble(csv.time.front()) + " s, dt = " + detail::formatDouble(dt) +
+                        io::text::formatDouble(csv.time[i]) + " s is off the uniform grid t0 + i*dt (t0 = " +
+                        io::text::formatDouble(csv.time.front()) + " s, dt = " + io::text::formatDouble(dt) +
                         " s from the first two rows); expected uniformly sampled times");
     // Uniform to the first step but not to the mean one: only round-off apart; use the mean.
     return (csv.time.back() - csv.time.front()) / static_cast<double>(n - 1);

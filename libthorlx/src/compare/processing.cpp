@@ -3,7 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "compare/atomic_file.h"
+#include "io/text.h"
+#include "thorlx/io/output_folder.h"
 #include "thorlx/error.h"
 #include "thorlx/signal/cfc_filter.h"
 
@@ -88,7 +89,7 @@ CommonCurves toCommonBase(const Curve& test, double time_shift, const Curve& sim
         out.test = signal::resampleLinear(tt, test.x, out.base);
         out.sim = signal::resampleLinear(sim.t, sim.x, out.base);
     } catch (const Error& e) {
-        using detail::formatDouble;
+        using io::text::formatDouble;
         throw Error(context + ": measurement [" + formatDouble(tt.empty() ? 0 : tt.front()) + ", " +
                     formatDouble(tt.empty() ? 0 : tt.back()) + "] s (after the time shift of " +
                     formatDouble(time_shift) + " s) against simulation [" +

@@ -2,7 +2,7 @@
 # processing, rating, failure windows, residuals, totals, JSON (and the HTML report).
 list(APPEND THORLX_SOURCES
   src/compare/comparison.cpp
-  src/compare/atomic_file.cpp
+ 
   src/compare/channel_map.cpp
   src/compare/measurement_set.cpp
   src/compare/channel_matching.cpp

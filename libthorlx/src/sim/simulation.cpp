@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
+#include <stdexcept>
 
 #include "sim/dense_output.h"
 #include "thorlx/error.h"
@@ -42,6 +43,21 @@ RunResult simulate(const Leg& leg, const ChannelTable& table, const RunOptions& 
     const Leg::Sampler sampler = leg.makeSampler(sampled);
 
     const double dt = 1.0 / o.output_rate;
+    {
+        // Refuse a run that could not hold its output or its steps, before allocating anything.
+        const double samples = std::floor(o.duration / dt + 1e-9) + 1;
+        const double bytes = samples * double(std::max<std::size_t>(1, specs.size())) * sizeof(double);
+        if (!(bytes <= o.max_output_bytes))
+            throw Error("simulate: the output would be " + std::to_string(long(samples)) + " samples x " +
+                        std::to_string(specs.size()) + " channels = " + std::to_string(bytes / 1e9) +
+                        " GB, above the limit of " + std::to_string(o.max_output_bytes / 1e9) +
+                        " GB: shorten the duration or lower the output rate");
+        const double fixed_steps = o.solver.fixed_step > 0 ? o.duration / o.solver.fixed_step : 0;
+        if (o.solver.max_steps > 0 && fixed_steps > double(o.solver.max_steps))
+            throw Error("simulate: a fixed step of " + std::to_string(o.solver.fixed_step) + " s needs " +
+                        std::to_string(fixed_steps) + " steps for " + std::to_string(o.duration) +
+                        " s, above solver.max_steps = " + std::to_string(o.solver.max_steps));
+    }
     const long n = long(std::floor(o.duration / dt + 1e-9)) + 1;
     res.channels.test_name = "";
     res.channels.t0 = 0;
@@ -109,6 +125,24 @@ RunResult simulate(const Leg& leg, const ChannelTable& table, const RunOptions& 
             next_progress = i + std::max(1L, n / 100);
         }
     };
+    // The work budget (solver.max_steps, solver.wall_limit), checked after every return of the integrator.
+    struct BudgetExceeded : std::runtime_error {
+        using std::runtime_error::runtime_error;
+    };
+    auto checkBudget = [&] {
+        const long steps = long(integ->getNumStepsTaken());
+        if (o.solver.max_steps > 0 && steps > o.solver.max_steps)
+            throw BudgetExceeded("the run took more than solver.max_steps = " + std::to_string(o.solver.max_steps) +
+                                 " steps and reached only t = " + std::to_string(integ->getTime()) + " s of " +
+                                 std::to_string(o.duration) + " s");
+        if (o.solver.wall_limit > 0) {
+            const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+            if (wall > o.solver.wall_limit)
+                throw BudgetExceeded("the run exceeded solver.wall_limit = " + std::to_string(o.solver.wall_limit) +
+                                     " s of wall time at t = " + std::to_string(integ->getTime()) + " s of " +
+                                     std::to_string(o.duration) + " s");
+        }
+    };
     try {
         if (dense) {
             const double t_end = (n - 1) * dt;
@@ -119,6 +153,7 @@ RunResult simulate(const Leg& leg, const ChannelTable& table, const RunOptions& 
             long i = 1;
             while (i < n) {
                 const Integrator::SuccessfulStepStatus st = integ->stepTo(t_end, Infinity);
+                checkBudget();
                 const State& s = integ->getState();
                 const double t1 = s.getTime();
                 // Samples strictly inside the step are interpolated; one at its end is the step's own state.
@@ -134,7 +169,7 @@ RunResult simulate(const Leg& leg, const ChannelTable& table, const RunOptions& 
             for (long i = 1; i < n; ++i) {
                 const double t = i * dt;
                 Integrator::SuccessfulStepStatus st;
-                do st = integ->stepTo(t, Infinity);
+                do st = integ->stepTo(t, Infinity), checkBudget();
                 while (st != Integrator::ReachedReportTime && st != Integrator::EndOfSimulation && integ->getTime() < t);
                 if (st == Integrator::EndOfSimulation && integ->getTime() < t - 1e-12)
                     throw Error("the integrator ended the simulation early at t = " + std::to_string(integ->getTime()) + " s");
@@ -142,6 +177,8 @@ RunResult simulate(const Leg& leg, const ChannelTable& table, const RunOptions& 
             }
         }
         res.completed = true;
+    } catch (const BudgetExceeded& e) {
+        res.failure = std::string("work budget exceeded: ") + e.what();
     } catch (const std::exception& e) {
         res.failure = std::string("integration failed (") + o.solver.integrator + ", accuracy " +
                       std::to_string(o.solver.accuracy) + "): " + e.what() +

@@ -25,6 +25,11 @@ std::string SolverOptions::validate() const {
     if (!(accuracy > 0 && accuracy < 1)) return "solver.accuracy: must lie in (0, 1), got " + std::to_string(accuracy);
     if (!(fixed_step >= 0) || !std::isfinite(fixed_step)) return "solver.fixed_step: must be >= 0 s";
     if (!(max_step >= 0) || !std::isfinite(max_step)) return "solver.max_step: must be >= 0 s";
+    if (fixed_step > 0 && fixed_step < 1e-12) return "solver.fixed_step: must be 0 (adaptive) or at least 1e-12 s";
+    if (max_steps < 0) return "solver.max_steps: must be >= 0 (0: no limit)";
+    if (!(min_step > 0 && min_step <= 1e-3)) return "solver.min_step: must lie in (0, 1e-3] s";
+    if (max_step > 0 && max_step < min_step) return "solver.max_step: must be at least solver.min_step";
+    if (!(wall_limit >= 0) || !std::isfinite(wall_limit)) return "solver.wall_limit: must be >= 0 s (0: none)";
     return "";
 }
 
@@ -42,6 +47,9 @@ std::unique_ptr<Integrator> makeIntegrator(const MultibodySystem& sys, const Sol
     in->setAccuracy(o.accuracy);
     if (o.fixed_step > 0) in->setFixedStepSize(o.fixed_step);
     if (o.max_step > 0) in->setMaximumStepSize(o.max_step);
+    if (o.fixed_step == 0) in->setMinimumStepSize(o.min_step);
+    // Return to the caller at least every 1000 internal steps, so the run checks its budget.
+    in->setInternalStepLimit(1000);
     // Our event-free system: let the integrator interpolate to report times.
     in->setAllowInterpolation(true);
     in->setProjectEveryStep(false);
