@@ -42,6 +42,7 @@
 #include "thorlx/compare/measurement_set.h"
 #include "thorlx/compare/totals.h"
 #include "thorlx/error.h"
+#include "thorlx/io/output_folder.h"
 #include "thorlx/stream/lcm_channel_publisher.h"
 
 namespace fs = std::filesystem;
@@ -72,12 +73,11 @@ compare::Comparison compareAll(const std::vector<std::unique_ptr<calibrate::Test
     return c;
 }
 
-void writeReports(const compare::Comparison& c, const fs::path& dir, const std::string& title) {
-    fs::create_directories(dir);
-    compare::writeComparisonJson(c, (dir / "comparison.json").string());
+void writeReports(const compare::Comparison& c, io::OutputFolder& folder, const std::string& sub, const std::string& title) {
+    compare::writeComparisonJson(c, folder.stage(sub + "/comparison.json"));
     compare::HtmlReportOptions o;
     o.title = title;
-    compare::writeHtmlReport(c, (dir / "report.html").string(), o);
+    compare::writeHtmlReport(c, folder.stage(sub + "/report.html"), o);
 }
 
 /// The "after" comparison with each channel's "before calibration" simulated
@@ -147,6 +147,7 @@ int main(int argc, char** argv) {
     std::map<std::string, std::pair<double, double>> bounds;
     calibrate::TestResidualOptions tro;
     calibrate::CalibrationOptions co;
+    bool inputs_read = false;  // after: a failure is the fit's (exit 1), before: the input's (2)
     try {
         for (int i = 1; i < argc; ++i) {
             const std::string a = argv[i];
@@ -182,7 +183,7 @@ int main(int argc, char** argv) {
             else if (a == "-h" || a == "--help") { usage(); return 0; }
             else throw Error("unknown option " + a);
         }
-        if (model_path.empty() || param_paths.empty() || out.empty() || measurement_dirs.empty()) { usage(); return 1; }
+        if (model_path.empty() || param_paths.empty() || out.empty() || measurement_dirs.empty()) { usage(); return 2; }
 
         std::unique_ptr<stream::LcmChannelPublisher> publisher;
         const std::string stream_id = stream::makeRunId("calibrate");
@@ -202,6 +203,8 @@ int main(int argc, char** argv) {
             tests.push_back(std::make_unique<calibrate::TestResidual>(model, t.scenario, std::move(t.measurement), params,
                                                                       table, tro));
         }
+        io::OutputFolder folder(out, "thorlx-calibrate");  // a second writer is refused before the fit
+        inputs_read = true;
         std::vector<const calibrate::ResidualBlock*> blocks;
         for (const auto& t : tests) blocks.push_back(t.get());
         std::vector<double> start;
@@ -236,7 +239,6 @@ int main(int argc, char** argv) {
         compare::computeTotals(before);
         after = compareAll(tests, std::vector<std::vector<double>>(tests.size(), fitted));
 
-        fs::create_directories(out);
         std::string test_list, channel_list;
         for (const auto& t : tests) test_list += (test_list.empty() ? "" : ", ") + t->name();
         std::map<std::string, calibrate::ParameterUpdate> updates;
@@ -244,14 +246,14 @@ int main(int argc, char** argv) {
             updates[p.parameter.path] = {p.value, "fitted by thorlx-calibrate to " + test_list + " (" +
                                                       (p.identifiable ? "identifiable" : p.verdict) + ")"};
         const std::string stem = fs::path(model_path).stem().string();
-        const fs::path fitted_model = fs::path(out) / (stem + "_fitted.urdf");
-        calibrate::writeModelFileWithUpdates(model_path, updates, fitted_model.string());
-        writeReports(before, fs::path(out) / "before", "before calibration");
-        writeReports(after, fs::path(out) / "after", "after calibration");
+        const fs::path fitted_model = fs::path(folder.folder()) / (stem + "_fitted.urdf");
+        calibrate::writeModelFileWithUpdates(model_path, updates, folder.stage(stem + "_fitted.urdf"));
+        writeReports(before, folder, "before", "before calibration");
+        writeReports(after, folder, "after", "after calibration");
         {
             compare::HtmlReportOptions o;
             o.title = "calibration to " + test_list + ": after, with before dashed";
-            compare::writeHtmlReport(combinedReport(before, after, progress), (fs::path(out) / "report.html").string(), o);
+            compare::writeHtmlReport(combinedReport(before, after, progress), folder.stage("report.html"), o);
         }
 
         json jp = json::object();
@@ -284,9 +286,8 @@ int main(int argc, char** argv) {
                         {"cost_before", r.cost_before}, {"cost_after", r.cost_after}, {"iterations", r.iterations},
                         {"simulations", r.evaluations}, {"effective_samples", r.effective_samples},
                         {"wall_s", r.wall_s}, {"stopped_by_user", r.stopped}, {"termination", r.termination}};
-        const fs::path tmp = fs::path(out) / "calibration.json.tmp";
-        std::ofstream(tmp) << j.dump(2) << "\n";
-        fs::rename(tmp, fs::path(out) / "calibration.json");
+        folder.write("calibration.json", j.dump(2) + "\n");
+        folder.commit();
 
         std::printf("\n%-42s %13s %13s %11s %8s  %s\n", "parameter", "start", "fitted", "std.err", "collin.", "verdict");
         for (const auto& p : r.params)
@@ -300,6 +301,6 @@ int main(int argc, char** argv) {
         return 0;
     } catch (const std::exception& e) {
         std::cerr << "thorlx-calibrate: " << e.what() << "\n";
-        return 2;
+        return inputs_read ? 1 : 2;
     }
 }

@@ -20,6 +20,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -38,6 +39,7 @@
 #include "thorlx/compare/test_comparison.h"
 #include "thorlx/compare/totals.h"
 #include "thorlx/error.h"
+#include "thorlx/io/output_folder.h"
 #include "thorlx/io/units.h"
 #include "thorlx/scenario.h"
 #include "thorlx/signal/cfc_filter.h"
@@ -46,6 +48,7 @@
 
 namespace fs = std::filesystem;
 namespace cmp = thorlx::compare;
+namespace io = thorlx::io;
 using nlohmann::json;
 using thorlx::Error;
 
@@ -183,23 +186,7 @@ int runPair(const Args& a) {
                       {"magnitude", r.magnitude},
                       {"slope", r.slope},
                       {"overall", r.overall}}}};
-    const std::string tmp = a.json_out + ".tmp" + std::to_string(::getpid());
-    {
-        std::FILE* f = std::fopen(tmp.c_str(), "wb");
-        if (!f) throw Error("cannot write '" + a.json_out + "'");
-        const std::string text = j.dump(2) + "\n";
-        const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
-        if (std::fclose(f) != 0 || !ok) {
-            std::remove(tmp.c_str());
-            throw Error("cannot write '" + a.json_out + "'");
-        }
-    }
-    std::error_code ec;
-    fs::rename(tmp, a.json_out, ec);
-    if (ec) {
-        fs::remove(tmp, ec);
-        throw Error("cannot write '" + a.json_out + "'");
-    }
+    io::writeFileAtomically(a.json_out, j.dump(2) + "\n", "rating JSON");
     std::printf("corridor %.6f  phase %.6f  magnitude %.6f  slope %.6f  overall %.6f (%s)\n", r.corridor, r.phase,
                 r.magnitude, r.slope, r.overall, thorlx::signal::iso18571Grade(r.overall));
     return 0;
@@ -307,12 +294,14 @@ int runComparison(const Args& a) {
     if (a.scenarios.empty() == a.runs.empty()) throw Error("give either --scenarios or --runs (see --help)");
     if (a.measurements.empty()) throw Error("missing --measurements DIR");
     if (a.out.empty()) throw Error("missing --out OUTDIR");
-    const fs::path out(a.out);
-    const fs::path json_path = out / "comparison.json", html_path = out / "report.html";
-    fs::create_directories(out);
-    // A failed comparison must not leave the previous one looking current.
-    fs::remove(json_path);
-    fs::remove(html_path);
+    // All outputs appear together or not at all; a failed comparison leaves OUTDIR as it was.
+    io::OutputFolder folder(a.out, "thorlx-compare");
+    std::unique_ptr<io::OutputFolder> processed;  // --write-processed elsewhere: its own transaction
+    if (!a.write_processed.empty() &&
+        fs::absolute(a.write_processed).lexically_normal() != fs::absolute(a.out).lexically_normal())
+        processed = std::make_unique<io::OutputFolder>(a.write_processed, "thorlx-compare");
+    const fs::path json_path = fs::path(folder.folder()) / "comparison.json",
+                   html_path = fs::path(folder.folder()) / "report.html";
 
     const thorlx::ChannelTable table =
         thorlx::readChannelTable(a.table.empty() ? thorlx::defaultChannelTablePath() : a.table);
@@ -374,20 +363,14 @@ int runComparison(const Args& a) {
     if (weights) cmp::applyWeights(c, *weights);
     cmp::computeTotals(c);
 
-    if (!a.write_processed.empty()) {
-        cmp::writeProcessedCurves(c, a.write_processed);
-        note("processed curves -> " + a.write_processed);
-    }
-    try {
-        note("writing " + html_path.string());
-        cmp::writeHtmlReport(c, html_path.string());
-        cmp::writeComparisonJson(c, json_path.string());
-    } catch (...) {
-        std::error_code ec;
-        fs::remove(html_path, ec);
-        fs::remove(json_path, ec);
-        throw;
-    }
+    if (!a.write_processed.empty())
+        cmp::writeProcessedCurves(c, processed ? processed->stagingRoot() : folder.stagingRoot());
+    note("writing " + html_path.string());
+    cmp::writeHtmlReport(c, folder.stage("report.html"));
+    cmp::writeComparisonJson(c, folder.stage("comparison.json"));
+    folder.commit();
+    if (processed) processed->commit();
+    if (!a.write_processed.empty()) note("processed curves -> " + a.write_processed);
     printSummary(c);
     std::printf("\n%s\n%s\n", json_path.c_str(), html_path.c_str());
     return 0;

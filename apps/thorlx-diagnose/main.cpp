@@ -6,7 +6,9 @@
 // Fits the base model, screens every catalogue effect, refits the most
 // promising, accepts what passes (see diagnosis.h), and writes
 // OUTDIR/diagnosis.json and OUTDIR/<model>_diagnosed.urdf (the accepted effects
-// switched on and calibrated, base parameters refitted).
+// switched on and calibrated, base parameters refitted), report.html and
+// comparison.json, all together or none (thorlx/io/output_folder.h). Exit
+// status 0 done, 1 the diagnosis failed, 2 bad usage or input.
 
 #include <algorithm>
 #include <chrono>
@@ -27,6 +29,7 @@
 #include "thorlx/compare/measurement_set.h"
 #include "thorlx/diagnose/diagnosis.h"
 #include "thorlx/error.h"
+#include "thorlx/io/output_folder.h"
 #include "thorlx/scenario.h"
 #include "thorlx/stream/lcm_channel_publisher.h"
 
@@ -53,6 +56,7 @@ int main(int argc, char** argv) {
     bool families = true;
     std::vector<std::string> dirs;
     diagnose::DiagnosisOptions o;
+    bool inputs_read = false;  // after: a failure is the diagnosis's (exit 1), before: the input's (2)
     try {
         for (int i = 1; i < argc; ++i) {
             const std::string a = argv[i];
@@ -103,6 +107,8 @@ int main(int argc, char** argv) {
             po.on_warning = [](const std::string& w) { std::fprintf(stderr, "thorlx-diagnose: warning: %s\n", w.c_str()); };
             publisher = std::make_unique<stream::LcmChannelPublisher>(po);
         }
+        io::OutputFolder folder(out, "thorlx-diagnose");  // a second writer is refused before the long work
+        inputs_read = true;
         const auto t_start = std::chrono::steady_clock::now();
         int step = 0;
         o.progress = [&](const std::string& s) {
@@ -114,11 +120,11 @@ int main(int argc, char** argv) {
         };
         const diagnose::Diagnosis d = diagnose::diagnose(model, tests, diagnose::catalogueFor(model), table, o);
 
-        fs::create_directories(out);
         std::map<std::string, calibrate::ParameterUpdate> updates;
         for (const auto& p : d.final_parameters)
             updates[p.parameter.path] = {p.value, "fitted by thorlx-diagnose (" + std::string(p.identifiable ? "identifiable" : p.verdict) + ")"};
-        const fs::path model_out = fs::path(out) / (fs::path(model_path).stem().string() + "_diagnosed.urdf");
+        const std::string model_name = fs::path(model_path).stem().string() + "_diagnosed.urdf";
+        const fs::path model_out = fs::path(folder.folder()) / model_name;
         std::vector<ForceElementDescription> additions;  // the accepted families' elements
         json entries = json::array();
         for (const auto& e : d.accepted_effects) {
@@ -127,7 +133,8 @@ int main(int argc, char** argv) {
                 entries.push_back({{"effect", e.name}, {"model_entry", calibrate::forceElementXml(fe)}});
             }
         }
-        calibrate::writeModelFileWithUpdates(model_path, updates, model_out.string(), additions);
+        // Staged beside the folder at its depth, so relative plugin paths come out as they will be read.
+        calibrate::writeModelFileWithUpdates(model_path, updates, folder.stage(model_name), additions);
 
         json cands = json::array();
         // The terminal shows what was refitted and the best screened; diagnosis.json has them all.
@@ -170,10 +177,10 @@ int main(int argc, char** argv) {
         for (const auto& n : d.noise)
             noise.push_back({{"test", n.test}, {"channel", n.channel}, {"sigma", n.sigma}, {"samples", n.samples},
                              {"band_hz", {n.band_low_hz, n.band_high_hz}}});
-        compare::writeComparisonJson(d.report, (fs::path(out) / "comparison.json").string());
+        compare::writeComparisonJson(d.report, folder.stage("comparison.json"));
         compare::HtmlReportOptions ro;
         ro.title = "libthorlx diagnosis: the error step by step";
-        compare::writeHtmlReport(d.report, (fs::path(out) / "report.html").string(), ro);
+        compare::writeHtmlReport(d.report, folder.stage("report.html"), ro);
         const json j = {{"accepted", d.accepted}, {"candidates", cands},
                         {"residual_kind", {{"kind", d.residual_kind.kind}, {"where", d.residual_kind.where},
                                            {"share", d.residual_kind.share},
@@ -184,9 +191,8 @@ int main(int argc, char** argv) {
                         {"noise_floor", d.noise_floor}, {"noise", noise}, {"model_entries", entries}, {"located", located},
                         {"model_out", model_out.string()}, {"steps", steps}, {"simulations", d.simulations},
                         {"effective_samples", d.effective_samples}, {"wall_s", d.wall_s}};
-        const fs::path tmp = fs::path(out) / "diagnosis.json.tmp";
-        std::ofstream(tmp) << j.dump(2) << "\n";
-        fs::rename(tmp, fs::path(out) / "diagnosis.json");
+        folder.write("diagnosis.json", j.dump(2) + "\n");
+        folder.commit();
         std::printf("\nnoise floor (cost noise alone leaves, read from the data): %.6g\n", d.noise_floor);
         std::printf("\n%-40s %14s %12s %12s\n", "step", "cost", "x floor", "ISO total");
         for (const auto& s : d.steps)
@@ -206,6 +212,6 @@ int main(int argc, char** argv) {
         return 0;
     } catch (const std::exception& e) {
         std::cerr << "thorlx-diagnose: " << e.what() << "\n";
-        return 2;
+        return inputs_read ? 1 : 2;
     }
 }

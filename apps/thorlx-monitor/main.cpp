@@ -41,6 +41,7 @@
 #include "thorlx/error.h"
 #include "thorlx/io/channel_csv.h"
 #include "thorlx/io/iso_mme.h"
+#include "thorlx/io/output_folder.h"
 #include "thorlx/stream/lcm_bus.h"
 #include "thorlx/stream/lcm_log.h"
 #include "thorlx/stream/stream_decoder.h"
@@ -331,18 +332,15 @@ int live(const LiveArgs& a) {
                         {"counts", countsJson(c)},
                         {"recorded", log ? log->events() : 0},
                         {"last_problem", decoder.lastProblem()}};
-        const std::string tmp = a.summary + ".tmp";
-        std::ofstream(tmp) << j.dump(2) << "\n";
-        fs::rename(tmp, a.summary);
+        io::writeFileAtomically(a.summary, j.dump(2) + "\n", "monitor summary");
     }
     return status;
 }
 
 // One run of a log as a thorlx-sim output folder.
-void writeRunFolder(const stream::ReceivedRun& r, const std::string& log_path, const fs::path& dir) {
+void writeRunFolder(const stream::ReceivedRun& r, const std::string& log_path, io::OutputFolder& folder,
+                    const std::string& prefix) {
     const ChannelSet set = stream::toChannelSet(r);
-    fs::create_directories(dir);
-    fs::remove(dir / "summary.json");
     io::IsoMmeHeader h;
     h.test_number = set.test_name;
     h.title = "run " + r.run_id + " from LCM log " + fs::path(log_path).filename().string();
@@ -350,8 +348,8 @@ void writeRunFolder(const stream::ReceivedRun& r, const std::string& log_path, c
     h.fields.push_back({"Comments", "libthorlx thorlx-monitor --log-to-iso " + log_path + ", run " + r.run_id +
                                         ", scenario " + (r.header.scenario.empty() ? "-" : r.header.scenario) +
                                         ", model " + (r.header.model_file.empty() ? "-" : r.header.model_file)});
-    io::writeIsoMme(set, (dir / "iso-mme").string(), h);
-    io::writeChannelCsv(set, (dir / "channels.csv").string());
+    io::writeIsoMme(set, folder.stage(prefix + "iso-mme"), h);
+    io::writeChannelCsv(set, folder.stage(prefix + "channels.csv"));
     json ch = json::object();
     for (std::size_t k = 0; k < set.channels.size(); ++k) {
         const Channel& c = set.channels[k];
@@ -379,9 +377,7 @@ void writeRunFolder(const stream::ReceivedRun& r, const std::string& log_path, c
                     {"joined_late", r.joined_late},
                     {"wall_s", r.has_end ? r.end.wall_s : 0.0},
                     {"channels", ch}};
-    const fs::path tmp = dir / "summary.json.tmp";
-    std::ofstream(tmp) << j.dump(2) << "\n";
-    fs::rename(tmp, dir / "summary.json");
+    folder.write(prefix + "summary.json", j.dump(2) + "\n");
 }
 
 int logToIso(const std::string& log_path, const std::string& out, const std::string& prefix, const std::string& run) {
@@ -402,24 +398,21 @@ int logToIso(const std::string& log_path, const std::string& out, const std::str
     if (runs.empty())
         throw Error("LCM log " + log_path + ": no frames of a run on " + prefix + "/<run>/FRAME" +
                     (run.empty() ? "" : " for run " + run) + " among its " + std::to_string(rr.events) + " events");
-    int failures = 0;
+    io::OutputFolder folder(out, "thorlx-monitor");  // every run's folder appears together, or none
     for (const stream::ReceivedRun* r : runs) {
-        const fs::path dir = runs.size() == 1 ? fs::path(out) : fs::path(out) / r->run_id;
-        try {
-            writeRunFolder(*r, log_path, dir);
-            std::fprintf(stderr, "thorlx-monitor: run %s: %lld frames, %zu channels -> %s%s\n", r->run_id.c_str(),
-                         (long long)r->frames, r->header.channelCount(), dir.c_str(),
-                         r->complete() ? "" : " (incomplete: no end message, or joined late)");
-        } catch (const std::exception& e) {
-            std::fprintf(stderr, "thorlx-monitor: %s\n", e.what());
-            ++failures;
-        }
+        if (runs.size() > 1) io::checkOutputName(r->run_id, "LCM log " + log_path + ": run id");
+        const std::string prefix = runs.size() == 1 ? "" : r->run_id + "/";
+        writeRunFolder(*r, log_path, folder, prefix);
+        std::fprintf(stderr, "thorlx-monitor: run %s: %lld frames, %zu channels -> %s%s\n", r->run_id.c_str(),
+                     (long long)r->frames, r->header.channelCount(), (fs::path(folder.folder()) / prefix).c_str(),
+                     r->complete() ? "" : " (incomplete: no end message, or joined late)");
     }
+    folder.commit();
     const auto& c = decoder.counts();
     if (c.foreign || c.malformed)
         std::fprintf(stderr, "thorlx-monitor: %lld foreign and %lld malformed messages in the log were skipped\n",
                      (long long)c.foreign, (long long)c.malformed);
-    return failures ? 2 : 0;
+    return 0;
 }
 
 }  // namespace

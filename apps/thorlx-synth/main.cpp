@@ -19,6 +19,7 @@
 #include "thorlx/channel_table.h"
 #include "thorlx/error.h"
 #include "thorlx/io/iso_mme.h"
+#include "thorlx/io/output_folder.h"
 #include "thorlx/model_description.h"
 #include "thorlx/scenario.h"
 #include "thorlx/simulation.h"
@@ -31,6 +32,7 @@ int main(int argc, char** argv) {
     std::vector<std::pair<std::string, double>> sets;
     std::string out, model;
     thorlx::SyntheticMeasurementOptions opt;
+    bool inputs_read = false;  // after: a failure is the run's (exit 1), before: the input's (2)
     try {
         for (int i = 1; i < argc; ++i) {
             const std::string a = argv[i];
@@ -61,8 +63,15 @@ int main(int argc, char** argv) {
             (void)thorlx::readModelFile(model);  // a bad model file is reported once, by its own name
         }
         const thorlx::ChannelTable table = thorlx::readChannelTable(thorlx::defaultChannelTablePath());
-        for (std::size_t k = 0; k < scenarios.size(); ++k) {
-            thorlx::Scenario sc = thorlx::readScenarioFile(scenarios[k]);
+        std::vector<thorlx::Scenario> read;
+        for (const std::string& path : scenarios) {
+            read.push_back(thorlx::readScenarioFile(path));
+            thorlx::io::checkOutputName(read.back().name, path + ": field 'name'");
+        }
+        thorlx::io::OutputFolder folder(out, "thorlx-synth");  // every data set appears together, or none
+        inputs_read = true;
+        for (std::size_t k = 0; k < read.size(); ++k) {
+            thorlx::Scenario sc = read[k];
             if (!model.empty()) sc.model_file = fs::absolute(model).string();
             for (const auto& [path, value] : sets) sc.leg.parameters[path] = value;
             const thorlx::RunResult r = thorlx::runScenario(sc, table);
@@ -74,14 +83,14 @@ int main(int argc, char** argv) {
             h.test_number = sc.name;
             h.title = sc.description;
             h.data_source = "transducer";
-            const fs::path dir = fs::path(out) / sc.name;
-            fs::create_directories(dir.parent_path());
-            thorlx::io::writeIsoMme(m, dir.string(), h);
-            std::fprintf(stderr, "%s: %zu channels -> %s\n", sc.name.c_str(), m.channels.size(), dir.c_str());
+            thorlx::io::writeIsoMme(m, folder.stage(sc.name), h);
+            std::fprintf(stderr, "%s: %zu channels -> %s\n", sc.name.c_str(), m.channels.size(),
+                         (fs::path(folder.folder()) / sc.name).c_str());
         }
+        folder.commit();
         return 0;
     } catch (const std::exception& e) {
         std::cerr << "thorlx-synth: " << e.what() << "\n";
-        return 2;
+        return inputs_read ? 1 : 2;
     }
 }

@@ -10,6 +10,9 @@
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
+#include <fstream>
+#include <map>
+#include <sstream>
 
 #include <nlohmann/json.hpp>
 
@@ -283,26 +286,38 @@ TEST(CompareTool, RunFolderGivesTheSameComparisonAsTheScenario) {
     EXPECT_NEAR(jb["tests"][0]["time_zero"]["shift_s"].get<double>(), 0.0, 1e-6);
 }
 
-TEST(CompareTool, ErrorsExit2AndLeaveNoComparisonBehind) {
+TEST(CompareTool, ErrorsExit2AndLeaveTheOutputFolderAsItWas) {
     TempDir d;
     writeMeasurement(d / "meas" / "ball1", 0.0);
-    // A stale result from an earlier run must not survive a failed one.
+    // What the folder held before (an earlier result, the user's notes) survives a failed run untouched.
     writeText(d / "out" / "comparison.json", "{}");
     writeText(d / "out" / "report.html", "<html></html>");
+    writeText(d / "out" / "notes.txt", "mine");
+    auto listing = [&] {
+        std::map<std::string, std::string> files;
+        for (const auto& e : fs::recursive_directory_iterator(d / "out")) {
+            std::ifstream in(e.path());
+            std::stringstream ss;
+            ss << in.rdbuf();
+            files[fs::relative(e.path(), d / "out").string()] = ss.str();
+        }
+        return files;
+    };
+    const auto before = listing();
     writeText(d / "w.txt", "ball1 1\nheel7 2\n");
     ToolRun r = tool(d, "--scenarios " + q(kScenario) + " --measurements " + q(d / "meas") + " --out " + q(d / "out") +
                         " --weights " + q(d / "w.txt"));
     EXPECT_EQ(r.status, 2);
     EXPECT_HAS(r.err, "w.txt");
     EXPECT_HAS(r.err, "line 2");
-    EXPECT_FALSE(fs::exists(d / "out" / "comparison.json"));
-    EXPECT_FALSE(fs::exists(d / "out" / "report.html"));
-    for (const auto& e : fs::directory_iterator(d / "out")) ADD_FAILURE() << "left behind: " << e.path();
+    EXPECT_EQ(listing(), before);
+    for (const auto& e : fs::directory_iterator(d.path))
+        EXPECT_EQ(e.path().filename().string().rfind(".out.", 0), std::string::npos) << "left behind: " << e.path();
 
     r = tool(d, "--scenarios " + q(kScenario) + " --measurements " + q(d / "nowhere") + " --out " + q(d / "out"));
     EXPECT_EQ(r.status, 2);
     EXPECT_HAS(r.err, "nowhere");
-    EXPECT_FALSE(fs::exists(d / "out" / "comparison.json"));
+    EXPECT_EQ(listing(), before);
 
     r = tool(d, "--scenarios " + q(kScenario) + " --measurements " + q(d / "meas") + " --out " + q(d / "out") +
                     " --cfc sixty");

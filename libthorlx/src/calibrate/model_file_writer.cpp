@@ -1,5 +1,7 @@
 #include "thorlx/calibrate/model_file_writer.h"
 
+#include "thorlx/io/output_folder.h"
+
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -114,13 +116,9 @@ void writeModelFileWithUpdates(const std::string& in_file, const std::map<std::s
         }
         lines.insert(end.base() - 1, block.begin(), block.end());
     }
-    const std::filesystem::path tmp = out_file + ".tmp";
-    {
-        std::ofstream out(tmp);
-        for (const auto& l : lines) out << l << "\n";
-        if (!out) throw Error(out_file + ": cannot write the model file");
-    }
-    std::filesystem::rename(tmp, out_file);
+    std::string text;
+    for (const auto& l : lines) text += l + "\n";
+    io::writeFileAtomically(out_file, text, "model file");
 }
 
 }  // namespace thorlx::calibrate

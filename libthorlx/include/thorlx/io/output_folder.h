@@ -47,6 +47,10 @@ public:
     /// parent folders made. @throws thorlx::Error for a name that leaves the folder.
     std::string stage(const std::string& name);
 
+    /// The staging folder itself, for a writer that fills a whole folder (its
+    /// file names must stay inside, as stage() checks).
+    const std::string& stagingRoot() const { return staging_; }
+
     /// Writes `text` as output `name`, every write and the close checked.
     void write(const std::string& name, const std::string& text);
 
