@@ -62,6 +62,36 @@ const std::vector<FamilyCase>& cases() {
         {"upper_cell_gain",
          siElement("sensor_calibration", "gain", {{"quantity", "upper_load_cell.Fz"}}, {{"offset", 0, "N"}, {"gain_error", 0.06, "1"}}),
          "gain_error", "sensor_gain:upper_load_cell.Fz", {"heel1", "heel2"}},
+        // The dorsi stop's curve 0.03 rad (1.7 deg) off its zero.
+        {"dorsi_stop_shift",
+         siElement("soft_stop_deviation", "shifted", {{"stop", "ankle_dorsi_soft_stop"}},
+                   {{"free_play", 0, "rad"}, {"shift", 0.03, "rad"}, {"positive_scale_error", 0, "1"}, {"negative_scale_error", 0, "1"}}),
+         "shift", "stop_shift:ankle_dorsi_soft_stop", {"ball3", "heel1"}},
+        // One side of the eversion stop 40 % stiffer (a hardened bumper). Not the dorsi stop's:
+        // its moment_scale is a base parameter, and with it one side 40 % stiffer is the same
+        // curve as the whole stop stiffer and the other side 29 % softer.
+        {"eversion_stop_one_side_stiffer",
+         siElement("soft_stop_deviation", "hard_side", {{"stop", "ankle_eversion_soft_stop"}},
+                   {{"free_play", 0, "rad"}, {"shift", 0, "rad"}, {"positive_scale_error", 0.4, "1"}, {"negative_scale_error", 0, "1"}}),
+         "positive_scale_error", "stop_scale_positive:ankle_eversion_soft_stop",
+         {"quick_inversion_eversion", "quick_inversion_eversion_low"}},
+        // The heel pad losing more energy than the model's Hunt-Crossley damping (0.1 s/m): 0.16 s/m.
+        {"heel_pad_damping",
+         siElement("contact_deviation", "lossy_heel", {{"contact", "heel_pad"}}, {{"stiffness_scale_error", 0, "1"}, {"damping_error", 0.06, "s/m"}}),
+         "damping_error", "contact_damping:heel_pad", {"heel1", "heel2"}},
+        // The upper cell's Fz zeroed 60 N off.
+        {"upper_cell_offset",
+         siElement("sensor_calibration", "zero", {{"quantity", "upper_load_cell.Fz"}}, {{"offset", 60, "N"}, {"gain_error", 0, "1"}}),
+         "offset", "sensor_offset:upper_load_cell.Fz", {"heel1", "heel2"}},
+        // The Achilles cell's amplifier filtering at about 160 Hz (time constant 1 ms).
+        {"achilles_cell_lowpass",
+         siElement("sensor_dynamics", "slow_amp", {{"quantity", "achilles_cable.tension"}}, {{"lag", 0, "s"}, {"time_constant", 1e-3, "s"}}),
+         "time_constant", "sensor_lowpass:achilles_cable.tension", {"achilles1", "achilles2"}},
+        // The impactor 0.5 kg heavier than the scenarios say.
+        {"heavier_impactor",
+         siElement("impactor_deviation", "mass", {}, {{"mass_error", 0.5, "kg"}, {"speed_error", 0, "m/s"},
+                                                    {"aim_offset_x", 0, "m"}, {"aim_offset_y", 0, "m"}}),
+         "mass_error", "setup:impactor_mass", {"ball3", "heel1"}},
     };
     return c;
 }

@@ -127,6 +127,20 @@ CalibrationResult fitParameters(const std::vector<CalibrationParameter>& params,
                             const std::vector<const ResidualBlock*>& blocks, const CalibrationOptions& o) {
     if (params.empty()) throw Error("calibrate: no parameters");
     if (blocks.empty()) throw Error("calibrate: no tests to fit");
+    // Ceres aborts the process on some of these: refuse them by name first.
+    if (o.threads < 1 || o.threads > 256)
+        throw Error("calibrate: threads must lie in [1, 256], got " + std::to_string(o.threads));
+    if (o.max_iterations < 0) throw Error("calibrate: max_iterations must be >= 0, got " + std::to_string(o.max_iterations));
+    if (!(o.loss_scale > 0) || !std::isfinite(o.loss_scale))
+        throw Error("calibrate: loss_scale must be a positive finite number, got " + std::to_string(o.loss_scale));
+    if (!(o.relative_step > 0 && o.relative_step < 1))
+        throw Error("calibrate: relative_step must lie in (0, 1), got " + std::to_string(o.relative_step));
+    if (!(o.function_tolerance > 0 && o.function_tolerance < 1))
+        throw Error("calibrate: function_tolerance must lie in (0, 1), got " + std::to_string(o.function_tolerance));
+    for (const CalibrationParameter& q : params)
+        if (!std::isfinite(q.start) || !std::isfinite(q.scale) || q.scale == 0 || !(q.lower <= q.upper) ||
+            std::isnan(q.lower) || std::isnan(q.upper))
+            throw Error("calibrate: parameter '" + q.path + "': start, scale and bounds must be finite numbers (scale != 0, lower <= upper)");
     const auto t0 = std::chrono::steady_clock::now();
     const int p = int(params.size());
     std::vector<double> x(p);

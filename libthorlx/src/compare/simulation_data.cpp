@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "thorlx/compare/measurement_set.h"
+#include "io/json_text.h"
 #include "thorlx/error.h"
 #include "thorlx/io/channel_csv.h"
 #include "thorlx/io/iso_mme.h"
@@ -28,16 +29,10 @@ SimulationData simulationFromRun(const std::string& scenario_name, const std::st
 
 SimulationData readSimulationRun(const std::string& dir, const ChannelTable& table) {
     const fs::path summary = fs::path(dir) / "summary.json";
-    std::ifstream in(summary);
-    if (!in)
+    if (!std::ifstream(summary))
         throw Error("run folder '" + dir + "': no readable summary.json; expected a thorlx-sim output folder "
                     "(summary.json with channels.csv or iso-mme/)");
-    nlohmann::json j;
-    try {
-        j = nlohmann::json::parse(in);
-    } catch (const nlohmann::json::exception& e) {
-        throw Error("file '" + summary.string() + "': not valid JSON: " + e.what());
-    }
+    const nlohmann::json j = io::readJsonFile(summary.string(), "run summary");
     if (!j.is_object() || !j.contains("scenario") || !j["scenario"].is_string())
         throw Error("file '" + summary.string() + "': no \"scenario\" name; expected a thorlx-sim summary");
     if (j.contains("completed") && j["completed"].is_boolean() && !j["completed"].get<bool>())

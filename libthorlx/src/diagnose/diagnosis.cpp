@@ -475,7 +475,12 @@ Diagnosis diagnose(const ModelDescription& model, const std::vector<DiagnosisTes
         if (!generic.empty() && !winner_at_floor) {
             gf = screenGroup(generic, "families");
             const double sn = wn >= 0 ? gn[std::size_t(wn)].explained_share : 0, sf = bestShare(gf);
-            const bool challenge = wn < 0 || (sf > 1.5 * sn && sf > sn + 0.1);
+            // A family is refitted against the catalogue's winner when it explains far more,
+            // or when the winner leaves the cost well above the floor and the family explains
+            // at least half as much (a shifted stop is not Coulomb friction because both
+            // offset the moment while the joint turns one way); its refit cost then decides.
+            const bool winner_short = wn >= 0 && fit_n.cost_after > 2 * o.noise_multiple * d.noise_floor;
+            const bool challenge = wn < 0 || (sf > 1.5 * sn && sf > sn + 0.1) || (winner_short && sf >= 0.5 * sn);
             wf = r.refit(gf, fit_f, say, challenge ? -1 : 0);
             if (wn >= 0 && wf >= 0 && !(fit_f.cost_after < 0.7 * fit_n.cost_after)) {  // the catalogue's stays
                 gf[std::size_t(wf)].accepted = false;

@@ -1,5 +1,7 @@
 #include "thorlx/embed/leg_instance.h"
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <sstream>
 
@@ -15,6 +17,8 @@ namespace {
 // Times closer than this are the same time (a host's k * 10 us and the output
 // grid's i * 100 us differ by round-off).
 constexpr double kTimeEps = 1e-12;
+// Largest recording an embedded leg keeps (samples x channels x 8 bytes), as for thorlx::simulate.
+constexpr double kMaxRecordingBytes = 2e9;
 
 std::string num(double v) {
     std::ostringstream os;
@@ -149,8 +153,20 @@ struct LegInstance::Impl {
     void integrateTo(double t) {
         try {
             Integrator::SuccessfulStepStatus st;
-            do st = integ->stepTo(t, Infinity);
-            while (st != Integrator::ReachedReportTime && st != Integrator::EndOfSimulation && integ->getTime() < t);
+            const long steps0 = long(integ->getNumStepsTaken());
+            const auto wall0 = std::chrono::steady_clock::now();
+            do {
+                st = integ->stepTo(t, Infinity);
+                // The work budget of one advance (solver.max_steps, solver.wall_limit).
+                const long steps = long(integ->getNumStepsTaken()) - steps0;
+                if (options.solver.max_steps > 0 && steps > options.solver.max_steps)
+                    throw Error("work budget exceeded: more than solver.max_steps = " + std::to_string(options.solver.max_steps) +
+                                " steps, reached t = " + num(integ->getTime()) + " s");
+                if (options.solver.wall_limit > 0 &&
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count() > options.solver.wall_limit)
+                    throw Error("work budget exceeded: more than solver.wall_limit = " + num(options.solver.wall_limit) +
+                                " s of wall time, reached t = " + num(integ->getTime()) + " s");
+            } while (st != Integrator::ReachedReportTime && st != Integrator::EndOfSimulation && integ->getTime() < t);
             if (integ->getTime() < t - kTimeEps)
                 throw Error("the integrator ended the simulation early at t = " + num(integ->getTime()) + " s");
         } catch (const std::exception& e) {
@@ -366,6 +382,15 @@ void LegInstance::advanceTo(double t) {
         if (std::abs(grid - t_sync) <= kTimeEps) t_sync = grid;
     }
 
+    if (m.dt_out > 0) {  // the recording this advance adds must fit in memory (checked before allocating)
+        const double samples = double(m.next_sample) + std::floor((t_sync - now) / m.dt_out + 1e-9) + 1;
+        const double bytes = samples * double(std::max<std::size_t>(1, m.channels.size())) * sizeof(double);
+        if (!(bytes <= kMaxRecordingBytes))
+            throw EmbedError(EmbedError::InvalidArgument,
+                             "advanceTo: recording to t = " + num(t_sync) + " s at " + num(m.options.output_rate) +
+                                 " Hz would hold " + num(bytes / 1e9) + " GB of channels, above the limit of " +
+                                 num(kMaxRecordingBytes / 1e9) + " GB: lower the output rate (0: no recording)");
+    }
     if (m.applyInputs(m.updState(), t_sync)) m.integ->reinitialize(Stage::Time, false);
     for (;;) {
         const double next_out = m.dt_out > 0 ? m.next_sample * m.dt_out : Infinity;
@@ -425,6 +450,11 @@ void LegInstance::calcStateDerivative(double* ydot) {
     m.applyInputs(s);
     m.system().realize(s, Stage::Acceleration);
     const Vector& YD = s.getYDot();
+    for (int i = 0; i < YD.size(); ++i)
+        if (!std::isfinite(YD[i]))
+            throw EmbedError(EmbedError::Solver, "calcStateDerivative: ydot[" + std::to_string(i) + "] is not finite (" +
+                                                     num(YD[i]) + ") at t = " + num(s.getTime()) +
+                                                     " s: the state is outside what the leg can take");
     for (int i = 0; i < YD.size(); ++i) ydot[i] = YD[i];
 }
 

@@ -117,6 +117,15 @@ void needText(const char* p, const char* what) {
 void finite(double v, const char* what) {
     if (!std::isfinite(v)) fail(THORLX_ERR_INVALID_ARGUMENT, std::string("'") + what + "' is not finite (" + num(v) + ")");
 }
+// An output about to be returned with THORLX_OK: a non-finite value is the leg's
+// failure (a state outside what it can take), returned as an error instead.
+void finiteResult(const double* v, std::size_t n, const char* what) {
+    for (std::size_t i = 0; i < n; ++i)
+        if (!std::isfinite(v[i]))
+            fail(THORLX_ERR_SOLVER, std::string("the result '") + what + "' is not finite (" + num(v[i]) +
+                                        "): the leg's state is outside what it can take");
+}
+void finiteResult(const SimTK::Vec3& v, const char* what) { finiteResult(&v[0], 3, what); }
 SimTK::Vec3 vec3(const double* p, const char* what) {
     need(p, what);
     for (int k = 0; k < 3; ++k)
@@ -567,6 +576,8 @@ int thorlx_get_knee_wrench(const thorlx_leg* leg, double moment[3], double force
     return guarded(leg, "thorlx_get_knee_wrench", THORLX_ERR_INTERNAL, [&] {
         if (!moment && !force) fail(THORLX_ERR_NULL_ARGUMENT, "'moment' and 'force' are both NULL");
         const SimTK::SpatialVec W = ready(leg).getKneeWrench();
+        finiteResult(W[0], "moment");
+        finiteResult(W[1], "force");
         toArray(W[0], moment);
         toArray(W[1], force);
         return THORLX_OK;
@@ -579,6 +590,7 @@ int thorlx_get_link_pose(const thorlx_leg* leg, int link, double position[3], do
         const LegInstance& inst = ready(leg);
         requireLink(inst, link);
         const SimTK::Transform X = inst.getLinkPose(link);
+        finiteResult(X.p(), "position");
         toArray(X.p(), position);
         if (rotation)
             for (int i = 0; i < 9; ++i) rotation[i] = X.R().asMat33()(i / 3, i % 3);
@@ -592,6 +604,8 @@ int thorlx_get_link_velocity(const thorlx_leg* leg, int link, double angular[3],
         const LegInstance& inst = ready(leg);
         requireLink(inst, link);
         const SimTK::SpatialVec V = inst.getLinkVelocity(link);
+        finiteResult(V[0], "angular");
+        finiteResult(V[1], "linear");
         toArray(V[0], angular);
         toArray(V[1], linear);
         return THORLX_OK;
@@ -606,6 +620,8 @@ int thorlx_get_point_kinematics(const thorlx_leg* leg, int link, const double po
         requireLink(inst, link);
         SimTK::Vec3 p, v;
         inst.findPointKinematics(link, vec3(point, "point"), p, v);
+        finiteResult(p, "position");
+        finiteResult(v, "velocity");
         toArray(p, position);
         toArray(v, velocity);
         return THORLX_OK;
@@ -616,6 +632,8 @@ int thorlx_get_energies(const thorlx_leg* leg, double energies[THORLX_ENERGY_COU
     return guarded(leg, "thorlx_get_energies", THORLX_ERR_INTERNAL, [&] {
         need(energies, "energies");
         const thorlx::embed::Energies e = ready(leg).getEnergies();
+        const double all[] = {e.kinetic, e.stored, e.dissipated, e.external_work, e.balance_error};
+        finiteResult(all, 5, "energies");
         energies[THORLX_ENERGY_KINETIC] = e.kinetic;
         energies[THORLX_ENERGY_STORED] = e.stored;
         energies[THORLX_ENERGY_DISSIPATED] = e.dissipated;
@@ -628,7 +646,9 @@ int thorlx_get_energies(const thorlx_leg* leg, double energies[THORLX_ENERGY_COU
 int thorlx_get_quantity(const thorlx_leg* leg, int quantity, double* value) {
     return guarded(leg, "thorlx_get_quantity", THORLX_ERR_INVALID_ARGUMENT, [&] {
         need(value, "value");
-        *value = ready(leg).getQuantity(quantity);
+        const double v = ready(leg).getQuantity(quantity);
+        finiteResult(&v, 1, "value");
+        *value = v;
         return THORLX_OK;
     });
 }
@@ -690,12 +710,13 @@ int thorlx_get_samples(const thorlx_leg* leg, long first, long rows, double* val
             fail(THORLX_ERR_INVALID_ARGUMENT, "channels " + std::to_string(channels) + " is not the channel count " +
                                                   std::to_string(rec.channels.size()));
         const long n = inst.getOptions().output_rate > 0 ? long(rec.sampleCount()) : 0;
-        if (first < 0 || rows < 0 || first + rows > n)
-            fail(THORLX_ERR_INVALID_ARGUMENT, "rows [" + std::to_string(first) + ", " + std::to_string(first + rows) +
-                                                  ") are not within the " + std::to_string(n) + " recorded");
+        if (first < 0 || rows < 0 || first > n || rows > n - first)  // no overflow: first <= n before subtracting
+            fail(THORLX_ERR_INVALID_ARGUMENT, "rows " + std::to_string(rows) + " from " + std::to_string(first) +
+                                                  " are not within the " + std::to_string(n) + " recorded");
         if (rows > 0) need(values, "values");
         for (long r = 0; r < rows; ++r)
-            for (int c = 0; c < channels; ++c) values[r * channels + c] = rec.channels[c].values[first + r];
+            for (int c = 0; c < channels; ++c) values[std::size_t(r) * std::size_t(channels) + std::size_t(c)] =
+                                                   rec.channels[std::size_t(c)].values[std::size_t(first + r)];
         return THORLX_OK;
     });
 }

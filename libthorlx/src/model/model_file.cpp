@@ -6,12 +6,16 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <mutex>
+#include <queue>
 #include <set>
 #include <sstream>
 
 #define TIXML_USE_STL
+#include <console_bridge/console.h>
 #include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
+
 
 #include "model/parameter_units.h"
 #include "thorlx/error.h"
@@ -248,6 +252,63 @@ void checkUrdfElement(const FileContext& f, const TiXmlElement* e, std::set<std:
     }
 }
 
+// urdfdom reports problems through console_bridge and may still return a model
+// (a value it could not read left at 0, say): collect what it says while it parses.
+class CapturedUrdfLog : public console_bridge::OutputHandler {
+public:
+    void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+        if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN) text_ += (text_.empty() ? "" : "; ") + text;
+    }
+    std::string text_;
+};
+
+urdf::ModelInterfaceSharedPtr parseUrdfCapturingErrors(const std::string& xml, std::string& errors) {
+    static std::mutex m;  // console_bridge's handler is process-wide
+    std::lock_guard<std::mutex> lock(m);
+    CapturedUrdfLog log;
+    console_bridge::useOutputHandler(&log);
+    urdf::ModelInterfaceSharedPtr model;
+    try {
+        model = urdf::parseURDF(xml);
+    } catch (const std::exception& e) {
+        log.text_ += (log.text_.empty() ? "" : "; ") + std::string(e.what());
+    }
+    console_bridge::restorePreviousOutputHandler();
+    errors = log.text_;
+    return model;
+}
+
+void checkFinite(const std::string& where, const char* what, double v) {
+    if (!std::isfinite(v)) throw Error(where + ": " + what + " is not a finite number");
+}
+
+void checkPose(const std::string& where, const urdf::Pose& p) {
+    checkFinite(where, "position x", p.position.x);
+    checkFinite(where, "position y", p.position.y);
+    checkFinite(where, "position z", p.position.z);
+    double x, y, z, w;
+    p.rotation.getQuaternion(x, y, z, w);
+    for (double v : {x, y, z, w}) checkFinite(where, "rotation", v);
+}
+
+// A rigid body's mass properties: mass > 0 and a finite inertia that a rigid
+// body can have (Simbody's test: triangle inequality, bounded products).
+void checkInertial(const std::string& where, const urdf::Inertial& I) {
+    checkFinite(where, "mass", I.mass);
+    if (!(I.mass > 0)) throw Error(where + ": mass must be positive, got " + std::to_string(I.mass) + " kg");
+    checkPose(where + ": <inertial><origin>", I.origin);
+    for (double v : {I.ixx, I.iyy, I.izz, I.ixy, I.ixz, I.iyz}) checkFinite(where, "an inertia entry", v);
+    const SimTK::SymMat33 S(I.ixx, I.ixy, I.iyy, I.ixz, I.iyz, I.izz);
+    if (!SimTK::Inertia::isValidInertiaMatrix(S)) {
+        std::ostringstream os;
+        os << where << ": the inertia (ixx " << I.ixx << ", iyy " << I.iyy << ", izz " << I.izz << ", ixy " << I.ixy
+           << ", ixz " << I.ixz << ", iyz " << I.iyz
+           << " kg m^2) is not that of a rigid body (moments >= 0, each at most the sum of the other two, "
+              "products bounded by the moments)";
+        throw Error(os.str());
+    }
+}
+
 SimTK::Transform toTransform(const urdf::Pose& p) {
     SimTK::Quaternion q(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z);
     return SimTK::Transform(SimTK::Rotation(q), SimTK::Vec3(p.position.x, p.position.y, p.position.z));
@@ -278,11 +339,16 @@ ModelDescription readModelFile(const std::string& path) {
     std::map<std::string, int> link_lines, joint_lines;
     std::map<std::string, const TiXmlElement*> link_ext;
     std::set<std::string> force_names;
+    const TiXmlElement* model_element = nullptr;
 
     for (const TiXmlElement* e = robot->FirstChildElement(); e; e = e->NextSiblingElement()) {
         if (!isThorlx(e)) { checkUrdfElement(f, e, links, link_lines, joint_lines); continue; }
         const std::string n = localName(e);
         if (n == "model") {
+            if (model_element)
+                f.fail(e, "a second <thorlx:model> (the first is at line " + std::to_string(model_element->Row()) +
+                              "): a file describes one model");
+            model_element = e;
             f.onlyAttributes(e, {"side", "root"});
             md.side = f.attr(e, "side");
             if (md.side != "left" && md.side != "right")
@@ -360,15 +426,21 @@ ModelDescription readModelFile(const std::string& path) {
 
     // The standard part, through urdfdom. Our checks above already caught what it
     // would reject silently; a remaining failure is reported as such.
-    urdf::ModelInterfaceSharedPtr urdf = urdf::parseURDF(xml);
-    if (!urdf) throw Error(path + ": urdfdom rejected the URDF part (see its message above)");
+    std::string urdf_errors;
+    urdf::ModelInterfaceSharedPtr urdf = parseUrdfCapturingErrors(xml, urdf_errors);
+    if (!urdf || !urdf_errors.empty())
+        throw Error(path + ": urdfdom " + (urdf ? "reported" : "rejected the URDF part with") + ": " +
+                    (urdf_errors.empty() ? "(no message)" : urdf_errors));
 
     for (const auto& kv : urdf->links_) {
         const urdf::Link& l = *kv.second;
         LinkDescription ld;
         ld.name = l.name;
         ld.line = link_lines[l.name];
+        if (!l.inertial)
+            throw Error(path + ":" + std::to_string(ld.line) + ": link '" + l.name + "': missing <inertial> (every body has a mass)");
         const urdf::Inertial& I = *l.inertial;
+        checkInertial(path + ":" + std::to_string(ld.line) + ": link '" + l.name + "'", I);
         ld.mass = I.mass;
         ld.com = SimTK::Vec3(I.origin.position.x, I.origin.position.y, I.origin.position.z);
         SimTK::Mat33 Ic(I.ixx, I.ixy, I.ixz, I.ixy, I.iyy, I.iyz, I.ixz, I.iyz, I.izz);
@@ -410,12 +482,15 @@ ModelDescription readModelFile(const std::string& path) {
         jd.line = joint_lines[j.name];
         jd.parent = j.parent_link_name;
         jd.child = j.child_link_name;
+        checkPose(path + ":" + std::to_string(jd.line) + ": joint '" + j.name + "': <origin>", j.parent_to_joint_origin_transform);
         jd.X_PJ = toTransform(j.parent_to_joint_origin_transform);
         if (j.type == urdf::Joint::FIXED) jd.type = JointType::Fixed;
         else if (j.type == urdf::Joint::REVOLUTE) jd.type = JointType::Revolute;
         else jd.type = JointType::Prismatic;
         if (jd.type != JointType::Fixed) {
             SimTK::Vec3 a(j.axis.x, j.axis.y, j.axis.z);
+            if (!(std::isfinite(a[0]) && std::isfinite(a[1]) && std::isfinite(a[2])))
+                throw Error(path + ":" + std::to_string(jd.line) + ": joint '" + j.name + "': <axis> is not finite");
             if (a.norm() < 1e-12)
                 throw Error(path + ":" + std::to_string(jd.line) + ": joint '" + j.name + "': zero axis");
             jd.axis = SimTK::UnitVec3(a);
@@ -432,6 +507,22 @@ ModelDescription readModelFile(const std::string& path) {
     if (urdf->getRoot()->name != md.root_link)
         throw Error(path + ": <thorlx:model root='" + md.root_link + "'> but the URDF tree's root is '" +
                     urdf->getRoot()->name + "'");
+    // Every link hangs from the root (a cycle of joints would leave its links unreachable).
+    {
+        std::set<std::string> reached{md.root_link};
+        std::queue<std::string> todo;
+        todo.push(md.root_link);
+        while (!todo.empty()) {
+            const std::string at = todo.front();
+            todo.pop();
+            for (const JointDescription& j : md.joints)
+                if (j.parent == at && reached.insert(j.child).second) todo.push(j.child);
+        }
+        for (const LinkDescription& l : md.links)
+            if (!reached.count(l.name))
+                throw Error(where(l.line) + "link '" + l.name + "' is not connected to the root link '" + md.root_link +
+                            "' (its joints form a cycle, or it has no parent joint)");
+    }
     for (const Site& s : md.sites)
         if (!md.findLink(s.link))
             throw Error(where(s.line) + "site '" + s.name + "': link '" + s.link + "' does not exist");

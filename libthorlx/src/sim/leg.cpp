@@ -349,6 +349,8 @@ std::vector<std::pair<std::string, std::function<double(double, double)>>> Leg::
         if (!te.type->reading) continue;
         sim::LegElementContext context(*impl_, *te.element);
         ReadingFilter f = context.guarded(*te.type, "reading", [&] { return te.type->reading(context, sample_interval); });
+        if (impl_->quantityIndex(te.element->ref("quantity")) < 0)
+            impl_->checkQuantityName(context, te.element->ref("quantity"), "quantity");
         if (f) out.push_back({te.element->ref("quantity"), std::move(f)});
     }
     return out;

@@ -88,6 +88,8 @@ struct Leg::Impl {
     void buildQuantities();  // leg_quantities.cpp
     void addQuantity(const std::string& name, Probe p, bool needs_reactions = false);
     int quantityIndex(const std::string& name) const;
+    /// Throws (naming the element) unless `name` could be a quantity of this model.
+    void checkQuantityName(const ElementContext& c, const std::string& name, const char* attribute) const;
 
     bool optionOn(const std::string& option) const;
     bool forceEnabled(const ForceElementDescription& fe) const;

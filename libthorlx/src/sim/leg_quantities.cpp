@@ -29,6 +29,19 @@ int Leg::Impl::quantityIndex(const std::string& name) const {
     return it == quantity_names.end() ? -1 : int(it - quantity_names.begin());
 }
 
+void Leg::Impl::checkQuantityName(const ElementContext& c, const std::string& name, const char* attribute) const {
+    // A name this configuration lacks may still be a quantity of the model (a
+    // removed load cell, a locked joint): its part before the dot names something.
+    const std::string part = name.substr(0, name.find('.'));
+    bool known = part == "impactor" || part == "energy" || model.findJoint(part) || model.findForce(part);
+    for (const LoadCellDescription& lc : model.load_cells) known = known || part == lc.name + "_load_cell";
+    for (const Site& s : model.sites) known = known || part == s.name;
+    if (!known || name.find('.') == std::string::npos)
+        c.fail("attribute '" + std::string(attribute) + "': '" + name +
+               "' is not a quantity of this model (expected <load cell>_load_cell.Fz, <joint>.angle, "
+               "<element>.force ... as thorlx-sim's channels name them)");
+}
+
 void Leg::Impl::buildQuantities() {
     const SimbodyMatterSubsystem& m = matter;
 
@@ -103,7 +116,11 @@ void Leg::Impl::buildQuantities() {
         sim::LegElementContext context(*this, *te.element);
         const SensorLaw law = context.guarded(*te.type, "sensor_law", [&] { return te.type->sensor_law(context); });
         const int i = quantityIndex(te.element->ref("quantity"));
-        if (i < 0) continue;  // an instrument that is not part of this configuration
+        if (i < 0) {
+            checkQuantityName(context, te.element->ref("quantity"), "quantity");
+            continue;  // an instrument that is not part of this configuration
+        }
+        if (!law.source.empty() && quantityIndex(law.source) < 0) checkQuantityName(context, law.source, "source");
         if (law.isIdentity()) continue;  // zero strength: the reading is untouched, bit for bit
         laws.push_back({i, law});
     }

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "model/parameter_units.h"
+#include "io/json_text.h"
 #include "thorlx/error.h"
 #include "thorlx/scenario.h"
 
@@ -89,14 +90,6 @@ private:
     std::string file_;
 };
 
-// The line of the character a parse error stopped at (byte counts the characters
-// read, that one included; it is not counted itself, so a string running into its
-// line's end is reported on its own line).
-int lineOfByte(const std::string& text, std::size_t byte) {
-    const std::size_t before = std::min(byte > 0 ? byte - 1 : 0, text.size());
-    return 1 + int(std::count(text.begin(), text.begin() + before, '\n'));
-}
-
 }  // namespace
 
 Scenario readScenarioFile(const std::string& path) {
@@ -105,18 +98,7 @@ Scenario readScenarioFile(const std::string& path) {
     std::stringstream buf;
     buf << in.rdbuf();
     const std::string text = buf.str();
-    json j;
-    try {
-        j = json::parse(text);
-    } catch (const json::parse_error& e) {
-        // nlohmann's own "at line L, column C" counts a newline that ends a bad token
-        // as read; keep only its description and give our line.
-        std::string why = e.what();
-        const std::size_t at = why.find("parse error at line ");
-        const std::size_t colon = at == std::string::npos ? at : why.find(": ", at);
-        if (colon != std::string::npos) why.erase(0, colon + 2);
-        throw Error(path + ":" + std::to_string(lineOfByte(text, e.byte)) + ": JSON syntax error: " + why);
-    }
+    const json j = io::parseJsonText(text, path);
     Reader r(path);
     r.keys(j, "", {"name", "description", "model", "options", "joints", "parameters", "impactor", "applied_moment",
                    "gravity_m_s2", "dissipation", "duration_s", "output_rate_hz", "solver", "knee_motion"});
