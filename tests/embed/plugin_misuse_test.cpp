@@ -313,3 +313,52 @@ TEST(PluginMisuse, FailedIntegrationStopsTheLegCleanly) {
     EXPECT_GE(t, 0);
     thorlx_destroy_leg(leg);
 }
+
+// Index arithmetic that would overflow (issue 13): refused, never an out-of-bounds read.
+TEST(PluginMisuse, SampleRangesThatWouldOverflowAreRefused) {
+    thorlx_leg* leg = makeLeg(false);
+    ASSERT_NE(leg, nullptr);
+    ASSERT_EQ(thorlx_set_output_rate(leg, 10000), THORLX_OK) << errorOf(leg);
+    ASSERT_EQ(thorlx_init_leg(leg), THORLX_OK) << errorOf(leg);
+    ASSERT_EQ(thorlx_advance(leg, 1e-3), THORLX_OK) << errorOf(leg);
+    int nc = 0;
+    ASSERT_EQ(thorlx_get_channel_count(leg, &nc), THORLX_OK);
+    long n = 0;
+    ASSERT_EQ(thorlx_get_sample_count(leg, &n, nullptr), THORLX_OK);
+    ASSERT_GT(n, 2);
+    std::vector<double> row(std::size_t(nc) * 2);
+    const long big = std::numeric_limits<long>::max();
+    EXPECT_FAILS(leg, thorlx_get_samples(leg, 1, big, row.data(), nc), THORLX_ERR_INVALID_ARGUMENT, "recorded");
+    EXPECT_FAILS(leg, thorlx_get_samples(leg, big, 1, row.data(), nc), THORLX_ERR_INVALID_ARGUMENT, "recorded");
+    EXPECT_FAILS(leg, thorlx_get_samples(leg, n, 1, row.data(), nc), THORLX_ERR_INVALID_ARGUMENT, "recorded");
+    EXPECT_FAILS(leg, thorlx_get_samples(leg, -1, 1, row.data(), nc), THORLX_ERR_INVALID_ARGUMENT, "recorded");
+    EXPECT_EQ(thorlx_get_samples(leg, n - 2, 2, row.data(), nc), THORLX_OK) << errorOf(leg);
+    thorlx_destroy_leg(leg);
+}
+
+// A recording that could not fit in memory is refused before the advance allocates it.
+TEST(PluginMisuse, AnOutputSizeBeyondMemoryIsRefusedBeforeAllocating) {
+    thorlx_leg* leg = makeLeg(false);
+    ASSERT_NE(leg, nullptr);
+    ASSERT_EQ(thorlx_set_output_rate(leg, 1e9), THORLX_OK) << errorOf(leg);
+    ASSERT_EQ(thorlx_init_leg(leg), THORLX_OK) << errorOf(leg);
+    EXPECT_FAILS(leg, thorlx_advance(leg, 10.0), THORLX_ERR_INVALID_ARGUMENT, "GB");
+    thorlx_destroy_leg(leg);
+}
+
+// A state no leg can be in gives non-finite derivatives: an error, not OK with NaN in ydot.
+TEST(PluginMisuse, NonFiniteDerivativesAreAnError) {
+    thorlx_leg* leg = makeLeg(true);
+    ASSERT_NE(leg, nullptr);
+    int n = 0;
+    ASSERT_EQ(thorlx_get_state_size(leg, &n), THORLX_OK);
+    std::vector<double> y(static_cast<std::size_t>(n)), ydot(static_cast<std::size_t>(n));
+    double t = 0;
+    ASSERT_EQ(thorlx_get_state(leg, &t, y.data(), n), THORLX_OK);
+    for (double& v : y) v = 1e300;  // finite, but every force law overflows
+    ASSERT_EQ(thorlx_set_state(leg, t, y.data(), n), THORLX_OK) << errorOf(leg);
+    const int rc = thorlx_calc_state_derivative(leg, ydot.data(), n);
+    EXPECT_NE(rc, THORLX_OK);
+    EXPECT_TRUE(contains(errorOf(leg), "not finite")) << errorOf(leg);
+    thorlx_destroy_leg(leg);
+}

@@ -339,3 +339,40 @@ TEST_F(ModelFileErrors, MissingFile) {
     const std::string f = (dir_ / "no_such_model.urdf").string();
     expectMentions(readError(f), {f, "cannot open model file"});
 }
+
+// ---- what urdfdom would accept silently, and structure it cannot see (issue 13) ----
+
+TEST_F(ModelFileErrors, ANonFiniteInertiaIsRefused) {
+    const std::string f = variant(R"(<inertia ixx="0.000348074" ixy="0" ixz="0" iyy="0.000348074" iyz="0" izz="0.000298349"/>)",
+                                  R"(<inertia ixx="nan" ixy="0" ixz="0" iyy="0.000348074" iyz="0" izz="0.000298349"/>)");
+    const std::string msg = readError(f);
+    expectMentions(msg, {f, "inertia"});
+}
+
+TEST_F(ModelFileErrors, AnInertiaNoRigidBodyHasIsRefused) {
+    const std::string f = variant(R"(<inertia ixx="0.000348074" ixy="0" ixz="0" iyy="0.000348074" iyz="0" izz="0.000298349"/>)",
+                                  R"(<inertia ixx="0.000348074" ixy="0" ixz="0" iyy="0.000348074" iyz="0" izz="0.01"/>)");
+    expectMentions(readError(f), {f, "not that of a rigid body", "izz 0.01"});
+}
+
+TEST_F(ModelFileErrors, ASecondModelElementIsRefused) {
+    const std::string f = variant(R"(<thorlx:model side="left" root="knee_clevis"/>)",
+                                  "<thorlx:model side=\"left\" root=\"knee_clevis\"/>\n  <thorlx:model side=\"right\" root=\"knee_clevis\"/>");
+    expectMentions(readError(f), {f + ":11:", "a second <thorlx:model>", "line 10"});
+}
+
+TEST_F(ModelFileErrors, AJointCycleIsRefusedNotRecursedInto) {
+    // tibia_skin hangs from itself: no path to the root.
+    const std::string f = variant("    <parent link=\"knee_clevis\"/>\n    <child link=\"tibia_skin\"/>",
+                                  "    <parent link=\"tibia_skin\"/>\n    <child link=\"tibia_skin\"/>");
+    expectMentions(readError(f), {f, "tibia_skin"});
+}
+
+TEST_F(ModelFileErrors, ASensorElementOnNoQuantityIsRefused) {
+    const std::string f = variant(R"(name="lower_cell_fz_calibration" quantity="lower_load_cell.Fz")",
+                                  R"(name="lower_cell_fz_calibration" quantity="lower_load_cell.Fzz")");
+    expectMentions(buildError(f), {f, "lower_cell_fz_calibration", "'lower_load_cell.Fzz' is not a quantity of this model"});
+    const std::string g = variant(R"(name="lower_cell_fz_calibration" quantity="lower_load_cell.Fz")",
+                                  R"(name="lower_cell_fz_calibration" quantity="lower_loadcell.Fz")");
+    expectMentions(buildError(g), {g, "'lower_loadcell.Fz' is not a quantity"});
+}

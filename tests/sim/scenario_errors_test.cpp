@@ -340,3 +340,20 @@ TEST_F(ScenarioErrors, AppliedMomentOnAnUnknownJoint) {
     const std::string f = variant("cert_inversion_eversion", R"("joint": "ankle_eversion",)", R"("joint": "ankle_eversio",)");
     expectMentions(buildError(f), {kModel, "applied moment", "joint 'ankle_eversio'"});
 }
+
+// ---- a field given twice (issue 13): an error naming it, not the last one silently ----
+
+TEST_F(ScenarioErrors, AFieldGivenTwiceIsAnError) {
+    const std::string f = variant("skin1", R"("duration_s": 0.12,)", R"("duration_s": 0.12,
+  "duration_s": 0.2,)");
+    const std::string msg = readError(f);
+    expectMentions(msg, {f + ":", "field 'duration_s' is given twice"});
+    const std::string g = variant("skin1", R"("mass_kg": 5.0,)", R"("mass_kg": 5.0,
+    "mass_kg": 6.0,)");
+    expectMentions(readError(g), {g + ":", "field 'impactor.mass_kg' is given twice"});
+}
+
+TEST_F(ScenarioErrors, IllFormedUtf8IsASyntaxErrorWithItsLine) {
+    const std::string f = variant("skin1", R"("duration_s": 0.12,)", "\"duration_s\": 0.12,\n  \"note\": \"caf\xC3\x28\",");
+    expectMentions(readError(f), {f + ":", "JSON syntax error"});
+}

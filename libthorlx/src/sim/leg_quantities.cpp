@@ -32,14 +32,24 @@ int Leg::Impl::quantityIndex(const std::string& name) const {
 void Leg::Impl::checkQuantityName(const ElementContext& c, const std::string& name, const char* attribute) const {
     // A name this configuration lacks may still be a quantity of the model (a
     // removed load cell, a locked joint): its part before the dot names something.
-    const std::string part = name.substr(0, name.find('.'));
-    bool known = part == "impactor" || part == "energy" || model.findJoint(part) || model.findForce(part);
-    for (const LoadCellDescription& lc : model.load_cells) known = known || part == lc.name + "_load_cell";
-    for (const Site& s : model.sites) known = known || part == s.name;
-    if (!known || name.find('.') == std::string::npos)
+    const std::size_t dot = name.find('.');
+    const std::string part = name.substr(0, dot), what = dot == std::string::npos ? "" : name.substr(dot + 1);
+    auto oneOf = [&](std::initializer_list<const char*> names) {
+        return std::any_of(names.begin(), names.end(), [&](const char* n) { return what == n; });
+    };
+    bool known = part == "energy" || model.findForce(part);  // an element's quantities are its own
+    if (part == "impactor") known = oneOf({"acceleration", "velocity", "displacement"});
+    if (const JointDescription* j = model.findJoint(part))
+        known = j->type == JointType::Revolute ? oneOf({"angle", "angular_velocity"}) || what.rfind("moment_from_", 0) == 0
+                                               : oneOf({"displacement", "velocity"});
+    for (const LoadCellDescription& lc : model.load_cells)
+        if (part == lc.name + "_load_cell") known = oneOf({"Fx", "Fy", "Fz", "Mx", "My", "Mz"});
+    for (const Site& st : model.sites)
+        if (part == st.name) known = oneOf({"Ax", "Ay", "Az"});
+    if (!known || dot == std::string::npos)
         c.fail("attribute '" + std::string(attribute) + "': '" + name +
                "' is not a quantity of this model (expected <load cell>_load_cell.Fz, <joint>.angle, "
-               "<element>.force ... as thorlx-sim's channels name them)");
+               "<site>.Ax, impactor.acceleration, <element>.force ... as thorlx-sim's channels name them)");
 }
 
 void Leg::Impl::buildQuantities() {
