@@ -32,6 +32,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/option_values.h"
 #include "thorlx/calibrate/calibrator.h"
 #include "thorlx/calibrate/measured_test.h"
 #include "thorlx/calibrate/model_file_writer.h"
@@ -169,16 +170,17 @@ int main(int argc, char** argv) {
                 const auto eq = b.find('='), colon = b.find(':', eq == std::string::npos ? 0 : eq);
                 if (eq == std::string::npos || colon == std::string::npos)
                     throw Error("--bounds expects NAME=LOWER:UPPER (SI), got '" + b + "'");
-                bounds[b.substr(0, eq)] = {std::stod(b.substr(eq + 1, colon - eq - 1)), std::stod(b.substr(colon + 1))};
+                bounds[b.substr(0, eq)] = {cli::numberOption("--bounds " + b.substr(0, eq) + " (lower)", b.substr(eq + 1, colon - eq - 1)),
+                                            cli::numberOption("--bounds " + b.substr(0, eq) + " (upper)", b.substr(colon + 1))};
             } else if (a == "--channel-weight") {
                 const std::string w = next();
                 const auto eq = w.find('=');
                 if (eq == std::string::npos) throw Error("--channel-weight expects CODE=WEIGHT, got '" + w + "'");
-                tro.channel_weights[w.substr(0, eq)] = std::stod(w.substr(eq + 1));
+                tro.channel_weights[w.substr(0, eq)] = cli::numberOption("--channel-weight " + w.substr(0, eq), w.substr(eq + 1), 0);
             } else if (a == "--loss") co.loss = calibrate::parseLoss(next());
-            else if (a == "--loss-scale") co.loss_scale = std::stod(next());
-            else if (a == "--max-iterations") co.max_iterations = std::stoi(next());
-            else if (a == "--threads") co.threads = std::stoi(next());
+            else if (a == "--loss-scale") co.loss_scale = cli::numberOption(a, next(), 1e-300);
+            else if (a == "--max-iterations") co.max_iterations = int(cli::wholeOption(a, next(), 0, 100000));
+            else if (a == "--threads") co.threads = int(cli::wholeOption(a, next(), 1, 256));
             else if (a == "--lcm") lcm_url = next(), lcm = true;
             else if (a == "-h" || a == "--help") { usage(); return 0; }
             else throw Error("unknown option " + a);

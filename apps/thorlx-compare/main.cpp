@@ -27,6 +27,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/option_values.h"
 #include "thorlx/channel_table.h"
 #include "thorlx/compare/channel_map.h"
 #include "thorlx/compare/comparison.h"
@@ -77,15 +78,7 @@ void usage(std::FILE* to) {
 }
 
 double parseNumber(const std::string& opt, const std::string& s) {
-    std::size_t used = 0;
-    double v = 0;
-    try {
-        v = std::stod(s, &used);
-    } catch (const std::exception&) {
-        used = 0;
-    }
-    if (used != s.size() || !std::isfinite(v)) throw Error("option " + opt + ": '" + s + "' is not a finite number");
-    return v;
+    return thorlx::cli::numberOption(opt, s);
 }
 
 int parseClass(const std::string& opt, const std::string& s) {

@@ -21,6 +21,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/option_values.h"
 #include "thorlx/calibrate/measured_test.h"
 #include "thorlx/calibrate/model_file_writer.h"
 #include "thorlx/channel_table.h"
@@ -68,7 +69,7 @@ int main(int argc, char** argv) {
             else if (a == "--out") out = next();
             else if (a == "--base") base = next();
             else if (a == "--scenarios") scenario_dir = next();
-            else if (a == "--max-effects") o.max_effects = std::stoi(next());
+            else if (a == "--max-effects") o.max_effects = int(cli::wholeOption(a, next(), 0, 100));
             else if (a == "--excite") excite_dir = next();
             else if (a == "--no-excite") excite_dir.clear();
             else if (a == "--no-families") families = false;

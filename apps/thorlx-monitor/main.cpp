@@ -38,6 +38,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/option_values.h"
 #include "thorlx/error.h"
 #include "thorlx/io/channel_csv.h"
 #include "thorlx/io/iso_mme.h"
@@ -75,13 +76,8 @@ void usage() {
 }
 
 double positive(const std::string& opt, const std::string& v) {
-    std::size_t used = 0;
-    double x = 0;
-    try {
-        x = std::stod(v, &used);
-    } catch (...) {
-    }
-    if (used != v.size() || !(x > 0)) throw Error(opt + " expects a positive number, got '" + v + "'");
+    const double x = thorlx::cli::numberOption(opt, v);
+    if (!(x > 0)) throw Error(opt + " expects a positive number, got '" + v + "'");
     return x;
 }
 

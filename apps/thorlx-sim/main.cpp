@@ -25,6 +25,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/option_values.h"
 #include "thorlx/channel_table.h"
 #include "thorlx/error.h"
 #include "thorlx/io/channel_csv.h"
@@ -155,16 +156,13 @@ int main(int argc, char** argv) {
             };
             if (a == "--out") out = next();
             else if (a == "--solver") solver = next();
-            else if (a == "--accuracy") accuracy = std::stod(next());
-            else if (a == "--fixed-step") fixed_step = std::stod(next());
+            else if (a == "--accuracy") accuracy = thorlx::cli::numberOption(a, next(), 1e-300, 0.999);
+            else if (a == "--fixed-step") fixed_step = thorlx::cli::numberOption(a, next(), 0, 1);
             else if (a == "--channels") table_path = next();
             else if (a == "--quiet") quiet = true;
             else if (a == "--lcm") lcm_url = next(), lcm = true;
             else if (a == "--lcm-every") {
-                const std::string k = next();
-                if (k.empty() || k.find_first_not_of("0123456789") != std::string::npos || k.size() > 9 || std::stoi(k) < 1)
-                    throw thorlx::Error("--lcm-every expects a whole number >= 1, got '" + k + "'");
-                lcm_every = std::stoi(k);
+                lcm_every = int(thorlx::cli::wholeOption(a, next(), 1, 1000000000));
             }
             else if (a == "-h" || a == "--help") { usage(); return 0; }
             else if (!a.empty() && a[0] == '-') throw thorlx::Error("unknown option " + a);

@@ -13,9 +13,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <string>
 #include <vector>
 
+#include "common/option_values.h"
 #include "thorlx/channel_table.h"
 #include "thorlx/error.h"
 #include "thorlx/io/iso_mme.h"
@@ -42,14 +44,14 @@ int main(int argc, char** argv) {
             };
             if (a == "--out") out = next();
             else if (a == "--model") model = next();
-            else if (a == "--noise") opt.noise_fraction = std::stod(next());
-            else if (a == "--seed") opt.seed = std::stoull(next());
-            else if (a == "--cfc") opt.cfc = std::stod(next());
+            else if (a == "--noise") opt.noise_fraction = thorlx::cli::numberOption(a, next(), 0, 1);
+            else if (a == "--seed") opt.seed = static_cast<unsigned long long>(thorlx::cli::wholeOption(a, next(), 0, std::numeric_limits<long>::max()));
+            else if (a == "--cfc") opt.cfc = thorlx::cli::numberOption(a, next(), 0, 1e5);
             else if (a == "--set") {
                 const std::string kv = next();
                 const auto eq = kv.find('=');
                 if (eq == std::string::npos) throw thorlx::Error("--set expects PATH=VALUE (SI), got '" + kv + "'");
-                sets.emplace_back(kv.substr(0, eq), std::stod(kv.substr(eq + 1)));
+                sets.emplace_back(kv.substr(0, eq), thorlx::cli::numberOption("--set " + kv.substr(0, eq), kv.substr(eq + 1)));
             } else if (a == "-h" || a == "--help") {
                 std::cout << "usage: thorlx-synth SCENARIO [SCENARIO ...] --out DIR [--model FILE] [--set PATH=VALUE ...] "
                              "[--noise FRACTION] [--seed N] [--cfc CLASS]\n";
