@@ -50,6 +50,16 @@ if(THORLX_SANITIZE)
   add_link_options(-fsanitize=${THORLX_SANITIZE})
 endif()
 
+# libFuzzer targets (fuzz/): clang only; everything compiled here then carries the
+# fuzzer's coverage instrumentation. Use with THORLX_SANITIZE=address,undefined.
+option(THORLX_FUZZ "Build the libFuzzer targets in fuzz/ (clang)" OFF)
+if(THORLX_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "THORLX_FUZZ needs clang (-DCMAKE_CXX_COMPILER=clang++), not ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 # Where the bundled model files, scenarios and channel table live; tests and apps
 # use this so they run from the build tree without installing.
 set(THORLX_SOURCE_DATA_DIR "${PROJECT_SOURCE_DIR}")
@@ -61,6 +71,9 @@ endif()
 if(THORLX_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(THORLX_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 # --- install: CMake package + pkg-config -----------------------------------

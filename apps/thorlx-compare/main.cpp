@@ -157,7 +157,14 @@ int runPair(const Args& a) {
                         std::to_string(sim.time[i]) + " s differs from '" + test.file + "' line " +
                         std::to_string(test.lines[i]) + " (" + std::to_string(test.time[i]) +
                         " s); expected both curves on one time base");
-    // Units: if both files name them and they differ, compare in SI.
+    // Units: both files name them or neither does (raw numbers against a declared unit
+    // could be mm against m); if both do and they differ, compare in SI.
+    if (test.units.empty() != sim.units.empty()) {
+        const cmp::PlainCsv& with = test.units.empty() ? sim : test;
+        const cmp::PlainCsv& without = test.units.empty() ? test : sim;
+        throw Error("file '" + without.file + "' declares no units but '" + with.file + "' does (" + with.units[1] +
+                    "): give both a units line, or neither");
+    }
     if (!test.units.empty() && !sim.units.empty() && test.units[1] != sim.units[1]) {
         const thorlx::io::SiUnit ut = thorlx::io::toSi(test.units[1], "file '" + test.file + "', value column");
         const thorlx::io::SiUnit us = thorlx::io::toSi(sim.units[1], "file '" + sim.file + "', value column");

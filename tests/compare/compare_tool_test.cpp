@@ -81,7 +81,14 @@ TEST(CompareTool, PairWritesExactlyTheUnroundedIsoSubScores) {
     TempDir d;
     const std::vector<double> t = curve(1, 0, 3), s = curve(0.9, 0.0013, 0);
     writeCurve(d / "test.csv", t, true);
-    writeCurve(d / "sim.csv", s, false);  // a units row may be there or not
+    writeCurve(d / "sim.csv", s, false);
+    // Units on one side only: raw numbers are not compared with a declared unit.
+    const ToolRun mixed = tool(d, "--pair " + q(d / "test.csv") + " " + q(d / "sim.csv") + " --json " + q(d / "out.json"));
+    EXPECT_EQ(mixed.status, 2);
+    EXPECT_HAS(mixed.err, "declares no units");
+    EXPECT_HAS(mixed.err, "sim.csv");
+    EXPECT_FALSE(fs::exists(d / "out.json"));
+    writeCurve(d / "sim.csv", s, true);
     const ToolRun r = tool(d, "--pair " + q(d / "test.csv") + " " + q(d / "sim.csv") + " --json " + q(d / "out.json"));
     ASSERT_EQ(r.status, 0) << r.err;
     const json j = json::parse(readText(d / "out.json"));
@@ -102,7 +109,7 @@ TEST(CompareTool, PairWritesExactlyTheUnroundedIsoSubScores) {
 TEST(CompareTool, PairWithFilterFiltersBothCurves) {
     TempDir d;
     const std::vector<double> t = curve(1, 0, 30), s = curve(1.1, 0.0005, 0);
-    writeCurve(d / "test.csv", t, false);
+    writeCurve(d / "test.csv", t, true);
     writeCurve(d / "sim.csv", s, true);
     const ToolRun r = tool(d, "--pair " + q(d / "test.csv") + " " + q(d / "sim.csv") + " --json " + q(d / "out.json") +
                               " --filter 60");

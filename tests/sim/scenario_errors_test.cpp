@@ -357,3 +357,19 @@ TEST_F(ScenarioErrors, IllFormedUtf8IsASyntaxErrorWithItsLine) {
     const std::string f = variant("skin1", R"("duration_s": 0.12,)", "\"duration_s\": 0.12,\n  \"note\": \"caf\xC3\x28\",");
     expectMentions(readError(f), {f + ":", "JSON syntax error"});
 }
+
+// ---- values outside what a test lab can set up (issue 13) ----
+
+TEST_F(ScenarioErrors, AnImpactorStartingInsideTheFootIsRefused) {
+    const std::string f = variant("ball1", R"("initial_gap_mm": 1.0)", R"("initial_gap_mm": -1000.0)");
+    expectMentions(readError(f), {f, "field 'impactor.initial_gap_mm'", "inside the foot", "-1000"});
+}
+
+TEST_F(ScenarioErrors, ImpossibleSpeedsRatesAndDurationsAreRefused) {
+    std::string f = variant("ball1", R"("speed_m_s": 5.0)", R"("speed_m_s": 1e6)");
+    expectMentions(readError(f), {f, "field 'impactor.speed_m_s'", "must lie in [-50, 50]"});
+    f = variant("ball1", R"("duration_s": 0.12)", R"("duration_s": 1e9)");
+    expectMentions(readError(f), {f, "field 'duration_s'", "must lie in"});
+    f = variant("ball1", R"("output_rate_hz": 10000)", R"("output_rate_hz": 1e12)");
+    expectMentions(readError(f), {f, "field 'output_rate_hz'", "must lie in"});
+}

@@ -130,3 +130,19 @@ TEST(WorkBudget, TheScenarioFileSetsIt) {
     EXPECT_NE(e.find("solver.max_steps"), std::string::npos) << e;
     EXPECT_NE(e.find("bad.json"), std::string::npos) << e;
 }
+
+// A run whose energy balance is off by more than the limit fails: its channels are
+// not a physical leg's (a loose explicit integration, say). The bundled run keeps it.
+TEST(WorkBudget, AnEnergyBalanceBeyondTheLimitIsAFailure) {
+    const Scenario sc = bundledScenario("heel1");
+    const Leg leg(readModelFile(sc.model_file), sc.leg);
+    RunOptions o = optionsOf(sc);
+    const RunResult ok = simulate(leg, bundledTable(), o);
+    ASSERT_TRUE(ok.completed) << ok.failure;
+    EXPECT_LT(ok.energy_error, o.max_energy_error);
+    o.max_energy_error = ok.energy_error / 2;  // the same run against a limit it exceeds
+    const RunResult bad = simulate(leg, bundledTable(), o);
+    EXPECT_FALSE(bad.completed);
+    EXPECT_NE(bad.failure.find("energy balance is off by"), std::string::npos) << bad.failure;
+    EXPECT_NE(bad.failure.find("tighten"), std::string::npos) << bad.failure;
+}

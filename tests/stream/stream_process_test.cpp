@@ -318,7 +318,7 @@ TEST(StreamProcesses, AMissingOrUnreachableUrlIsAClearErrorQuickly) {
          "only to a literal loopback address"},
         {{THORLX_SIM_EXE, scenario("ball1"), "--out", dir + "/out4", "--lcm", ""}, "no LCM URL given"},
         {{THORLX_SIM_EXE, scenario("ball1"), "--out", dir + "/out5", "--lcm", "memq://", "--lcm-every", "0"},
-         "--lcm-every expects a whole number >= 1"},
+         "option --lcm-every: 0 is outside [1,"},
         {{THORLX_MONITOR_EXE, "--lcm", refused, "--timeout", "30"}, "Connection refused"},
         {{THORLX_MONITOR_EXE, "--lcm", "udpm://239.255.76.67:7667"}, "udpm:// (UDP multicast) is refused"},
         {{THORLX_CALIBRATE_EXE, "--model", src("models/thorlx_left.urdf"), "--measurements",

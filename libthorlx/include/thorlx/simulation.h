@@ -48,6 +48,10 @@ struct RunOptions {
     /// Largest output the run may allocate (samples x channels x 8 bytes); a run
     /// that would need more is refused before it starts.
     double max_output_bytes = 2e9;
+    /// A run whose energy balance error exceeds this fraction of the impact energy
+    /// fails (its channels are not those of any physical leg); 0: no limit. Only
+    /// with check_energy.
+    double max_energy_error = 0.05;
 };
 
 struct RunResult {

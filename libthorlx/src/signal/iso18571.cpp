@@ -34,11 +34,23 @@ std::string num(double v) {
     return s.str();
 }
 
+// Beyond this magnitude the rating's sums of squares and products overflow to
+// infinity (1e150 squared is 1e300, near the largest double): such a curve is
+// refused, it is not a measurement of anything.
+constexpr double kLargestRatedValue = 1e150;
+// The DTW keeps one byte per cell of its band (n x 2r): longer curves are refused
+// before allocating, with what to do about it.
+constexpr double kMaxDtwBytes = 512.0 * 1024 * 1024;
+
 void checkCurve(const std::vector<double>& x, const char* what) {
-    for (std::size_t i = 0; i < x.size(); ++i)
+    for (std::size_t i = 0; i < x.size(); ++i) {
         if (!std::isfinite(x[i]))
             throw Error(std::string("ISO 18571: ") + what + " sample " + std::to_string(i) + " is " + num(x[i]) +
                         " (all samples must be finite)");
+        if (std::abs(x[i]) > kLargestRatedValue)
+            throw Error(std::string("ISO 18571: ") + what + " sample " + std::to_string(i) + " is " + num(x[i]) +
+                        " (beyond +-1e150 the rating's sums overflow: check the channel's unit and scale)");
+    }
 }
 
 void checkPair(const std::vector<double>& test, const std::vector<double>& sim, std::size_t min_n) {
@@ -132,6 +144,11 @@ double dtwMagnitudeError(const double* c, const double* t, std::size_t n, double
         r = std::min<std::size_t>(n, std::max<std::size_t>(1, static_cast<std::size_t>(raw)));
     }
     const std::size_t width = 2 * r - 1;
+    if (static_cast<double>(n) * static_cast<double>(width) > kMaxDtwBytes)
+        throw Error("ISO 18571: curves of " + std::to_string(n) + " samples need " +
+                    num(static_cast<double>(n) * static_cast<double>(width) / 1e9) +
+                    " GB for the DTW band (limit 0.54 GB, about 50,000 samples at the standard's 10 % band): "
+                    "rate a shorter window or resample to a lower rate");
     enum : std::uint8_t { kUp = 1, kLeft = 2, kDiag = 3 };  // from (i-1,j), (i,j-1), (i-1,j-1)
     std::vector<std::uint8_t> dir(n * width, 0);
     std::vector<double> prev(width + 2, inf), cur(width + 2, inf);

@@ -51,6 +51,17 @@ public:
         if (!std::isfinite(d)) fail(field, "expected a finite number");
         return d;
     }
+    /// A number within the physical range of a test-lab set-up [lo, hi] (in the
+    /// field's unit), `what` saying why the range is what it is.
+    double within(const json& v, const std::string& field, double lo, double hi, const char* what) const {
+        const double d = number(v, field);
+        if (!(d >= lo && d <= hi)) {
+            std::ostringstream os;
+            os << "must lie in [" << lo << ", " << hi << "] (" << what << "), got " << v.dump();
+            fail(field, os.str());
+        }
+        return d;
+    }
     double positive(const json& v, const std::string& field) const {
         const double d = number(v, field);
         if (!(d > 0)) fail(field, "must be positive, got " + v.dump());
@@ -114,9 +125,16 @@ Scenario readScenarioFile(const std::string& path) {
     if (!std::filesystem::is_regular_file(sc.model_file))
         r.fail("model", "model file '" + sc.model_file + "' does not exist");
     sc.duration = r.positive(j["duration_s"], "duration_s");
-    if (j.contains("output_rate_hz")) sc.output_rate = r.positive(j["output_rate_hz"], "output_rate_hz");
+    r.within(j["duration_s"], "duration_s", 0, 60, "an impact test lasts milliseconds to seconds");
+    if (j.contains("output_rate_hz")) {
+        sc.output_rate = r.positive(j["output_rate_hz"], "output_rate_hz");
+        r.within(j["output_rate_hz"], "output_rate_hz", 0, 1e6, "SAE J211 channels are sampled at up to about 100 kHz");
+    }
     if (j.contains("dissipation")) sc.leg.dissipation = r.boolean(j["dissipation"], "dissipation");
-    if (j.contains("gravity_m_s2")) sc.leg.gravity = r.vec3(j["gravity_m_s2"], "gravity_m_s2");
+    if (j.contains("gravity_m_s2")) {
+        sc.leg.gravity = r.vec3(j["gravity_m_s2"], "gravity_m_s2");
+        if (!(sc.leg.gravity.norm() <= 1000)) r.fail("gravity_m_s2", "its magnitude must be at most 1000 m/s^2 (100 g: a sled's pulse, not a planet's)");
+    }
 
     if (j.contains("options")) {
         if (!j["options"].is_object()) r.fail("options", "expected an object of option name -> true/false");
@@ -155,15 +173,22 @@ Scenario readScenarioFile(const std::string& path) {
             if (!im.contains(req)) r.fail(std::string("impactor.") + req, "missing (required)");
         ImpactorSpec sp;
         sp.mass = r.positive(im["mass_kg"], "impactor.mass_kg");
+        r.within(im["mass_kg"], "impactor.mass_kg", 0, 1000, "a pendulum or linear impactor of up to a tonne");
         sp.face_diameter = r.positive(im["face_diameter_mm"], "impactor.face_diameter_mm") * 1e-3;
-        sp.speed = r.number(im["speed_m_s"], "impactor.speed_m_s");
-        if (im.contains("aim_offset_mm")) sp.aim_offset = r.vec3(im["aim_offset_mm"], "impactor.aim_offset_mm") * 1e-3;
+        r.within(im["face_diameter_mm"], "impactor.face_diameter_mm", 0, 1000, "a face up to a metre across");
+        sp.speed = r.within(im["speed_m_s"], "impactor.speed_m_s", -50, 50, "impact speeds of crash tests are up to about 20 m/s");
+        if (im.contains("aim_offset_mm")) {
+            sp.aim_offset = r.vec3(im["aim_offset_mm"], "impactor.aim_offset_mm") * 1e-3;
+            if (!(sp.aim_offset.norm() <= 0.5)) r.fail("impactor.aim_offset_mm", "must be within 500 mm of the ankle centre");
+        }
         if (im.contains("direction")) {
             const SimTK::Vec3 d = r.vec3(im["direction"], "impactor.direction");
             if (d.norm() < 1e-12) r.fail("impactor.direction", "must not be zero");
             sp.direction = SimTK::UnitVec3(d);
         }
-        if (im.contains("initial_gap_mm")) sp.initial_gap = r.number(im["initial_gap_mm"], "impactor.initial_gap_mm") * 1e-3;
+        if (im.contains("initial_gap_mm"))
+            sp.initial_gap = r.within(im["initial_gap_mm"], "impactor.initial_gap_mm", 0, 1000,
+                                      "the face starts short of the first pad: a negative gap starts it inside the foot") * 1e-3;
         sc.leg.impactor = sp;
     }
     if (j.contains("applied_moment")) {

@@ -185,11 +185,17 @@ RunResult simulate(const Leg& leg, const ChannelTable& table, const RunOptions& 
                       " -- a stiff contact with loose accuracy does this: tighten solver.accuracy or set a fixed step";
     }
     res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
-    if (o.publisher) o.publisher->endRun({res.completed, res.failure, long(res.channels.sampleCount()), res.wall_s});
     res.steps = integ->getNumStepsTaken();
     res.realizations = integ->getNumRealizations();
     res.energy_reference = ke0 > 0 ? ke0 : (max_work > 0 ? max_work : 1.0);
     res.energy_error = o.check_energy ? max_balance / res.energy_reference : std::nan("");
+    if (res.completed && o.check_energy && o.max_energy_error > 0 && !(res.energy_error <= o.max_energy_error)) {
+        res.completed = false;
+        res.failure = "the energy balance is off by " + std::to_string(res.energy_error) + " of the impact energy (limit " +
+                      std::to_string(o.max_energy_error) + "): these channels are not those of a physical leg; tighten " +
+                      "solver.accuracy or shorten the fixed step (" + o.solver.integrator + ")";
+    }
+    if (o.publisher) o.publisher->endRun({res.completed, res.failure, long(res.channels.sampleCount()), res.wall_s});
     return res;
 }
 

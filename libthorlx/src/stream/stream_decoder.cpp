@@ -7,6 +7,10 @@
 
 namespace thorlx::stream {
 
+namespace {
+constexpr std::int64_t kLargestPlausibleGap = 1000000;
+}  // namespace
+
 const char* toString(MessageKind kind) {
     switch (kind) {
         case MessageKind::Header: return "header";
@@ -154,6 +158,17 @@ MessageKind StreamDecoder::handle(const std::string& channel, const void* data, 
             return bad(MessageKind::Malformed, channel,
                        std::to_string(m.values.size()) + " values for " + std::to_string(want) + " channels", &r);
         std::int64_t& expected = expected_next_[idx];
+        // A sequence number the run cannot reach is one malformed message, not
+        // billions of lost frames: beyond the header's frame count, or (no header
+        // yet) a jump of more than a million frames.
+        if (r.has_header && r.header.sample_count > 0 && m.sequence >= r.header.frameCount())
+            return bad(MessageKind::Malformed, channel,
+                       "sequence " + std::to_string(m.sequence) + " beyond the run's " +
+                           std::to_string(r.header.frameCount()) + " frames", &r);
+        if (!r.has_header && expected >= 0 && m.sequence - expected > kLargestPlausibleGap)
+            return bad(MessageKind::Malformed, channel,
+                       "sequence " + std::to_string(m.sequence) + " jumps more than " +
+                           std::to_string(kLargestPlausibleGap) + " frames past " + std::to_string(expected), &r);
         if (expected < 0) {
             if (m.sequence > 0) {
                 r.joined_late = true;
@@ -218,6 +233,10 @@ MessageKind StreamDecoder::handle(const std::string& channel, const void* data, 
         return bad(MessageKind::Malformed, channel, "negative frame counts", nullptr);
     ReceivedRun& r = runFor(run_id);
     const std::size_t idx = std::size_t(&r - runs_.data());
+    if ((r.has_header && r.header.sample_count > 0 && m.frames_total > r.header.frameCount()) ||
+        (expected_next_[idx] >= 0 && m.frames_total - expected_next_[idx] > kLargestPlausibleGap))
+        return bad(MessageKind::Malformed, channel, "frames_total " + std::to_string(m.frames_total) +
+                                                        " is more than the run can have published", &r);
     if (!r.has_end) {
         r.has_end = true;
         r.end = {m.completed != 0, m.failure, m.samples, m.wall_s};
