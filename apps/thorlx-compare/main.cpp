@@ -290,6 +290,12 @@ std::vector<std::string> runFolders(const std::string& dir) {
     return out;
 }
 
+// A failure of the work itself (a simulation that did not finish, an output that
+// could not be written): exit status 1; any other error is the input's (2).
+struct RunFailed : Error {
+    using Error::Error;
+};
+
 int runComparison(const Args& a) {
     if (a.scenarios.empty() == a.runs.empty()) throw Error("give either --scenarios or --runs (see --help)");
     if (a.measurements.empty()) throw Error("missing --measurements DIR");
@@ -346,7 +352,7 @@ int runComparison(const Args& a) {
             };
             const thorlx::RunResult r = thorlx::runScenario(sc, table, progress);
             if (tty && !a.quiet) std::fprintf(stderr, "\n");
-            if (!r.completed) throw Error("scenario '" + sc.file + "': the run failed: " + r.failure);
+            if (!r.completed) throw RunFailed("scenario '" + sc.file + "': the run failed: " + r.failure);
             compareOne(cmp::simulationFromRun(sc.name, sc.file, r));
         }
     } else {
@@ -363,13 +369,17 @@ int runComparison(const Args& a) {
     if (weights) cmp::applyWeights(c, *weights);
     cmp::computeTotals(c);
 
-    if (!a.write_processed.empty())
-        cmp::writeProcessedCurves(c, processed ? processed->stagingRoot() : folder.stagingRoot());
-    note("writing " + html_path.string());
-    cmp::writeHtmlReport(c, folder.stage("report.html"));
-    cmp::writeComparisonJson(c, folder.stage("comparison.json"));
-    folder.commit();
-    if (processed) processed->commit();
+    try {
+        if (!a.write_processed.empty())
+            cmp::writeProcessedCurves(c, processed ? processed->stagingRoot() : folder.stagingRoot());
+        note("writing " + html_path.string());
+        cmp::writeHtmlReport(c, folder.stage("report.html"));
+        cmp::writeComparisonJson(c, folder.stage("comparison.json"));
+        folder.commit();
+        if (processed) processed->commit();
+    } catch (const Error& e) {
+        throw RunFailed(e.what());
+    }
     if (!a.write_processed.empty()) note("processed curves -> " + a.write_processed);
     printSummary(c);
     std::printf("\n%s\n%s\n", json_path.c_str(), html_path.c_str());
@@ -395,6 +405,9 @@ int main(int argc, char** argv) {
             throw Error("--filter CFC needs --in IN.csv --out OUT.csv, or --pair (see --help)");
         if (a.filter) throw Error("--filter applies to --pair and --in only; use --cfc N for a comparison");
         return runComparison(a);
+    } catch (const RunFailed& e) {
+        std::cerr << "thorlx-compare: " << e.what() << "\n";
+        return 1;
     } catch (const std::exception& e) {
         std::cerr << "thorlx-compare: " << e.what() << "\n";
         return 2;

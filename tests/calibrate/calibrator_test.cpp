@@ -299,3 +299,31 @@ TEST(Calibrator, LossNamesAreParsedOnceAndAMisspeltOneIsAClearError) {
         EXPECT_NE(w.find("huber"), std::string::npos) << w;
     }
 }
+
+// Options Ceres would abort the process on (issue 13) are refused by name first.
+TEST(Calibrator, OptionsCeresWouldAbortOnAreRefusedByName) {
+    ToyBlock block([](const std::vector<double>& v, double t) { return v[0] * t; }, {2.0}, 0.05);
+    auto errorOf = [&](CalibrationOptions o, std::vector<CalibrationParameter> p = {}) {
+        if (p.empty()) p = {param("a", 1.5)};
+        try {
+            fitParameters(p, {&block}, o);
+        } catch (const thorlx::Error& e) {
+            return std::string(e.what());
+        }
+        return std::string("(no error)");
+    };
+    CalibrationOptions o;
+    o.threads = 0;
+    EXPECT_NE(errorOf(o).find("threads must lie in [1, 256], got 0"), std::string::npos) << errorOf(o);
+    o.threads = -4;
+    EXPECT_NE(errorOf(o).find("got -4"), std::string::npos);
+    o = {};
+    o.loss_scale = std::nan("");
+    EXPECT_NE(errorOf(o).find("loss_scale"), std::string::npos);
+    o = {};
+    o.relative_step = 0;
+    EXPECT_NE(errorOf(o).find("relative_step"), std::string::npos);
+    CalibrationParameter p = param("a", 1.5);
+    p.scale = 0;
+    EXPECT_NE(errorOf({}, {p}).find("parameter 'a'"), std::string::npos);
+}

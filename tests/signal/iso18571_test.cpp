@@ -400,3 +400,28 @@ TEST(Iso18571, AgreesWithReferenceImplementation) {
 }
 
 }  // namespace
+
+// Curves the rating cannot hold (issue 13): values whose squares overflow, and
+// curves whose DTW band would not fit in memory, are errors saying what to do
+// (never a crash or a bad_alloc).
+TEST(Iso18571, HugeValuesAndOverlongCurvesAreClearErrors) {
+    std::vector<double> t(200), s(200);
+    for (int i = 0; i < 200; ++i) t[i] = s[i] = std::sin(0.05 * i);
+    s[17] = 1e155;
+    try {
+        rateIso18571(t, s);
+        FAIL() << "1e155 must not be rated";
+    } catch (const thorlx::Error& e) {
+        EXPECT_NE(std::string(e.what()).find("simulation curve sample 17"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("overflow"), std::string::npos) << e.what();
+    }
+    std::vector<double> a(300000), b(300000);
+    for (std::size_t i = 0; i < a.size(); ++i) a[i] = b[i] = std::sin(1e-4 * double(i));
+    try {
+        rateIso18571(a, b);
+        FAIL() << "300,000 samples must be refused, not allocated";
+    } catch (const thorlx::Error& e) {
+        EXPECT_NE(std::string(e.what()).find("300000 samples"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("resample"), std::string::npos) << e.what();
+    }
+}

@@ -328,3 +328,23 @@ TEST(StreamDecoder, RandomDamageNeverCrashesAndIsClassified) {
     }
     EXPECT_GT(classified, 3000);
 }
+
+// A sequence number no run can reach (issue 13) is one malformed message, not
+// billions of lost frames: beyond the header's frame count, or, before any header,
+// a jump of more than a million frames.
+TEST(StreamDecoder, AnImpossibleSequenceNumberIsOneMalformedMessage) {
+    StreamDecoder d;
+    feed(d, "THORLX/r1/HEADER", encode(header("r1", 2)));  // 100 samples: frames 0..99
+    for (int i = 0; i < 3; ++i) feed(d, "THORLX/r1/FRAME", encode(frame("r1", i, 2)));
+    EXPECT_EQ(feed(d, "THORLX/r1/FRAME", encode(frame("r1", 4000000000LL, 2))), MessageKind::Malformed);
+    feed(d, "THORLX/r1/FRAME", encode(frame("r1", 3, 2)));
+    EXPECT_EQ(d.runs()[0].lost, 0);
+    EXPECT_EQ(d.counts().malformed, 1);
+    EXPECT_EQ(feed(d, "THORLX/r1/END", encode(end("r1", 1LL << 40))), MessageKind::Malformed);
+    EXPECT_EQ(d.counts().lost, 0);
+
+    StreamDecoder bare;  // frames without a header
+    feed(bare, "THORLX/r2/FRAME", encode(frame("r2", 0, 2)));
+    EXPECT_EQ(feed(bare, "THORLX/r2/FRAME", encode(frame("r2", 5000000000LL, 2))), MessageKind::Malformed);
+    EXPECT_EQ(bare.counts().lost, 0);
+}

@@ -31,6 +31,7 @@
 #include <unistd.h>
 
 #include "thorlx/error.h"
+#include "thorlx/io/output_folder.h"
 #include "thorlx/signal/iso18571.h"
 
 #ifndef THORLX_PLOTLY_JS_DEFAULT
@@ -882,33 +883,13 @@ std::string buildPage(const Comparison& c, const HtmlReportOptions& o, const std
     return h;
 }
 
-void writeAtomically(const std::string& path, const std::string& text) {
-    static std::random_device rd;
-    const std::string tmp = path + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(rd());
-    {
-        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-        if (!out) throw Error("writeHtmlReport: cannot create '" + tmp + "': " + std::strerror(errno));
-        out.write(text.data(), static_cast<std::streamsize>(text.size()));
-        out.close();
-        if (!out) {
-            std::remove(tmp.c_str());
-            throw Error("writeHtmlReport: cannot write '" + tmp + "' (disk full?)");
-        }
-    }
-    if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-        const int e = errno;
-        std::remove(tmp.c_str());
-        throw Error("writeHtmlReport: cannot rename '" + tmp + "' to '" + path + "': " + std::strerror(e));
-    }
-}
-
 }  // namespace
 
 void writeHtmlReport(const Comparison& c, const std::string& path, const HtmlReportOptions& o) {
     if (path.empty()) throw Error("writeHtmlReport: empty output path");
     checkComparison(c);
     const std::string plotly = readPlotly();
-    writeAtomically(path, buildPage(c, o, plotly, plotlyVersion(plotly)));
+    io::writeFileAtomically(path, buildPage(c, o, plotly, plotlyVersion(plotly)), "HTML report");
 }
 
 }  // namespace thorlx::compare

@@ -131,6 +131,15 @@ double shiftedCorrelation(const std::vector<double>& x, const PrefixSums& px, st
     return std::clamp((sxy - sx * sy / n) / std::sqrt(vx * vy), -1.0, 1.0);
 }
 
+void checkDtwSize(std::size_t n, double band_fraction) {
+    const double r = std::min(static_cast<double>(n), std::max(1.0, std::ceil(band_fraction * static_cast<double>(n))));
+    const double bytes = static_cast<double>(n) * (2 * r - 1);
+    if (bytes > kMaxDtwBytes)
+        throw Error("ISO 18571: curves of " + std::to_string(n) + " samples need " + num(bytes / 1e9) +
+                    " GB for the DTW band (limit 0.54 GB, about 50,000 samples at the standard's 10 % band): "
+                    "rate a shorter window or resample to a lower rate");
+}
+
 /// Magnitude error: DTW over the band |i - j| < r of the pair (c = sim,
 /// t = test), i indexing c, j indexing t. Rows are kept in band coordinates
 /// k = j - i + r - 1 (0 <= k < 2r - 1), stored at k + 1 with +inf borders and
@@ -144,11 +153,7 @@ double dtwMagnitudeError(const double* c, const double* t, std::size_t n, double
         r = std::min<std::size_t>(n, std::max<std::size_t>(1, static_cast<std::size_t>(raw)));
     }
     const std::size_t width = 2 * r - 1;
-    if (static_cast<double>(n) * static_cast<double>(width) > kMaxDtwBytes)
-        throw Error("ISO 18571: curves of " + std::to_string(n) + " samples need " +
-                    num(static_cast<double>(n) * static_cast<double>(width) / 1e9) +
-                    " GB for the DTW band (limit 0.54 GB, about 50,000 samples at the standard's 10 % band): "
-                    "rate a shorter window or resample to a lower rate");
+    checkDtwSize(n, band_fraction);
     enum : std::uint8_t { kUp = 1, kLeft = 2, kDiag = 3 };  // from (i-1,j), (i,j-1), (i-1,j-1)
     std::vector<std::uint8_t> dir(n * width, 0);
     std::vector<double> prev(width + 2, inf), cur(width + 2, inf);
@@ -393,6 +398,7 @@ Iso18571Result rateIso18571(const std::vector<double>& test, const std::vector<d
     checkIso18571Options(o);
     checkPair(test, sim, 3);
     const std::size_t n = test.size();
+    checkDtwSize(n, o.dtw_band_fraction);  // before the phase search, whose work grows as n^2 too
 
     Iso18571Result r;
     r.corridor = corridorUnchecked(test, sim, o);
