@@ -65,8 +65,9 @@ void writeModelFileWithUpdates(const std::string& in_file, const std::map<std::s
         if (model.findForce(fe.name)) throw Error(in_file + ": cannot add force element '" + fe.name + "': the file has one of that name");
     for (const auto& [path, u] : updates) {
         const auto dot = path.find('.');
+        const std::string element = path.substr(0, dot), param = dot == std::string::npos ? "" : path.substr(dot + 1);
         auto it = std::find_if(added.begin(), added.end(), [&](const ForceElementDescription& fe) {
-            return dot != std::string::npos && fe.name == path.substr(0, dot) && fe.params.count(path.substr(dot + 1));
+            return dot != std::string::npos && fe.name == element && fe.params.count(param);
         });
         if (it != added.end()) {
             Parameter& p = it->params.at(path.substr(dot + 1));
