@@ -17,10 +17,13 @@
 
 #include <gtest/gtest.h>
 
+#include "folder_snapshot.h"
 #include "thorlx/error.h"
 #include "thorlx/io/output_folder.h"
 
 namespace fs = std::filesystem;
+using thorlx::test::siblings;
+using thorlx::test::snapshot;
 using thorlx::Error;
 using thorlx::io::OutputFolder;
 
@@ -40,29 +43,6 @@ void writeText(const fs::path& p, const std::string& text) {
     std::ofstream(p) << text;
 }
 
-// Every file under dir (relative path -> content), and the folder's own siblings' names.
-std::map<std::string, std::string> snapshot(const fs::path& dir) {
-    std::map<std::string, std::string> files;
-    if (!fs::exists(dir)) return files;
-    for (const auto& e : fs::recursive_directory_iterator(dir)) {
-        if (!e.is_regular_file()) {
-            files[fs::relative(e.path(), dir).string() + "/"] = "";
-            continue;
-        }
-        std::ifstream in(e.path(), std::ios::binary);
-        std::stringstream ss;
-        ss << in.rdbuf();
-        files[fs::relative(e.path(), dir).string()] = ss.str();
-    }
-    return files;
-}
-
-std::vector<std::string> siblings(const fs::path& parent) {
-    std::vector<std::string> names;
-    for (const auto& e : fs::directory_iterator(parent)) names.push_back(e.path().filename().string());
-    std::sort(names.begin(), names.end());
-    return names;
-}
 
 std::string errorOf(const std::function<void()>& f) {
     try {

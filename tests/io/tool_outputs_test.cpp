@@ -19,7 +19,11 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "folder_snapshot.h"
+
 namespace fs = std::filesystem;
+using thorlx::test::siblings;
+using thorlx::test::snapshot;
 
 namespace {
 
@@ -41,20 +45,6 @@ std::string readText(const fs::path& p) {
     return ss.str();
 }
 
-std::map<std::string, std::string> snapshot(const fs::path& dir) {
-    std::map<std::string, std::string> files;
-    if (!fs::exists(dir)) return files;
-    for (const auto& e : fs::recursive_directory_iterator(dir))
-        files[fs::relative(e.path(), dir).string()] = e.is_regular_file() ? readText(e.path()) : "(folder)";
-    return files;
-}
-
-std::vector<std::string> siblings(const fs::path& parent) {
-    std::vector<std::string> names;
-    for (const auto& e : fs::directory_iterator(parent)) names.push_back(e.path().filename().string());
-    std::sort(names.begin(), names.end());
-    return names;
-}
 
 struct ToolRun {
     int status;
