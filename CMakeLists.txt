@@ -58,6 +58,9 @@ if(THORLX_FUZZ)
     message(FATAL_ERROR "THORLX_FUZZ needs clang (-DCMAKE_CXX_COMPILER=clang++), not ${CMAKE_CXX_COMPILER_ID}")
   endif()
   add_compile_options(-fsanitize=fuzzer-no-link)
+  # Not clang's object-size check: Simbody's Mat rows are strided views into the
+  # matrix (SimTKcommon/internal/Mat.h), which it reports on the bundled model itself.
+  add_compile_options(-fno-sanitize=object-size)
 endif()
 
 # Where the bundled model files, scenarios and channel table live; tests and apps

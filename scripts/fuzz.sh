@@ -21,14 +21,11 @@ targets=("$@")
 command -v clang++ >/dev/null || { echo "fuzz.sh: needs clang++ (apt-get install clang)" >&2; exit 2; }
 
 build="$root/build/fuzz"
-# Not clang's object-size check: Simbody's Mat rows are strided views into the matrix
-# (SimTKcommon/internal/Mat.h), which it reports on the bundled model itself.
 simbody_prefix="${THORLX_SIMBODY_PREFIX:-$HOME/.cache/thorlx/simbody-release}"
 if [[ ! -f "$build/CMakeCache.txt" ]]; then
   cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
         -DCMAKE_C_COMPILER=clang -DTHORLX_SANITIZE=address,undefined -DTHORLX_FUZZ=ON -DTHORLX_BUILD_TESTS=OFF \
-        -DTHORLX_BUILD_APPS=OFF -DTHORLX_SIMBODY=release -DTHORLX_SIMBODY_PREFIX="$simbody_prefix" \
-        -DCMAKE_CXX_FLAGS=-fno-sanitize=object-size >/dev/null
+        -DTHORLX_BUILD_APPS=OFF -DTHORLX_SIMBODY=release -DTHORLX_SIMBODY_PREFIX="$simbody_prefix" >/dev/null
 fi
 cmake --build "$build" -j2 --target "${targets[@]}"
 
