@@ -394,16 +394,22 @@ int logToIso(const std::string& log_path, const std::string& out, const std::str
     if (runs.empty())
         throw Error("LCM log " + log_path + ": no frames of a run on " + prefix + "/<run>/FRAME" +
                     (run.empty() ? "" : " for run " + run) + " among its " + std::to_string(rr.events) + " events");
-    io::OutputFolder folder(out, "thorlx-monitor");  // every run's folder appears together, or none
-    for (const stream::ReceivedRun* r : runs) {
+    for (const stream::ReceivedRun* r : runs)
         if (runs.size() > 1) io::checkOutputName(r->run_id, "LCM log " + log_path + ": run id");
-        const std::string prefix = runs.size() == 1 ? "" : r->run_id + "/";
-        writeRunFolder(*r, log_path, folder, prefix);
-        std::fprintf(stderr, "thorlx-monitor: run %s: %lld frames, %zu channels -> %s%s\n", r->run_id.c_str(),
-                     (long long)r->frames, r->header.channelCount(), (fs::path(folder.folder()) / prefix).c_str(),
-                     r->complete() ? "" : " (incomplete: no end message, or joined late)");
+    io::OutputFolder folder(out, "thorlx-monitor");  // every run's folder appears together, or none
+    try {
+        for (const stream::ReceivedRun* r : runs) {
+            const std::string prefix = runs.size() == 1 ? "" : r->run_id + "/";
+            writeRunFolder(*r, log_path, folder, prefix);
+            std::fprintf(stderr, "thorlx-monitor: run %s: %lld frames, %zu channels -> %s%s\n", r->run_id.c_str(),
+                         (long long)r->frames, r->header.channelCount(), (fs::path(folder.folder()) / prefix).c_str(),
+                         r->complete() ? "" : " (incomplete: no end message, or joined late)");
+        }
+        folder.commit();
+    } catch (const std::exception& e) {  // the conversion failed (a run that makes no data set, a write): status 1
+        std::cerr << "thorlx-monitor: " << e.what() << "\n";
+        return 1;
     }
-    folder.commit();
     const auto& c = decoder.counts();
     if (c.foreign || c.malformed)
         std::fprintf(stderr, "thorlx-monitor: %lld foreign and %lld malformed messages in the log were skipped\n",
@@ -446,7 +452,7 @@ int main(int argc, char** argv) {
             if (out.empty()) throw Error("--log-to-iso needs --out DIR");
             return logToIso(log_to_iso, out, a.prefix, a.run);
         }
-        if (a.url.empty()) { usage(); return 1; }
+        if (a.url.empty()) { usage(); return 2; }
         if (a.prefix.empty() || a.prefix.size() > 12 ||
             a.prefix.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_") != std::string::npos)
             throw Error("--prefix '" + a.prefix + "': 1 to 12 letters, digits or '_'");
