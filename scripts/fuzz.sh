@@ -7,6 +7,10 @@
 #
 #   scripts/fuzz.sh [SECONDS_PER_TARGET] [TARGET ...]     (default 30 s, every target)
 #   scripts/fuzz.sh --runs N [TARGET ...]                   (N executions each instead)
+#   scripts/fuzz.sh --build DIR ...                          (build there, not in build/fuzz)
+#
+# Two runs at once are safe for different targets: each target has its own seeds,
+# corpus and findings. (Start the second after the first has built.)
 #
 # Prints, per target, the executions, the corpus size and the coverage
 # libFuzzer reports. Needs clang (apt: clang) and the main build's thorlx-sim
@@ -14,13 +18,14 @@
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 limit=(-max_total_time=30)
+build="$root/build/fuzz"
+if [[ "${1:-}" == "--build" ]]; then build="$2"; shift 2; fi
 if [[ "${1:-}" == "--runs" ]]; then limit=(-runs="$2"); shift 2
 elif [[ "${1:-}" =~ ^[0-9]+$ ]]; then limit=(-max_total_time="$1"); shift; fi
 targets=("$@")
 [[ ${#targets[@]} -eq 0 ]] && targets=(fuzz_model_file fuzz_scenario_file fuzz_channel_files fuzz_lcm_decoder fuzz_c_abi)
 command -v clang++ >/dev/null || { echo "fuzz.sh: needs clang++ (apt-get install clang)" >&2; exit 2; }
 
-build="$root/build/fuzz"
 simbody_prefix="${THORLX_SIMBODY_PREFIX:-$HOME/.cache/thorlx/simbody-release}"
 if [[ ! -f "$build/CMakeCache.txt" ]]; then
   cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
@@ -29,36 +34,54 @@ if [[ ! -f "$build/CMakeCache.txt" ]]; then
 fi
 cmake --build "$build" -j2 --target "${targets[@]}"
 
-# Seeds: the bundled files each reader reads.
+# Seeds: the bundled files each reader reads, each target's in a folder of its own.
 seeds="$build/seeds"
-rm -rf "$seeds"
-mkdir -p "$seeds"/{fuzz_model_file,fuzz_scenario_file,fuzz_channel_files,fuzz_lcm_decoder,fuzz_c_abi}
-cp "$root"/models/*.urdf "$seeds/fuzz_model_file/"
-cp "$root"/data/scenarios/*.json "$seeds/fuzz_scenario_file/"
-cp "$root"/data/channels/*.csv "$seeds/fuzz_channel_files/" 2>/dev/null || true
-for d in "$root"/data/measurements/*/; do
-  n="$(basename "$d")"
-  first="$(ls "$d/Channel" | head -1)"
-  { cat "$d/$n.mme"; printf '\0'; cat "$d/Channel/$first"; } > "$seeds/fuzz_channel_files/$n.mme+channel"
-done
 sim="$root/build/release/apps/thorlx-sim"
-if [[ -x "$sim" ]]; then
-  "$sim" "$root/data/scenarios/heel1.json" --out "$build/seed-run" --quiet --lcm-every 50 \
-         --lcm "file://$seeds/fuzz_lcm_decoder/heel1.lcmlog?mode=w" >/dev/null 2>&1 || true
-  cp "$build/seed-run/channels.csv" "$seeds/fuzz_channel_files/heel1_channels.csv" 2>/dev/null || true
-fi
-printf '\x05\x06\x00\x00\x00\x00\x00\x00\x50\x3f\x0b' > "$seeds/fuzz_c_abi/init_advance_samples"
-printf '\x01\x00\x00\x00\x00\x00\x88\xc3\x40\x05\x06\x00\x00\x00\x00\x00\x00\x50\x3f\x0c\x0d\x0f\x10' > "$seeds/fuzz_c_abi/rate_init_state"
+seed() {
+  local t="$1" d="$seeds/$1"
+  rm -rf "$d" && mkdir -p "$d"
+  case "$t" in
+    fuzz_model_file) cp "$root"/models/*.urdf "$d/" ;;
+    fuzz_scenario_file) cp "$root"/data/scenarios/*.json "$d/" ;;
+    fuzz_channel_files)
+      cp "$root"/data/channels/*.csv "$d/" 2>/dev/null || true
+      for m in "$root"/data/measurements/*/; do
+        local n first
+        n="$(basename "$m")"
+        first="$(ls "$m/Channel" | head -1)"
+        { cat "$m/$n.mme"; printf '\0'; cat "$m/Channel/$first"; } > "$d/$n.mme+channel"
+      done
+      # The head of a simulated channel file: the whole one (0.7 MB) would make
+      # every execution slow, and -max_len cuts longer inputs anyway.
+      if [[ -x "$sim" ]]; then
+        "$sim" "$root/data/scenarios/heel1.json" --out "$build/seed-run-$t" --quiet >/dev/null 2>&1 || true
+        head -c 6000 "$build/seed-run-$t/channels.csv" > "$d/heel1_channels_head.csv" 2>/dev/null || true
+      fi ;;
+    fuzz_lcm_decoder)
+      if [[ -x "$sim" ]]; then
+        rm -rf "$build/seed-run-$t"
+        "$sim" "$root/data/scenarios/heel1.json" --out "$build/seed-run-$t" --quiet --lcm-every 50 \
+               --lcm "file://$d/heel1.lcmlog?mode=w" >/dev/null 2>&1 || true
+      fi ;;
+    fuzz_c_abi)
+      printf '\x05\x06\x00\x00\x00\x00\x00\x00\x50\x3f\x0b' > "$d/init_advance_samples"
+      printf '\x01\x00\x00\x00\x00\x00\x88\xc3\x40\x05\x06\x00\x00\x00\x00\x00\x00\x50\x3f\x0c\x0d\x0f\x10' > "$d/rate_init_state" ;;
+  esac
+}
+# Longest input per target: channel files and logs are cut to 16 kB (a
+# reader's paths are all reached well within that; longer only costs time).
+max_len() { case "$1" in fuzz_channel_files|fuzz_lcm_decoder) echo 16384 ;; *) echo 0 ;; esac; }
 
 export ASAN_OPTIONS=detect_leaks=0:abort_on_error=0:halt_on_error=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 status=0
 for t in "${targets[@]}"; do
+  seed "$t"
   corpus="$build/corpus/$t"
   findings="$build/findings/$t"
   mkdir -p "$corpus" "$findings"
   log="$build/$t.log"
-  if "$build/fuzz/$t" "$corpus" "$seeds/$t" "${limit[@]}" -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=2048 \
+  if "$build/fuzz/$t" "$corpus" "$seeds/$t" "${limit[@]}" -max_len="$(max_len "$t")" -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=2048 \
        -artifact_prefix="$findings/" -print_final_stats=1 >"$log" 2>&1; then
     verdict=clean
   else

@@ -18,6 +18,7 @@ PACKAGES=(
   dpkg-dev             # apt-get source: Simbody's Debian source package for the Release build
   python3-plotly       # plotly.js, inlined into the HTML comparison report (/usr/share/python3-plotly/plotly.js)
   chromium             # headless browser that tests the HTML comparison report
+  clang libclang-rt-14-dev   # libFuzzer, AddressSanitizer and UBSan runtimes: ctest embed_sanitizers, fuzz_smoke
 )
 missing=()
 for p in "${PACKAGES[@]}"; do

@@ -38,6 +38,7 @@
 #include "thorlx/calibrate/model_file_writer.h"
 #include "thorlx/calibrate/test_residual.h"
 #include "thorlx/channel_table.h"
+#include "thorlx/compare/channel_matching.h"
 #include "thorlx/compare/comparison_json.h"
 #include "thorlx/compare/html_report.h"
 #include "thorlx/compare/measurement_set.h"
@@ -204,6 +205,22 @@ int main(int argc, char** argv) {
             std::fprintf(stderr, "baseline %s ...\n", t.scenario.name.c_str());
             tests.push_back(std::make_unique<calibrate::TestResidual>(model, t.scenario, std::move(t.measurement), params,
                                                                       table, tro));
+        }
+        // A weight on a code no test measures is a typo, not a channel to ignore.
+        for (const auto& [code, w] : tro.channel_weights) {
+            std::set<std::string> known;
+            bool found = false;
+            for (const auto& t : tests)
+                for (const auto& c : t->baseline().channels) {
+                    known.insert(c.iso_code);
+                    found = found || compare::matchKey(c.iso_code) == compare::matchKey(code);
+                }
+            if (!found) {
+                std::string list;
+                for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+                throw Error("--channel-weight " + code + ": no test measures a channel of that ISO code (they measure: " +
+                            list + ")");
+            }
         }
         io::OutputFolder folder(out, "thorlx-calibrate");  // a second writer is refused before the fit
         inputs_read = true;

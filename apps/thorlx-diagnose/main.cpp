@@ -22,6 +22,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/option_values.h"
+#include "thorlx/calibrate/calibration_parameter.h"
 #include "thorlx/calibrate/measured_test.h"
 #include "thorlx/calibrate/model_file_writer.h"
 #include "thorlx/channel_table.h"
@@ -90,6 +91,7 @@ int main(int argc, char** argv) {
         const std::vector<diagnose::DiagnosisTest> tests = calibrate::readMeasuredTests(dirs, scenario_dir, model_path);
         std::stringstream ss(base);
         for (std::string n; std::getline(ss, n, ',');) o.base_parameters.push_back(n);
+        (void)calibrate::makeParameters(model, o.base_parameters, {}, "--base");  // a typo is bad input (exit 2)
         o.fit.max_iterations = 15;
         o.families = families;
         if (!excite_dir.empty()) {

@@ -1,11 +1,18 @@
 # ctest driver: configure a build of its own with THORLX_SANITIZE=address,undefined,
 # build the embedding tests in it and run them. The build directory is kept, so a
 # second run only rebuilds what changed.
+# With clang (-DCLANG_CXX=..., -DCLANG_C=...) the build also carries the libFuzzer
+# coverage instrumentation (THORLX_FUZZ=ON), so the fuzz targets (test fuzz_smoke,
+# run after this one) build in it without compiling libthorlx a second time.
 # Inputs: -DSOURCE_DIR=... -DWORK_DIR=... -DGENERATOR=... -DSIMBODY=release|debian -DSIMBODY_PREFIX=...
 # (the same Simbody as the main build)
+set(compiler)
+if(CLANG_CXX)
+  set(compiler -DCMAKE_CXX_COMPILER=${CLANG_CXX} -DCMAKE_C_COMPILER=${CLANG_C} -DTHORLX_FUZZ=ON)
+endif()
 if(NOT EXISTS "${WORK_DIR}/CMakeCache.txt")
   execute_process(COMMAND ${CMAKE_COMMAND} -S "${SOURCE_DIR}" -B "${WORK_DIR}" -G "${GENERATOR}"
-                          -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTHORLX_SANITIZE=address,undefined
+                          -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTHORLX_SANITIZE=address,undefined ${compiler}
                           -DTHORLX_SIMBODY=${SIMBODY} -DTHORLX_SIMBODY_PREFIX=${SIMBODY_PREFIX}
                   RESULT_VARIABLE rc)
   if(rc)

@@ -193,6 +193,10 @@ TEST(ToolOutputs, ThorlxCalibrateDiagnoseAndMonitorLeaveTheFolderAsItWas) {
     EXPECT_EQ(r.status, 1) << r.err;
     EXPECT_TRUE(r.err.find("cannot write") != std::string::npos || r.err.find("File too large") != std::string::npos) << r.err;
     expectUntouched(p, t.path, "calibrate, full disk");
+    r = run(t.path, calibrate + " --channel-weight 11KNEELE00THFOZD=2 --out " + q(p.out));  // no test measures it: a typo
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_NE(r.err.find("--channel-weight 11KNEELE00THFOZD"), std::string::npos) << r.err;
+    expectUntouched(p, t.path, "calibrate, unknown channel code");
 
     Prepared d = prepared(t.path, "diag_out");
     const std::string diagnose = q(THORLX_DIAGNOSE_EXE) + " --model " + model + " --measurements " + heel2;
@@ -204,7 +208,16 @@ TEST(ToolOutputs, ThorlxCalibrateDiagnoseAndMonitorLeaveTheFolderAsItWas) {
     EXPECT_EQ(r.status, 2) << r.err;
     EXPECT_NE(r.err.find("being written by another run"), std::string::npos) << r.err;
     releaseLock(d);
-    expectUntouched(d, t.path, "diagnose");
+    expectUntouched(d, t.path, "diagnose, second writer");
+    r = run(t.path, diagnose + " --base tibia_compliance_spring.K00 --out " + q(d.out));
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_NE(r.err.find("--base: unknown parameter 'tibia_compliance_spring.K00'"), std::string::npos) << r.err;
+    expectUntouched(d, t.path, "diagnose, parameter typo");
+    // The base fit alone (no candidate), about 8 s; its reports (about 9 MB) do not fit in 1 MiB.
+    r = run(t.path, diagnose + " --max-effects 0 --no-families --no-excite --out " + q(d.out), 1024);
+    EXPECT_EQ(r.status, 1) << r.err;
+    EXPECT_TRUE(r.err.find("cannot write") != std::string::npos || r.err.find("File too large") != std::string::npos) << r.err;
+    expectUntouched(d, t.path, "diagnose, full disk");
 
     // thorlx-monitor --log-to-iso on a log of a run: bad input, full disk, second writer.
     const fs::path log = t.path / "run.lcmlog";

@@ -9,19 +9,20 @@
 namespace thorlx::calibrate {
 
 std::vector<CalibrationParameter> makeParameters(const ModelDescription& model, const std::vector<std::string>& paths,
-                                                 const std::map<std::string, std::pair<double, double>>& bounds) {
+                                                 const std::map<std::string, std::pair<double, double>>& bounds,
+                                                 const std::string& source) {
     std::vector<CalibrationParameter> out;
     std::set<std::string> seen;
     for (const std::string& name : paths) {
-        if (name.empty()) throw Error("--params: an empty parameter path (expected element.param)");
-        if (!seen.insert(name).second) throw Error("--params: '" + name + "' is named twice");
+        if (name.empty()) throw Error(source + ": an empty parameter path (expected element.param)");
+        if (!seen.insert(name).second) throw Error(source + ": '" + name + "' is named twice");
         const Parameter* p = nullptr;
         try {
             p = &model.parameterByPath(name);
         } catch (const Error&) {
             std::string list;
             for (const std::string& q : model.parameterPaths()) list += (list.empty() ? "" : ", ") + q;
-            throw Error("--params: unknown parameter '" + name + "' in " + model.file + " (the file has: " + list + ")");
+            throw Error(source + ": unknown parameter '" + name + "' in " + model.file + " (the file has: " + list + ")");
         }
         CalibrationParameter c;
         c.path = name;
@@ -38,7 +39,7 @@ std::vector<CalibrationParameter> makeParameters(const ModelDescription& model, 
             c.lower = c.start * 2;
             c.upper = c.start / 2;
         } else {
-            throw Error("--params: '" + name + "' starts at 0 in " + model.file +
+            throw Error(source + ": '" + name + "' starts at 0 in " + model.file +
                         "; give its bounds (--bounds " + name + "=LOWER:UPPER, SI) so it can be scaled");
         }
         if (!(c.lower < c.upper) || !(c.start >= c.lower && c.start <= c.upper)) {
@@ -51,7 +52,7 @@ std::vector<CalibrationParameter> makeParameters(const ModelDescription& model, 
         c.scale = c.start != 0 ? std::abs(c.start) : (c.upper - c.lower);
         out.push_back(c);
     }
-    if (out.empty()) throw Error("--params: name at least one parameter (element.param)");
+    if (out.empty()) throw Error(source + ": name at least one parameter (element.param)");
     for (const auto& kv : bounds)
         if (!seen.count(kv.first)) throw Error("--bounds: '" + kv.first + "' is not among --params");
     return out;

@@ -393,7 +393,7 @@ Diagnosis diagnose(const ModelDescription& model, const std::vector<DiagnosisTes
     if (tests.empty()) throw Error("diagnose: no measured tests");
     Diagnosis d;
 
-    std::vector<calibrate::CalibrationParameter> base = calibrate::makeParameters(model, o.base_parameters);
+    std::vector<calibrate::CalibrationParameter> base = calibrate::makeParameters(model, o.base_parameters, {}, "base parameters");
 
     // Every candidate reuses the base blocks' layout (channels, time zero, weights),
     // so residual vectors compare entry by entry.

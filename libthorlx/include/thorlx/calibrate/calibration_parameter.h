@@ -26,8 +26,10 @@ struct CalibrationParameter {
 /// by default, [start/2, 2 start] for a positive start ([2 start, start/2] for a
 /// negative one) and [-1, 1] x scale for a zero start; scale = |start|, or the
 /// width of the bounds when start is 0. Throws thorlx::Error for an unknown name
-/// (listing the file's parameters), a duplicate, or bounds that exclude the start.
+/// (listing the file's parameters), a duplicate, or bounds that exclude the start;
+/// the errors begin with `source`, where the names came from (e.g. an option, "--params").
 std::vector<CalibrationParameter> makeParameters(const ModelDescription& model, const std::vector<std::string>& paths,
-                                                 const std::map<std::string, std::pair<double, double>>& bounds = {});
+                                                 const std::map<std::string, std::pair<double, double>>& bounds = {},
+                                                 const std::string& source = "--params");
 
 }  // namespace thorlx::calibrate
