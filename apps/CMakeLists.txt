@@ -17,5 +17,10 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/thorlx-host-example/host.c AND TARGET thor
   target_compile_options(thorlx-host-example PRIVATE -Wall -Wextra -pedantic)
   target_compile_definitions(thorlx-host-example PRIVATE THORLX_PLUGIN_BUILD_PATH="$<TARGET_FILE:thorlx_plugin>")
   add_dependencies(thorlx-host-example thorlx_plugin)
+  # clang links a C program with the C half of its sanitizer runtimes; the C++ plugin
+  # it loads needs the C++ half (UBSan's vptr check) from the executable too.
+  if(THORLX_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    set_target_properties(thorlx-host-example PROPERTIES LINKER_LANGUAGE CXX)
+  endif()
   install(TARGETS thorlx-host-example RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()

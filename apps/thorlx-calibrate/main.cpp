@@ -14,6 +14,7 @@
 // current iteration and keeps the best parameters so far. Runs chain: pass the
 // fitted model file of one run as --model of the next.
 
+#include <algorithm>
 #include <atomic>
 #include <csignal>
 #include <cmath>
@@ -43,6 +44,7 @@
 #include "thorlx/compare/html_report.h"
 #include "thorlx/compare/measurement_set.h"
 #include "thorlx/compare/totals.h"
+#include "thorlx/diagnose/candidate_effect.h"
 #include "thorlx/error.h"
 #include "thorlx/io/output_folder.h"
 #include "thorlx/stream/lcm_channel_publisher.h"
@@ -197,6 +199,20 @@ int main(int argc, char** argv) {
             publisher = std::make_unique<stream::LcmChannelPublisher>(po);
         }
         const ModelDescription model = readModelFile(model_path);
+        // A parameter starting at 0 has no size of its own to scale by: its bounds come from
+        // --bounds or, for the strength of a catalogue effect, from the catalogue's range.
+        for (const std::string& path : param_paths) {
+            const std::vector<std::string> all = model.parameterPaths();
+            if (bounds.count(path) || std::find(all.begin(), all.end(), path) == all.end()) continue;
+            if (model.parameterByPath(path).value != 0) continue;
+            for (const diagnose::CandidateEffect& c : diagnose::catalogueFor(model))
+                if (c.strength == path) {
+                    bounds[path] = {c.lower, c.upper};
+                    std::fprintf(stderr, "%s starts at 0: bounds [%g, %g] %s from the catalogue effect %s\n", path.c_str(),
+                                 c.lower, c.upper, model.parameterByPath(path).dimension.c_str(), c.name.c_str());
+                    break;
+                }
+        }
         const std::vector<calibrate::CalibrationParameter> params = calibrate::makeParameters(model, param_paths, bounds);
         const ChannelTable table = readChannelTable(defaultChannelTablePath());
 
@@ -249,6 +265,11 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "fitting %zu parameters to %zu tests (Ctrl-C stops and keeps the best so far)\n",
                      params.size(), tests.size());
         const calibrate::CalibrationResult r = calibrate::fitParameters(params, blocks, co);
+        if (!r.failure.empty())  // no fitted model: the start values would look like a result
+            throw Error("the fit failed after " + std::to_string(r.iterations) + " iterations: " + r.failure);
+        if (!r.converged && !r.stopped)
+            std::fprintf(stderr, "thorlx-calibrate: warning: not converged within %d iterations (%s); the result is the "
+                                 "best reached\n", r.iterations, r.termination.c_str());
         std::vector<double> fitted;
         for (const auto& p : r.params) fitted.push_back(p.value);
 
@@ -304,7 +325,7 @@ int main(int argc, char** argv) {
                         {"iso_before", isoOf(before)}, {"iso_after", isoOf(after)},
                         {"cost_before", r.cost_before}, {"cost_after", r.cost_after}, {"iterations", r.iterations},
                         {"simulations", r.evaluations}, {"effective_samples", r.effective_samples},
-                        {"wall_s", r.wall_s}, {"stopped_by_user", r.stopped}, {"termination", r.termination}};
+                        {"wall_s", r.wall_s}, {"stopped_by_user", r.stopped}, {"converged", r.converged}, {"termination", r.termination}};
         folder.write("calibration.json", j.dump(2) + "\n");
         folder.commit();
 

@@ -2,16 +2,20 @@
 
 #include <algorithm>
 #include <cmath>
-#include <mutex>
 #include <filesystem>
 #include <fstream>
+#include <memory>
+#include <mutex>
 #include <random>
 
 #include <gtest/gtest.h>
 
 #include "thorlx/calibrate/calibrator.h"
 #include "thorlx/calibrate/model_file_writer.h"
+#include "thorlx/calibrate/test_residual.h"
+#include "thorlx/compare/measurement_set.h"
 #include "thorlx/error.h"
+#include "thorlx/io/iso_mme.h"
 
 using namespace thorlx;
 using namespace thorlx::calibrate;
@@ -71,6 +75,50 @@ TEST(Calibrator, ReportsAParameterTheDataCannotSee) {
     EXPECT_TRUE(r.params[0].identifiable) << r.params[0].verdict;
     EXPECT_FALSE(r.params[1].identifiable);
     EXPECT_NE(r.params[1].verdict.find("do not respond"), std::string::npos) << r.params[1].verdict;
+}
+
+// A model resolved to 1e-6 (as a simulation is, to its integration error): at x = 0
+// Ceres' relative step would be sqrt(eps), below that resolution, and the fit would
+// see no slope. Started from 0 it must still find b.
+TEST(Calibrator, FitsAParameterStartingAtZero) {
+    ToyBlock block([](const std::vector<double>& v, double t) { return std::round((v[0] * t + v[1]) * 1e6) / 1e6; },
+                   {2.0, 0.3}, 0.01);
+    CalibrationParameter b{"b", 0.0, -1.0, 1.0, 2.0, "1"};  // scale: the width of its bounds
+    const CalibrationResult r = fitParameters({param("a", 1.5), b}, {&block}, {});
+    ASSERT_TRUE(r.failure.empty()) << r.failure;
+    EXPECT_NEAR(r.params[1].value, 0.3, 0.01) << r.termination;
+    EXPECT_TRUE(r.params[1].identifiable) << r.params[1].verdict;
+}
+
+TEST(Calibrator, AFitNoParameterReachesIsAFailureWithItsCause) {
+    ToyBlock block([](const std::vector<double>&, double t) { return std::sin(t); }, {1.0}, 0.01);
+    const CalibrationResult r = fitParameters({param("ignored", 1.0)}, {&block}, {});
+    EXPECT_NE(r.failure.find("do not respond to any"), std::string::npos) << r.failure;
+}
+
+// The bundled Achilles tests hide 150 N of hysteresis (data/measurements/make_measurements.sh): the
+// model's hysteresis_force is 0, and the fit from 0 within the catalogue's [0, 1000] N finds it.
+TEST(Calibrator, FitsTheHiddenAchillesHysteresisFromZero) {
+    const std::string src = THORLX_SOURCE_DIR;
+    const ModelDescription m = readModelFile(src + "/models/thorlx_left.urdf");
+    ASSERT_EQ(m.parameterByPath("achilles_cable.hysteresis_force").value, 0.0);
+    const ChannelTable table = readChannelTable(src + "/data/channels/thorlx_channels.csv");
+    const auto params = makeParameters(m, {"achilles_cable.hysteresis_force"}, {{"achilles_cable.hysteresis_force", {0, 1000}}});
+    EXPECT_EQ(params[0].scale, 1000);
+    std::vector<std::unique_ptr<TestResidual>> tests;
+    std::vector<const ResidualBlock*> blocks;
+    for (const char* t : {"achilles1", "achilles2"}) {
+        tests.push_back(std::make_unique<TestResidual>(m, readScenarioFile(src + "/data/scenarios/" + std::string(t) + ".json"),
+                                                       compare::readMeasurementSet(src + "/data/measurements/" + t), params,
+                                                       table));
+        blocks.push_back(tests.back().get());
+    }
+    CalibrationOptions o;
+    o.max_iterations = 15;
+    const CalibrationResult r = fitParameters(params, blocks, o);
+    ASSERT_TRUE(r.failure.empty()) << r.failure;
+    EXPECT_NEAR(r.params[0].value, 150, 15) << r.termination;
+    EXPECT_LT(r.cost_after, 0.5 * r.cost_before);
 }
 
 TEST(Calibrator, ReportsACollinearPair) {
@@ -172,10 +220,6 @@ TEST(ModelFileWriter, AppendsAddedElementsAtTheirFittedValues) {
     fe.name = "achilles_cable";
     EXPECT_THROW(writeModelFileWithUpdates(in, {}, out, {fe}), Error);
 }
-
-#include "thorlx/calibrate/test_residual.h"
-#include "thorlx/compare/measurement_set.h"
-#include "thorlx/io/iso_mme.h"
 
 TEST(TestResidual, ATestWithNoChannelInCommonIsAClearError) {
     const std::string src = THORLX_SOURCE_DIR;

@@ -4,14 +4,17 @@
 // dV/dt is a central difference along the state's own motion (q, z), so this
 // checks each element's force against its own energy function.
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
 #include <gtest/gtest.h>
 
+#include "thorlx/channel_table.h"
 #include "thorlx/forces/force_element.h"
 #include "thorlx/leg.h"
 #include "thorlx/scenario.h"
+#include "thorlx/simulation.h"
 
 using namespace SimTK;
 
@@ -83,6 +86,28 @@ TEST(ForceElements, PowerBalancesWithAchillesHysteresis) {
     checkScenario("achilles3", true, 0.004, {{"achilles_cable.hysteresis_force", 150.0}});
     checkScenario("achilles3", true, 0.030, {{"achilles_cable.hysteresis_force", 150.0}});  // unloading
 }
+// A 1 N hysteresis is a stiff state (s |de/dt| / Fh ~ 1e5 /s): the calibration's fixed
+// step of 0.1 ms is far too long for it. The run must still finish with a bounded
+// force and a balanced ledger, not turn non-finite (as it did, failing a fit from 0).
+TEST(ForceElements, AStiffAchillesHysteresisStaysBoundedOnAFixedStep) {
+    thorlx::Scenario sc = thorlx::readScenarioFile(std::string(THORLX_SOURCE_DIR) + "/data/scenarios/achilles1.json");
+    sc.solver = thorlx::SolverOptions{"rk3", 1e-6, 1e-4, 0};
+    const thorlx::ChannelTable table = thorlx::readChannelTable(std::string(THORLX_SOURCE_DIR) + "/data/channels/thorlx_channels.csv");
+    const thorlx::RunResult off = thorlx::runScenario(sc, table);
+    sc.leg.parameters["achilles_cable.hysteresis_force"] = 1.0;
+    const thorlx::RunResult on = thorlx::runScenario(sc, table);
+    ASSERT_TRUE(on.completed);
+    EXPECT_LT(on.energy_error, 1e-3);
+    const thorlx::Channel* a_off = off.channels.find("11ACHILE00THFOR0");
+    const thorlx::Channel* a_on = on.channels.find("11ACHILE00THFOR0");
+    ASSERT_TRUE(a_off && a_on);
+    double peak_off = 0, peak_on = 0;
+    for (double v : a_off->values) peak_off = std::max(peak_off, std::abs(v));
+    for (double v : a_on->values) peak_on = std::max(peak_on, std::abs(v));
+    EXPECT_GT(peak_off, 100);                      // the cable is loaded
+    EXPECT_NEAR(peak_on, peak_off, 0.05 * peak_off);  // 1 N of hysteresis changes little
+}
+
 TEST(ForceElements, PowerBalancesWithTheCatalogueEffectsOn) {
     const std::map<std::string, double> on = {
         {"achilles_cable.capstan_friction", 0.3},  {"ankle_dorsi_friction.coulomb", 2.0},

@@ -238,3 +238,28 @@ TEST(ToolOutputs, ThorlxCalibrateDiagnoseAndMonitorLeaveTheFolderAsItWas) {
     releaseLock(m);
     expectUntouched(m, t.path, "monitor, second writer");
 }
+
+// A fit that cannot be a result exits 1 with its cause and writes nothing; a parameter
+// starting at 0 is fitted (the bundled Achilles tests hide 150 N of hysteresis, and the
+// model's hysteresis_force is 0: the catalogue's range gives its scale).
+TEST(ToolOutputs, ThorlxCalibrateNeverPassesOffAFailedFitAndFitsFromZero) {
+    TempDir t;
+    const std::string model = q(kSource + "/models/thorlx_left.urdf");
+    Prepared p = prepared(t.path, "cal_out");
+    // The tibia skin's scale while its model option is off: nothing responds to it.
+    ToolRun r = run(t.path, q(THORLX_CALIBRATE_EXE) + " --model " + model + " --measurements " +
+                                q(kSource + "/data/measurements/heel2") + " --params tibia_skin.force_scale --out " + q(p.out));
+    EXPECT_EQ(r.status, 1) << r.err;
+    EXPECT_NE(r.err.find("the fit failed"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("do not respond"), std::string::npos) << r.err;
+    expectUntouched(p, t.path, "calibrate, failed fit");
+
+    const fs::path out = t.path / "fit";
+    r = run(t.path, q(THORLX_CALIBRATE_EXE) + " --model " + model + " --measurements " +
+                        q(kSource + "/data/measurements/achilles1") + " --params achilles_cable.hysteresis_force --out " + q(out));
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.err.find("starts at 0: bounds [0, 1000] N from the catalogue effect achilles_hysteresis"), std::string::npos)
+        << r.err;
+    const nlohmann::json j = nlohmann::json::parse(readText(out / "calibration.json"));
+    EXPECT_NEAR(j["params"]["achilles_cable.hysteresis_force"]["value"].get<double>(), 150, 15) << j.dump(2);
+}

@@ -34,12 +34,20 @@ struct RecentEvaluations {
     std::size_t next = 0;
 };
 
+// Why the last failed evaluation failed, for the message of a failed fit.
+struct LastError {
+    std::mutex mutex;
+    std::string text;
+};
+
 // Ceres sees scaled parameters; this functor maps them to SI and runs the block.
 struct BlockFunctor {
     const ResidualBlock* block;
     const std::vector<CalibrationParameter>* params;
+    const std::vector<double>* shift;  // x = value / scale + shift
     std::atomic<long>* evaluations;
     RecentEvaluations* recent;
+    LastError* last_error;
 
     bool operator()(double const* const* x, double* residuals) const {
         const std::size_t n = params->size(), m = std::size_t(block->size());
@@ -52,13 +60,15 @@ struct BlockFunctor {
                 }
         }
         std::vector<double> v(n);
-        for (std::size_t i = 0; i < n; ++i) v[i] = x[0][i] * (*params)[i].scale;
+        for (std::size_t i = 0; i < n; ++i) v[i] = (x[0][i] - (*shift)[i]) * (*params)[i].scale;
         ++*evaluations;
         bool ok = false;
         try {
             ok = block->evaluate(v, residuals);
-        } catch (const std::exception&) {
+        } catch (const std::exception& e) {
             ok = false;  // e.g. a probe outside a parameter's valid range: Ceres steps back
+            std::lock_guard<std::mutex> lock(last_error->mutex);
+            last_error->text = block->name() + ": " + e.what();
         }
         std::lock_guard<std::mutex> lock(recent->mutex);
         RecentEvaluations::Entry& e = recent->ring[recent->next];
@@ -73,13 +83,13 @@ struct BlockFunctor {
 class Progress : public ceres::IterationCallback {
 public:
     Progress(const CalibrationOptions& o, std::chrono::steady_clock::time_point t0, bool* stopped,
-             const std::vector<double>* x, const std::vector<CalibrationParameter>* params)
-        : o_(o), t0_(t0), stopped_(stopped), x_(x), params_(params) {}
+             const std::vector<double>* x, const std::vector<double>* shift, const std::vector<CalibrationParameter>* params)
+        : o_(o), t0_(t0), stopped_(stopped), x_(x), shift_(shift), params_(params) {}
     ceres::CallbackReturnType operator()(const ceres::IterationSummary& s) override {
         const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
         if (o_.progress) {
             std::vector<double> v(x_->size());
-            for (std::size_t i = 0; i < v.size(); ++i) v[i] = (*x_)[i] * (*params_)[i].scale;
+            for (std::size_t i = 0; i < v.size(); ++i) v[i] = ((*x_)[i] - (*shift_)[i]) * (*params_)[i].scale;
             o_.progress(s.iteration, s.cost, el, v);
         }
         if (o_.stop && o_.stop->load()) {
@@ -94,6 +104,7 @@ private:
     std::chrono::steady_clock::time_point t0_;
     bool* stopped_;
     const std::vector<double>* x_;
+    const std::vector<double>* shift_;
     const std::vector<CalibrationParameter>* params_;
 };
 
@@ -143,10 +154,17 @@ CalibrationResult fitParameters(const std::vector<CalibrationParameter>& params,
             throw Error("calibrate: parameter '" + q.path + "': start, scale and bounds must be finite numbers (scale != 0, lower <= upper)");
     const auto t0 = std::chrono::steady_clock::now();
     const int p = int(params.size());
-    std::vector<double> x(p);
-    for (int i = 0; i < p; ++i) x[i] = params[i].start / params[i].scale;
+    // x = value / scale, but x = 1 + value / scale for a parameter starting at 0:
+    // Ceres' difference step is relative to |x| (sqrt(eps) at x = 0, far below a
+    // simulation's resolution), so the start must sit at |x| ~ 1.
+    std::vector<double> x(p), shift(p, 0.0);
+    for (int i = 0; i < p; ++i) {
+        if (params[i].start == 0) shift[i] = 1;
+        x[i] = params[i].start / params[i].scale + shift[i];
+    }
 
     std::atomic<long> evaluations{0};
+    LastError last_error;
     std::vector<RecentEvaluations> recent(blocks.size());
     for (RecentEvaluations& r : recent) r.ring.resize(2 * (std::size_t(p) + 1));  // two Jacobians' points
     // Two problems over the same x: the iterations differentiate forward (p + 1
@@ -160,7 +178,7 @@ CalibrationResult fitParameters(const std::vector<CalibrationParameter>& params,
         for (std::size_t k = 0; k < blocks.size(); ++k) {
             const ResidualBlock* b = blocks[k];
             auto* cost = new ceres::DynamicNumericDiffCostFunction<BlockFunctor, method>(
-                new BlockFunctor{b, &params, &evaluations, &recent[k]}, ceres::TAKE_OWNERSHIP, nd);
+                new BlockFunctor{b, &params, &shift, &evaluations, &recent[k], &last_error}, ceres::TAKE_OWNERSHIP, nd);
             cost->AddParameterBlock(p);
             cost->SetNumResiduals(b->size());
             ceres::LossFunction* loss = nullptr;
@@ -169,7 +187,7 @@ CalibrationResult fitParameters(const std::vector<CalibrationParameter>& params,
             problem.AddResidualBlock(cost, loss, x.data());
         }
         for (int i = 0; i < p; ++i) {
-            const double a = params[i].lower / params[i].scale, b = params[i].upper / params[i].scale;
+            const double a = params[i].lower / params[i].scale + shift[i], b = params[i].upper / params[i].scale + shift[i];
             problem.SetParameterLowerBound(x.data(), i, std::min(a, b));
             problem.SetParameterUpperBound(x.data(), i, std::max(a, b));
         }
@@ -199,14 +217,18 @@ CalibrationResult fitParameters(const std::vector<CalibrationParameter>& params,
     so.function_tolerance = o.function_tolerance;
     so.minimizer_progress_to_stdout = false;
     so.logging_type = ceres::SILENT;
-    Progress cb(o, t0, &res.stopped, &x, &params);
+    Progress cb(o, t0, &res.stopped, &x, &shift, &params);
     so.callbacks.push_back(&cb);
     so.update_state_every_iteration = true;  // the callback sees (and Ctrl-C keeps) the current parameters
     ceres::Solver::Summary summary;
     ceres::Solve(so, &problem, &summary);
     res.termination = summary.BriefReport();
-    res.iterations = int(summary.iterations.size()) - 1;
+    res.iterations = std::max(0, int(summary.iterations.size()) - 1);
     res.cost_after = summary.final_cost;
+    res.converged = summary.termination_type == ceres::CONVERGENCE;
+    if (summary.termination_type == ceres::FAILURE || summary.termination_type == ceres::USER_FAILURE)
+        res.failure = "Ceres ended in " + std::string(ceres::TerminationTypeToString(summary.termination_type)) + ": " +
+                      summary.message + (last_error.text.empty() ? "" : " (the last failed simulation: " + last_error.text + ")");
 
     // Uncertainty from the Jacobian at the optimum (dense: p is small).
     double cost1 = 0;
@@ -229,6 +251,9 @@ CalibrationResult fitParameters(const std::vector<CalibrationParameter>& params,
     for (int i = 0; i < p; ++i)
         if (norms(i) > tiny) seen.push_back(i);
     const int q = int(seen.size());
+    if (q == 0 && res.failure.empty())
+        res.failure = ok ? "the data do not respond to any of the parameters (is an option they need off?)"
+                         : "the model cannot be evaluated around the result";
     Eigen::MatrixXd Js(n, q);
     for (int k = 0; k < q; ++k) Js.col(k) = J.col(seen[k]);
     const Eigen::MatrixXd JtJ = Js.transpose() * Js;
@@ -263,7 +288,7 @@ CalibrationResult fitParameters(const std::vector<CalibrationParameter>& params,
     for (int i = 0; i < p; ++i) {
         ParameterResult pr;
         pr.parameter = params[i];
-        pr.value = x[i] * params[i].scale;
+        pr.value = (x[i] - shift[i]) * params[i].scale;
         pr.stderr_si = std::isfinite(C(i, i)) ? std::sqrt(C(i, i)) * params[i].scale : kNaN;
         pr.collinearity = collinearity[i];
         const double rel = std::abs(pr.value) > 0 ? pr.stderr_si / std::abs(pr.value) : kNaN;

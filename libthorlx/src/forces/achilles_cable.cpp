@@ -22,12 +22,20 @@ void AchillesCable::realizeTopology(State& s) const {
 
 Real AchillesCable::getHysteresisForce(const State& s) const { return s.getZ(forces_.getMySubsystemIndex())[z_]; }
 
+// The Dahl law keeps |h| <= Fh; only a step too long for its stiffness s |de/dt| / Fh
+// (a fixed step and a small Fh) can push the state beyond. The law then acts on h
+// clamped to [-Fh, Fh]: the state stops outside (no rate outward) and the force stays
+// bounded, where the raw law would run away. Inside the bounds it is the Dahl law unchanged.
+Real AchillesCable::boundedHysteresis(Real h) const {
+    return std::clamp(h, -p_.hysteresis_force, p_.hysteresis_force);
+}
+
 Real AchillesCable::hysteresisRate(Real e, Real edot, Real h) const {
     if (p_.hysteresis_force == 0) return 0;
-    const Real k = p_.hysteresis_stiffness;
-    if (e <= 0) return -k * std::abs(edot) * h / p_.hysteresis_force;  // relaxes toward 0 while slack
+    const Real k = p_.hysteresis_stiffness, hb = boundedHysteresis(h);
+    if (e <= 0) return -k * std::abs(edot) * hb / p_.hysteresis_force;  // relaxes toward 0 while slack
     const Real sgn = edot > 0 ? 1 : (edot < 0 ? -1 : 0);
-    return k * edot * (1 - h / p_.hysteresis_force * sgn);
+    return k * edot * (1 - hb / p_.hysteresis_force * sgn);
 }
 
 void AchillesCable::realizeAcceleration(const State& s) const {
@@ -68,7 +76,7 @@ Real AchillesCable::elasticTension(Real e) const {
 
 Real AchillesCable::tension(Real e, Real edot, Real h) const {
     if (e <= 0) return 0;
-    return std::max(Real(0), elasticTension(e) + p_.damping * edot + h);
+    return std::max(Real(0), elasticTension(e) + p_.damping * edot + boundedHysteresis(h));
 }
 
 Real AchillesCable::getTension(const State& s) const {

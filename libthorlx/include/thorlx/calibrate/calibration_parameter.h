@@ -24,8 +24,9 @@ struct CalibrationParameter {
 /// Builds the parameters at `paths` ("element.param", in order) from the model:
 /// start = the file's value; bounds from `bounds` (path -> [lower, upper], SI) or,
 /// by default, [start/2, 2 start] for a positive start ([2 start, start/2] for a
-/// negative one) and [-1, 1] x scale for a zero start; scale = |start|, or the
-/// width of the bounds when start is 0. Throws thorlx::Error for an unknown name
+/// negative one); a zero start has no size to scale by and needs its bounds given
+/// (an error otherwise). scale = |start|, or the width of the bounds when start is 0
+/// (the fit then sees x = 1 + value / scale, calibrator.h). Throws thorlx::Error for an unknown name
 /// (listing the file's parameters), a duplicate, or bounds that exclude the start;
 /// the errors begin with `source`, where the names came from (e.g. an option, "--params").
 std::vector<CalibrationParameter> makeParameters(const ModelDescription& model, const std::vector<std::string>& paths,

@@ -4,7 +4,9 @@
 /// a simulation in the loop, and honest uncertainty.
 ///
 /// One residual block per test, evaluated in parallel; numeric differences on
-/// the scaled parameters x = value / scale (forward in the iterations, central at
+/// the scaled parameters x = value / scale (x = 1 + value / scale for a parameter
+/// starting at 0, so that the relative difference step is relative_step x scale,
+/// not sqrt(eps)) (forward in the iterations, central at
 /// the optimum: CalibrationOptions::iteration_differences). Simulations in the
 /// loop must be smooth in the parameters: use a fixed integrator step (or an
 /// accuracy far tighter than the difference step).
@@ -97,6 +99,11 @@ struct CalibrationResult {
     double wall_s = 0;
     bool stopped = false;                          ///< by the user (Ctrl-C)
     std::string termination;                       ///< Ceres' message
+    bool converged = false;                        ///< Ceres reached a tolerance (not the iteration limit)
+    /// Why the fit failed, empty when it did not: Ceres' FAILURE or USER_FAILURE (every
+    /// step refused, e.g. simulations failing around the start), or no parameter the
+    /// data respond to. A failed fit's parameters are not a result.
+    std::string failure;
     /// At the optimum: the stacked residuals of all blocks (block order) and the
     /// Jacobian with respect to the SI values, column-major (n x p); what a
     /// diagnosis projects candidate effects against.

@@ -14,7 +14,9 @@
 /// h is the canister's hysteresis (foam and neoprene), a Dahl element with one
 /// state: dh/dt = s de/dt (1 - (h/Fh) sgn(de/dt)), so |h| <= Fh and the loop is
 /// rate-independent; it relaxes at the same rate toward 0 while the cable is
-/// slack. Stored h^2/(2 s); dissipated |de/dt| h^2 / Fh. Fh = 0 (the default)
+/// slack. (A step too long for the state's stiffness s |de/dt| / Fh could push h past
+/// Fh: the law acts on h clamped to [-Fh, Fh], so it stays bounded.)
+/// Stored h^2/(2 s); dissipated |de/dt| h^2 / Fh. Fh = 0 (the default)
 /// turns it off and leaves the base law bit for bit (h stays exactly 0).
 /// Forces: T along the cable at the heel post on the foot, the opposite on the
 /// tibia at the coincident point (exact for a frictionless pulley and canister on
@@ -94,6 +96,7 @@ private:
     SimTK::Real rate(const SimTK::State& s, const Snapshot& snap) const;
     SimTK::Real tension(SimTK::Real e, SimTK::Real edot, SimTK::Real h) const;
     SimTK::Real hysteresisRate(SimTK::Real e, SimTK::Real edot, SimTK::Real h) const;
+    SimTK::Real boundedHysteresis(SimTK::Real h) const;  // h clamped to [-Fh, Fh]
     SimTK::Real heelTension(SimTK::Real T, SimTK::Real edot, SimTK::Real wrap) const;
     const SimTK::GeneralForceSubsystem& forces_;
     mutable SimTK::ZIndex z_;  // the hysteresis force h, set at topology realization

@@ -27,7 +27,12 @@ set_target_properties(thorlx_fmu PROPERTIES
   C_VISIBILITY_PRESET hidden CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
   BUILD_WITH_INSTALL_RPATH ON INSTALL_RPATH "$ORIGIN"
   LINK_DEPENDS ${THORLX_FMU_SRC}/thorlx_fmu.map)
-target_link_options(thorlx_fmu PRIVATE -Wl,--version-script=${THORLX_FMU_SRC}/thorlx_fmu.map -Wl,--no-undefined)
+target_link_options(thorlx_fmu PRIVATE -Wl,--version-script=${THORLX_FMU_SRC}/thorlx_fmu.map)
+# Every symbol resolved at link time -- except in a clang sanitizer build, where the
+# sanitizer runtime lives in the executable that loads the FMU, not in the FMU.
+if(NOT (THORLX_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang"))
+  target_link_options(thorlx_fmu PRIVATE -Wl,--no-undefined)
+endif()
 
 set(THORLX_FMU_FILE ${PROJECT_BINARY_DIR}/fmu/thorlx_leg.fmu CACHE INTERNAL "the packaged FMU")
 set(THORLX_FMU_DIR ${PROJECT_BINARY_DIR}/fmu/thorlx_leg CACHE INTERNAL "the FMU's unpacked tree")
