@@ -18,3 +18,5 @@ add_dependencies(test_compare_tool thorlx-compare)
 # Benchmark, not a test: the whole per-channel comparison of 20 channels x 1200 samples.
 add_executable(compare_benchmark compare/compare_benchmark.cpp)
 target_link_libraries(compare_benchmark PRIVATE thorlx::thorlx)
+# The Tibia Index and the peaks labs report.
+thorlx_add_test(test_compare_injury_criteria compare/injury_criteria_test.cpp)

@@ -88,7 +88,17 @@ std::string comparisonJson(const Comparison& c, int indent) {
     for (const TestComparison& t : c.tests) {
         json channels = json::array();
         for (const ChannelComparison& ch : t.channels) channels.push_back(channelJson(ch));
+        json criteria = json::array();
+        for (const CriterionComparison& k : t.criteria) {
+            json e = {{"id", k.id}, {"name", k.name}, {"unit", k.unit}, {"how", k.how}, {"channels", k.channels},
+                      {"available", k.available}, {"note", k.note}};
+            if (k.available)
+                e.update({{"test", num(k.test)}, {"model", num(k.model)}, {"error_percent", num(k.error_percent)},
+                          {"test_time_s", num(k.test_time)}, {"model_time_s", num(k.model_time)}, {"cfc", k.cfc}});
+            criteria.push_back(e);
+        }
         tests.push_back({{"test", t.test},
+                         {"criteria", criteria},
                          {"weight", num(t.weight)},
                          {"iso_total", num(t.iso_total)},
                          {"cora_total", num(t.cora_total)},

@@ -431,6 +431,36 @@ std::string channelJson(const TestComparison& t, const ChannelComparison& ch, st
 }
 
 /// The progress points as JSON (cost null where it cannot go on a log axis).
+// The injury criteria of every test, measurement against model: what a lab decides with.
+std::string criteriaSection(const Comparison& c) {
+    bool any = false;
+    for (const TestComparison& t : c.tests) any = any || !t.criteria.empty();
+    if (!any) return "";
+    std::string h = "<section class=\"criteria\" id=\"criteria\">\n<h2>Injury criteria</h2>\n<p class=\"note\">The "
+                    "Tibia Index and the peaks labs report, from the measurement and from the model on the compared "
+                    "curves (the filter class is the comparison&rsquo;s; Euro NCAP computes the Tibia Index from CFC 600 "
+                    "loads). Error: 100 (model &minus; measured) / |measured|.</p>\n";
+    h += "<table class=\"list\"><tr><th>test</th><th>criterion</th><th class=\"num\">measured</th><th class=\"num\">"
+         "model</th><th class=\"num\">error %</th><th>at (measured / model)</th><th>from</th></tr>\n";
+    for (const TestComparison& t : c.tests)
+        for (const CriterionComparison& k : t.criteria) {
+            const std::string unit = k.unit == "1" ? "" : " " + htmlEscape(k.unit);
+            h += "<tr><td>" + htmlEscape(t.test) + "</td><td>" + htmlEscape(k.name) + "</td>";
+            if (!k.available) {
+                h += "<td colspan=\"4\" class=\"note\">" + htmlEscape(k.note) + "</td><td><code>" + htmlEscape(k.channels) +
+                     "</code></td></tr>\n";
+                continue;
+            }
+            const double e = k.error_percent;
+            const std::string grade = !std::isfinite(e) ? "" : std::abs(e) <= 10 ? "grade-good" : std::abs(e) <= 25 ? "grade-fair" : "grade-poor";
+            h += "<td class=\"num\">" + general(k.test) + unit + "</td><td class=\"num\">" + general(k.model) + unit +
+                 "</td><td class=\"num " + grade + "\">" + (std::isfinite(e) ? signedFixed(e, 1) : "&ndash;") +
+                 "</td><td>" + fixed(1e3 * k.test_time, 1) + " / " + fixed(1e3 * k.model_time, 1) + " ms</td><td><code>" +
+                 htmlEscape(k.channels) + "</code>" + (k.cfc > 0 ? ", CFC " + std::to_string(k.cfc) : "") + "</td></tr>\n";
+        }
+    return h + "</table>\n</section>\n";
+}
+
 std::string progressJson(const std::vector<Comparison::ProgressPoint>& progress) {
     std::string o = "[";
     for (std::size_t i = 0; i < progress.size(); ++i) {
@@ -783,6 +813,7 @@ std::string buildPage(const Comparison& c, const HtmlReportOptions& o, const std
              (unrated.empty() ? "&ndash;" : unrated) + "</td></tr>\n";
     }
     h += "</table>\n</div></header>\n<main>\n";
+    h += criteriaSection(c);
     if (!c.progress.empty()) h += progressSection(c.progress);
 
     // ---- where it fails

@@ -16,6 +16,7 @@ list(APPEND THORLX_SOURCES
   src/compare/simulation_data.cpp
   src/compare/test_comparison.cpp
   src/compare/totals.cpp
+  src/compare/injury_criteria.cpp
   src/compare/comparison_json.cpp
   src/compare/plain_csv.cpp
   src/compare/processed_curves.cpp)

@@ -1,5 +1,7 @@
 #include "thorlx/compare/test_comparison.h"
 
+#include <map>
+
 #include "thorlx/compare/channel_matching.h"
 #include "thorlx/compare/processing.h"
 #include "thorlx/compare/residuals.h"
@@ -72,7 +74,11 @@ TestComparison compareTest(const MeasurementSet& m, const SimulationData& sim, c
     tc.sim_onset = z.sim_onset;
     tc.time_shift = z.shift;
 
-    // 4., 5. Common base, rating, residuals.
+    // 4., 5. Common base, rating, residuals; every channel's curves (the unrated
+    // too: a constant Mx still enters the Tibia Index) kept for the criteria.
+    std::map<std::string, CriterionCurves::Pair> criterion_pairs;
+    CriterionCurves criterion_curves;
+    std::string side;
     for (Work& w : work) {
         ChannelComparison c;
         c.iso_code = w.mc->measured_code;
@@ -90,6 +96,13 @@ TestComparison compareTest(const MeasurementSet& m, const SimulationData& sim, c
         c.dt = cc.base.dt;
         c.test = std::move(cc.test);
         c.sim = std::move(cc.sim);
+        if (o.rate) {
+            criterion_pairs[matchKey(c.iso_code)] = {c.test, c.sim, c.cfc};
+            criterion_curves.t0 = c.t0;
+            criterion_curves.dt = c.dt;
+            const std::string fine1 = c.iso_code.size() == 16 ? c.iso_code.substr(6, 2) : "";
+            if (side.empty() && (fine1 == "LE" || fine1 == "RI")) side = fine1;
+        }
         if (const std::string why = unratableReason(c.test, c.sim); !why.empty()) {
             tc.unrated_channels.push_back(c.iso_code + ": " + why);
             continue;
@@ -99,6 +112,13 @@ TestComparison compareTest(const MeasurementSet& m, const SimulationData& sim, c
             c.residuals = stateResiduals(c, S, sim.quantities);
         }
         tc.channels.push_back(std::move(c));
+    }
+    if (o.rate && !side.empty()) {
+        criterion_curves.find = [&](const std::string& k) -> const CriterionCurves::Pair* {
+            auto it = criterion_pairs.find(k);
+            return it == criterion_pairs.end() ? nullptr : &it->second;
+        };
+        tc.criteria = injuryCriteria(criterion_curves, side);
     }
     return tc;
 }

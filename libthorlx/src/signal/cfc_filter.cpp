@@ -120,4 +120,13 @@ void filterChannelSet(ChannelSet& set) {
     }
 }
 
+char cfcClassLetter(double cfc) {
+    if (cfc == 0) return '0';
+    if (cfc == 60) return 'D';
+    if (cfc == 180) return 'C';
+    if (cfc == 600) return 'B';
+    if (cfc == 1000) return 'A';
+    throw Error("CFC " + std::to_string(cfc) + " has no ISO filter class letter (0, 60, 180, 600 or 1000)");
+}
+
 }  // namespace thorlx::signal

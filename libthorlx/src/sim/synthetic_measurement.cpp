@@ -24,20 +24,10 @@ bool isInstrumentChannel(const Channel& c) {
     return false;
 }
 
-namespace {
-char classLetter(double cfc) {
-    if (cfc == 0) return '0';
-    if (cfc == 1000) return 'A';
-    if (cfc == 600) return 'B';
-    if (cfc == 180) return 'C';
-    if (cfc == 60) return 'D';
-    throw Error("synthetic measurement: CFC " + std::to_string(cfc) + " has no ISO class letter (use 60, 180, 600 or 1000)");
-}
-}  // namespace
 
 ChannelSet synthesizeMeasurement(const ChannelSet& sim, const SyntheticMeasurementOptions& o) {
     if (!(o.noise_fraction >= 0)) throw Error("synthetic measurement: noise_fraction must be >= 0");
-    const char letter = classLetter(o.cfc);
+    const char letter = signal::cfcClassLetter(o.cfc);
     std::mt19937_64 rng(o.seed);
     std::normal_distribution<double> normal(0.0, 1.0);
     // Round-off is not a signal: a channel whose peak is below 1e-6 of the

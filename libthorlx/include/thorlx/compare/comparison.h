@@ -10,6 +10,8 @@
 #include <utility>
 #include <vector>
 
+#include "thorlx/compare/injury_criteria.h"
+
 #include "thorlx/signal/iso18571.h"
 #include "thorlx/signal/metrics.h"
 
@@ -72,6 +74,9 @@ struct ChannelComparison {
 
 struct TestComparison {
     std::string test;             ///< scenario name
+    /// The injury criteria and peaks, measurement and model (injury_criteria.h);
+    /// empty when the comparison was not rated (CompareOptions::rate false).
+    std::vector<CriterionComparison> criteria;
     double weight = 1;            ///< the test's weight in the overall total
     std::vector<ChannelComparison> channels;
     double iso_total = 0;         ///< weighted mean of the channels' ISO 18571 overall rating

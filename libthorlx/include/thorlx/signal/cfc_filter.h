@@ -87,4 +87,9 @@ std::vector<double> filterCfc(const std::vector<double>& x, double dt_s, double 
 ///         names the channel.
 void filterChannelSet(ChannelSet& set);
 
+/// The ISO/TS 13499 filter-class letter of a channel filtered at `cfc` (the code's
+/// last character): '0' unfiltered, D 60, C 180, B 600, A 1000.
+/// @throws thorlx::Error for any other class.
+char cfcClassLetter(double cfc);
+
 }  // namespace thorlx::signal

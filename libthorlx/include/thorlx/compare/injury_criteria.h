@@ -1,0 +1,78 @@
+#pragma once
+/// @file injury_criteria.h
+/// The values a test lab decides with, for the measurement and for the model:
+/// the THOR-LX Tibia Index of the upper and lower tibia load cells and the peaks
+/// labs report (tibia Fz, ankle rotations, Achilles force, dorsi moment).
+///
+/// Tibia Index (Euro NCAP data acquisition and injury calculation protocol, as
+/// pyisomme 1.1 implements it; reference.md section 7):
+///   TI(t) = |M_R(t) / M_Rc| + |F_Z(t) / F_Zc|,  M_R = sqrt(Mx^2 + My^2)
+/// with Fz, Mx, My of one load cell, and the force term only while F_Z is
+/// compressive (J211: F_Z < 0); in tension it is 0. Critical values for THOR
+/// (the Hybrid III 50th's): M_Rc = 225 N m, F_Zc = 35.9 kN. The criterion is
+/// max_t TI(t). The protocol filters tibia loads at CFC 600; the criteria here are
+/// computed on the curves as compared (both sides at the comparison's filter
+/// class, the measurement's own where its codes give one), and each criterion
+/// says the class it was computed at.
+///
+/// ISO-MME codes of the Tibia Index channel: 11TIIN{S}{UP|LO}TH000{F}: main
+/// location TIIN, fine locations side and cell and TH (THOR), dimension 00
+/// (dimensionless), direction 0, filter class F of its inputs.
+///
+/// Units are SI, except the rotations, reported in degrees (as labs report them).
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace thorlx::compare {
+
+struct TibiaIndexLimits {
+    double moment = 225.0;    ///< M_Rc, N m
+    double force = 35.9e3;    ///< F_Zc, N
+    std::string source = "Euro NCAP THOR critical values (Hybrid III 50th): M_Rc 225 N m, F_Zc 35.9 kN";
+};
+
+/// TI(t) sample by sample from one load cell's Fz (N), Mx and My (N m), all on one
+/// time base. @throws thorlx::Error when the lengths differ or a limit is not positive.
+std::vector<double> tibiaIndex(const std::vector<double>& fz, const std::vector<double>& mx,
+                               const std::vector<double>& my, const TibiaIndexLimits& limits = {});
+
+/// The code of the Tibia Index channel of one cell: `side` "LE" or "RI", `cell` "UP"
+/// or "LO", `filter_class` the ISO filter letter of its inputs (e.g. 'D' for CFC 60).
+std::string tibiaIndexCode(const std::string& side, const std::string& cell, char filter_class);
+
+/// One criterion of one test: the measurement's value, the model's, and the model's error.
+struct CriterionComparison {
+    std::string id;            ///< e.g. "tibia_index_lower", "lower_tibia_fz"
+    std::string name;          ///< e.g. "Tibia Index, lower tibia"
+    std::string unit;          ///< "1", "N", "N*m", "deg"
+    std::string how;           ///< e.g. "max TI(t)", "minimum (peak compression, J211 -)"
+    std::string channels;      ///< the ISO codes it is computed from
+    int cfc = 0;               ///< the filter class the inputs were at (0: unfiltered)
+    bool available = false;    ///< false: `note` says why (a channel the measurement lacks)
+    double test = 0, model = 0;            ///< the criterion's value
+    double test_time = 0, model_time = 0;  ///< s, when it occurs (common time base)
+    double error_percent = 0;  ///< 100 (model - test) / |test|
+    std::string note;
+};
+
+/// Curves on one common time base by the measured-code key (compare::matchKey):
+/// the measurement's and the model's, and the filter class they were processed at.
+struct CriterionCurves {
+    double t0 = 0, dt = 1e-4;
+    struct Pair {
+        std::vector<double> test, sim;
+        int cfc = 0;
+    };
+    /// Finds the pair for an ISO code (any filter character); nullptr when absent.
+    std::function<const Pair*(const std::string& key)> find;
+};
+
+/// The criteria for one test with side `side` ("LE" or "RI"), in the order an engineer
+/// reads them: the Tibia Index (upper, lower), tibia Fz (upper, lower), Achilles force,
+/// dorsi moment, ankle rotations (X, Y, Z).
+std::vector<CriterionComparison> injuryCriteria(const CriterionCurves& curves, const std::string& side,
+                                                const TibiaIndexLimits& limits = {});
+
+}  // namespace thorlx::compare

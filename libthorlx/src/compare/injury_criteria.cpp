@@ -1,0 +1,149 @@
+#include "thorlx/compare/injury_criteria.h"
+
+#include <cmath>
+#include <cstddef>
+
+#include "thorlx/error.h"
+#include "thorlx/signal/cfc_filter.h"
+
+namespace thorlx::compare {
+
+std::vector<double> tibiaIndex(const std::vector<double>& fz, const std::vector<double>& mx,
+                               const std::vector<double>& my, const TibiaIndexLimits& limits) {
+    if (fz.size() != mx.size() || fz.size() != my.size())
+        throw Error("Tibia Index: Fz, Mx and My need one time base (got " + std::to_string(fz.size()) + ", " +
+                    std::to_string(mx.size()) + " and " + std::to_string(my.size()) + " samples)");
+    if (!(limits.moment > 0) || !(limits.force > 0))
+        throw Error("Tibia Index: the critical moment and force must be positive");
+    std::vector<double> ti(fz.size());
+    for (std::size_t i = 0; i < fz.size(); ++i) {
+        const double compression = fz[i] < 0 ? -fz[i] : 0.0;  // J211: F_Z < 0 in compression
+        ti[i] = std::hypot(mx[i], my[i]) / limits.moment + compression / limits.force;
+    }
+    return ti;
+}
+
+std::string tibiaIndexCode(const std::string& side, const std::string& cell, char filter_class) {
+    if ((side != "LE" && side != "RI") || (cell != "UP" && cell != "LO"))
+        throw Error("Tibia Index code: side must be LE or RI and cell UP or LO, got '" + side + "', '" + cell + "'");
+    return "11TIIN" + side + cell + "TH000" + std::string(1, filter_class);
+}
+
+namespace {
+
+struct Extreme {
+    double value = 0;
+    std::size_t index = 0;
+};
+
+enum class Pick { kMax, kMin, kLargestMagnitude };
+
+Extreme extreme(const std::vector<double>& x, Pick pick) {
+    Extreme e{x.empty() ? 0.0 : x[0], 0};
+    for (std::size_t i = 1; i < x.size(); ++i) {
+        const bool better = pick == Pick::kMax ? x[i] > e.value
+                            : pick == Pick::kMin ? x[i] < e.value
+                                                 : std::abs(x[i]) > std::abs(e.value);
+        if (better) e = {x[i], i};
+    }
+    return e;
+}
+
+void setValues(CriterionComparison& c, const std::vector<double>& test, const std::vector<double>& sim, Pick pick,
+               double scale, const CriterionCurves& curves) {
+    const Extreme a = extreme(test, pick), b = extreme(sim, pick);
+    c.available = true;
+    c.test = scale * a.value;
+    c.model = scale * b.value;
+    c.test_time = curves.t0 + curves.dt * double(a.index);
+    c.model_time = curves.t0 + curves.dt * double(b.index);
+    c.error_percent = c.test != 0 ? 100 * (c.model - c.test) / std::abs(c.test) : std::nan("");
+    if (c.test == 0) c.note = "the measured value is 0: no relative error";
+}
+
+// The pairs for `codes`, or nullptr with c.note naming the first the measurement lacks.
+std::vector<const CriterionCurves::Pair*> pairsFor(CriterionComparison& c, const std::vector<std::string>& codes,
+                                                   const CriterionCurves& curves) {
+    std::vector<const CriterionCurves::Pair*> out;
+    for (const std::string& k : codes) {
+        c.channels += (c.channels.empty() ? "" : " ") + k;
+        const CriterionCurves::Pair* p = curves.find ? curves.find(k) : nullptr;
+        if (!p && c.note.empty()) c.note = "not available: the comparison has no channel " + k;
+        out.push_back(p);
+    }
+    for (const auto* p : out)
+        if (!p) return {};
+    c.cfc = out.front()->cfc;
+    for (const auto* p : out)
+        if (p->cfc != c.cfc) {
+            c.note = "not available: its channels were filtered at different classes";
+            return {};
+        }
+    return out;
+}
+
+}  // namespace
+
+std::vector<CriterionComparison> injuryCriteria(const CriterionCurves& curves, const std::string& side,
+                                                const TibiaIndexLimits& limits) {
+    std::vector<CriterionComparison> out;
+    const std::string S = side;
+    // Channel keys: the code without its filter class (channel_matching.h).
+    auto key = [&](const std::string& main, const std::string& fine2, const std::string& dim_dir) {
+        return "11" + main + S + fine2 + "TH" + dim_dir;
+    };
+    for (const auto& [cell, label] : {std::pair<std::string, std::string>{"UP", "upper"}, {"LO", "lower"}}) {
+        CriterionComparison c;
+        c.id = "tibia_index_" + label;
+        c.name = "Tibia Index, " + label + " tibia";
+        c.unit = "1";
+        c.how = "max TI(t) = |M_R/M_Rc| + |F_Z/F_Zc| (F_Z term in compression only); " + limits.source;
+        const auto p = pairsFor(c, {key("TIBI", cell, "FOZ"), key("TIBI", cell, "MOX"), key("TIBI", cell, "MOY")}, curves);
+        if (!p.empty()) {
+            setValues(c, tibiaIndex(p[0]->test, p[1]->test, p[2]->test, limits),
+                      tibiaIndex(p[0]->sim, p[1]->sim, p[2]->sim, limits), Pick::kMax, 1.0, curves);
+            c.channels = tibiaIndexCode(S, cell, signal::cfcClassLetter(c.cfc)) + " from " + c.channels;
+        }
+        out.push_back(c);
+    }
+    for (const auto& [cell, label] : {std::pair<std::string, std::string>{"UP", "upper"}, {"LO", "lower"}}) {
+        CriterionComparison c;
+        c.id = label + "_tibia_fz";
+        c.name = "peak compression, " + label + " tibia Fz";
+        c.unit = "N";
+        c.how = "minimum Fz (J211: compression < 0)";
+        const auto p = pairsFor(c, {key("TIBI", cell, "FOZ")}, curves);
+        if (!p.empty()) setValues(c, p[0]->test, p[0]->sim, Pick::kMin, 1.0, curves);
+        out.push_back(c);
+    }
+    struct Peak {
+        const char *id, *name, *unit, *how, *main, *fine2, *dim_dir;
+        Pick pick;
+        double scale;
+    };
+    const double deg = 180.0 / M_PI;
+    const Peak peaks[] = {
+        {"achilles_force", "peak Achilles cable force", "N", "maximum tension", "ACHI", "00", "FOR", Pick::kMax, 1.0},
+        {"dorsi_moment", "peak dorsi/plantar moment (-My - Fx H)", "N*m", "largest magnitude, signed", "ANKL", "00", "MOY",
+         Pick::kLargestMagnitude, 1.0},
+        {"ankle_rotation_x", "peak ankle eversion/inversion rotation", "deg", "largest magnitude, signed", "ANKL", "00",
+         "ANX", Pick::kLargestMagnitude, deg},
+        {"ankle_rotation_y", "peak ankle dorsi/plantar rotation", "deg", "largest magnitude, signed", "ANKL", "00", "ANY",
+         Pick::kLargestMagnitude, deg},
+        {"ankle_rotation_z", "peak ankle internal/external rotation", "deg", "largest magnitude, signed", "ANKL", "00",
+         "ANZ", Pick::kLargestMagnitude, deg},
+    };
+    for (const Peak& k : peaks) {
+        CriterionComparison c;
+        c.id = k.id;
+        c.name = k.name;
+        c.unit = k.unit;
+        c.how = k.how;
+        const auto p = pairsFor(c, {key(k.main, k.fine2, k.dim_dir)}, curves);
+        if (!p.empty()) setValues(c, p[0]->test, p[0]->sim, k.pick, k.scale, curves);
+        out.push_back(c);
+    }
+    return out;
+}
+
+}  // namespace thorlx::compare

@@ -1,0 +1,135 @@
+// The Tibia Index and the peaks (issue 14): against a hand computation from the
+// formula on curves built here, and on Ball 1 against the measurement set itself.
+
+#include <cmath>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "thorlx/channel_table.h"
+#include "thorlx/compare/channel_matching.h"
+#include "thorlx/compare/injury_criteria.h"
+#include "thorlx/compare/measurement_set.h"
+#include "thorlx/compare/simulation_data.h"
+#include "thorlx/compare/test_comparison.h"
+#include "thorlx/error.h"
+#include "thorlx/scenario.h"
+#include "thorlx/simulation.h"
+
+using namespace thorlx;
+using namespace thorlx::compare;
+
+namespace {
+
+const CriterionComparison& byId(const std::vector<CriterionComparison>& v, const std::string& id) {
+    for (const auto& c : v)
+        if (c.id == id) return c;
+    throw Error("no criterion " + id);
+}
+
+}  // namespace
+
+// M_R = |(30, 40)| = 50 N m throughout; Fz a half sine of -7180 N at sample 50, then
+// +2000 N of tension. TI peaks at 50/225 + 7180/35900 = 0.42222 at sample 50, and in
+// tension only the moment term counts (0.2222, not 0.2222 + 2000/35900).
+TEST(TibiaIndex, IsTheFormulaSampleBySample) {
+    const int n = 200;
+    std::vector<double> fz(n), mx(n, 30.0), my(n, 40.0);
+    for (int i = 0; i < n; ++i) fz[i] = i <= 100 ? -7180 * std::sin(M_PI * i / 100.0) : 2000.0;
+    const std::vector<double> ti = tibiaIndex(fz, mx, my);
+    ASSERT_EQ(ti.size(), std::size_t(n));
+    EXPECT_NEAR(ti[50], 50.0 / 225 + 7180.0 / 35900, 1e-12);
+    EXPECT_NEAR(ti[150], 50.0 / 225, 1e-12);  // tension: no force term
+    EXPECT_NEAR(ti[0], 50.0 / 225, 1e-12);
+    for (int i = 0; i <= 100; ++i) EXPECT_NEAR(ti[i], 50.0 / 225 + std::abs(fz[i]) / 35900, 1e-12) << i;
+    // Other critical values are the caller's to give (e.g. the Revised Tibia Index's).
+    TibiaIndexLimits rti{240, 12e3, "test"};
+    EXPECT_NEAR(tibiaIndex(fz, mx, my, rti)[50], 50.0 / 240 + 7180.0 / 12e3, 1e-12);
+    EXPECT_THROW(tibiaIndex(fz, mx, std::vector<double>(3)), Error);
+    EXPECT_THROW(tibiaIndex(fz, mx, my, {0, 1, ""}), Error);
+    EXPECT_EQ(tibiaIndexCode("LE", "LO", 'D'), "11TIINLELOTH000D");
+    EXPECT_EQ(tibiaIndexCode("RI", "UP", 'B').size(), 16u);
+}
+
+// The criteria from curve pairs: values, times, errors, and what is missing said so.
+TEST(InjuryCriteria, FromCurvePairsWithTheModelsError) {
+    const int n = 101;
+    std::map<std::string, CriterionCurves::Pair> pairs;
+    auto put = [&](const std::string& key, auto test_of, auto sim_of) {
+        CriterionCurves::Pair p;
+        p.cfc = 600;
+        for (int i = 0; i < n; ++i) {
+            p.test.push_back(test_of(i));
+            p.sim.push_back(sim_of(i));
+        }
+        pairs[key] = p;
+    };
+    auto bump = [](double peak, int at) { return [=](int i) { return peak * std::exp(-0.01 * (i - at) * (i - at)); }; };
+    put("11TIBILELOTHFOZ", bump(-4000, 40), bump(-4400, 42));  // model 10 % more compression
+    put("11TIBILELOTHMOX", [](int) { return 0.0; }, [](int) { return 0.0; });
+    put("11TIBILELOTHMOY", bump(90, 40), bump(90, 42));
+    put("11ACHILE00THFOR", bump(1500, 60), bump(1200, 60));
+    put("11ANKLLE00THANY", bump(0.5, 30), bump(-0.6, 30));  // rad; the model's peak the other way
+    CriterionCurves curves;
+    curves.t0 = 0;
+    curves.dt = 1e-4;
+    curves.find = [&](const std::string& k) -> const CriterionCurves::Pair* {
+        auto it = pairs.find(k);
+        return it == pairs.end() ? nullptr : &it->second;
+    };
+    const std::vector<CriterionComparison> v = injuryCriteria(curves, "LE");
+    const CriterionComparison& ti = byId(v, "tibia_index_lower");
+    ASSERT_TRUE(ti.available) << ti.note;
+    EXPECT_NEAR(ti.test, 90.0 / 225 + 4000.0 / 35900, 1e-9);
+    EXPECT_NEAR(ti.model, 90.0 / 225 + 4400.0 / 35900, 1e-9);
+    EXPECT_NEAR(ti.error_percent, 100 * (ti.model - ti.test) / ti.test, 1e-9);
+    EXPECT_NEAR(ti.test_time, 40e-4, 1e-12);
+    EXPECT_NEAR(ti.model_time, 42e-4, 1e-12);
+    EXPECT_EQ(ti.cfc, 600);
+    EXPECT_NE(ti.channels.find("11TIINLELOTH000B"), std::string::npos) << ti.channels;
+    const CriterionComparison& fz = byId(v, "lower_tibia_fz");
+    EXPECT_DOUBLE_EQ(fz.test, -4000);
+    EXPECT_DOUBLE_EQ(fz.model, -4400);
+    EXPECT_NEAR(fz.error_percent, -10, 1e-9);  // 10 % more compression: -10 % in the J211 sign
+    EXPECT_NEAR(byId(v, "achilles_force").error_percent, -20, 1e-9);
+    const CriterionComparison& rot = byId(v, "ankle_rotation_y");
+    EXPECT_NEAR(rot.test, 0.5 * 180 / M_PI, 1e-9);
+    EXPECT_NEAR(rot.model, -0.6 * 180 / M_PI, 1e-9);
+    EXPECT_EQ(rot.unit, "deg");
+    // The upper cell and the other rotations are not in the pairs: not available, and why.
+    const CriterionComparison& up = byId(v, "tibia_index_upper");
+    EXPECT_FALSE(up.available);
+    EXPECT_NE(up.note.find("11TIBILEUPTHFOZ"), std::string::npos) << up.note;
+    EXPECT_FALSE(byId(v, "ankle_rotation_x").available);
+}
+
+// Ball 1: the lower Tibia Index the comparison reports equals the formula applied to
+// the measurement set's own Fz, Mx, My (CFC 60 as bundled), within what resampling
+// onto the common 10 kHz base moves a peak.
+TEST(InjuryCriteria, OnBall1MatchTheMeasurementSet) {
+    const std::string src = THORLX_SOURCE_DIR;
+    const ChannelTable table = readChannelTable(src + "/data/channels/thorlx_channels.csv");
+    const Scenario sc = readScenarioFile(src + "/data/scenarios/ball1.json");
+    const RunResult run = runScenario(sc, table);
+    const MeasurementSet m = readMeasurementSet(src + "/data/measurements/ball1");
+    const TestComparison tc = compareTest(m, simulationFromRun("ball1", sc.file, run));
+    const CriterionComparison& ti = byId(tc.criteria, "tibia_index_lower");
+    ASSERT_TRUE(ti.available) << ti.note;
+    EXPECT_EQ(ti.cfc, 60);
+    std::map<std::string, std::vector<double>> measured;
+    for (const MeasuredChannel& c : m.channels) measured[matchKey(c.measured_code)] = c.channel.values;
+    const std::vector<double> by_hand =
+        tibiaIndex(measured.at("11TIBILELOTHFOZ"), measured.at("11TIBILELOTHMOX"), measured.at("11TIBILELOTHMOY"));
+    double peak = 0;
+    for (double x : by_hand) peak = std::max(peak, x);
+    EXPECT_GT(peak, 0.05);  // a real load: Ball 1 loads the lower tibia
+    EXPECT_NEAR(ti.test, peak, 0.01 * peak);
+    EXPECT_TRUE(std::isfinite(ti.error_percent));
+    EXPECT_NEAR(ti.error_percent, 100 * (ti.model - ti.test) / ti.test, 1e-9);
+    // Every criterion is there, in the order an engineer reads them.
+    ASSERT_EQ(tc.criteria.size(), 9u);
+    EXPECT_EQ(tc.criteria[0].id, "tibia_index_upper");
+    EXPECT_EQ(tc.criteria[1].id, "tibia_index_lower");
+}
