@@ -1,8 +1,12 @@
-# Command-line tools: thin wrappers over the library.
+# Command-line tools: thin wrappers over the library, on one command-line layer.
+add_library(thorlx_cli STATIC common/command_line.cpp)
+target_include_directories(thorlx_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(thorlx_cli PUBLIC thorlx::thorlx)
+target_compile_definitions(thorlx_cli PRIVATE THORLX_VERSION="${PROJECT_VERSION}")
 foreach(app thorlx-sim thorlx-compare thorlx-synth thorlx-calibrate thorlx-diagnose thorlx-monitor)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${app}/main.cpp)
     add_executable(${app} ${app}/main.cpp)
-    target_link_libraries(${app} PRIVATE thorlx::thorlx nlohmann_json::nlohmann_json)
+    target_link_libraries(${app} PRIVATE thorlx::thorlx thorlx_cli nlohmann_json::nlohmann_json)
     target_include_directories(${app} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     install(TARGETS ${app} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
   endif()

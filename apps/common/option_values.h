@@ -7,6 +7,7 @@
 #include <cmath>
 #include <string>
 #include <system_error>
+#include <utility>
 
 #include "thorlx/error.h"
 
@@ -36,6 +37,14 @@ inline long wholeOption(const std::string& option, const std::string& text, long
     if (r.ec == std::errc::result_out_of_range || v < lo || v > hi)
         throw Error("option " + option + ": " + text + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
     return v;
+}
+
+/// PATH=VALUE, VALUE a finite number: e.g. --set tibia_compliance_spring.K0=2e6.
+inline std::pair<std::string, double> assignmentOption(const std::string& option, const std::string& text) {
+    const auto eq = text.find('=');
+    if (eq == std::string::npos || eq == 0)
+        throw Error("option " + option + ": expected PATH=VALUE (SI), got '" + text + "'");
+    return {text.substr(0, eq), numberOption(option + " " + text.substr(0, eq), text.substr(eq + 1))};
 }
 
 }  // namespace thorlx::cli

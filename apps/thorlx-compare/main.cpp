@@ -10,8 +10,8 @@
 //   thorlx-compare --pair TEST.csv SIM.csv --json OUT.json [--filter CFC]
 //   thorlx-compare --filter CFC --in IN.csv --out OUT.csv
 //
-// Every error exits with status 2 and leaves no comparison.json or
-// report.html behind (both are removed first and written atomically last).
+// Exit status 0 done, 1 a run or a write failed, 2 bad usage or input; on any
+// failure the output folder is left as it was (thorlx/io/output_folder.h).
 
 #include <unistd.h>
 
@@ -27,7 +27,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "common/option_values.h"
+#include "common/command_line.h"
+#include "common/scenario_overrides.h"
 #include "thorlx/channel_table.h"
 #include "thorlx/compare/channel_map.h"
 #include "thorlx/compare/comparison.h"
@@ -55,82 +56,61 @@ using thorlx::Error;
 
 namespace {
 
-void usage(std::FILE* to) {
-    std::fputs(
-        "usage: thorlx-compare --scenarios S1.json [S2.json ...] --measurements DIR --out OUTDIR [options]\n"
-        "       thorlx-compare --runs RUNDIR --measurements DIR --out OUTDIR [options]\n"
-        "       thorlx-compare --pair TEST.csv SIM.csv --json OUT.json [--filter CFC]\n"
-        "       thorlx-compare --filter CFC --in IN.csv --out OUT.csv\n"
-        "options:\n"
-        "  --measurements DIR     measurement sets DIR/<test name>/ (ISO-MME *.mme, iso-mme/*.mme, or channels.csv)\n"
-        "  --runs RUNDIR          thorlx-sim outputs RUNDIR/<name>/ (summary.json + iso-mme/ or channels.csv)\n"
-        "  --model MODEL          run the --scenarios with this model file instead of the one they name\n"
-        "  --map FILE             measured name or code -> ISO code ('-' before the code: negate)\n"
-        "  --weights FILE         lines 'test weight' or 'test/ISO_CODE weight' (default weights 1)\n"
-        "  --cfc N                one CFC class for every channel (0: no filtering); default: from the codes\n"
-        "  --t0 S                 the measurement's time S is the simulation's time 0; default: impact onset\n"
-        "  --write-processed DIR  the rated curves as DIR/<test>/<code>.csv (time,test,sim)\n"
-        "  --channels TABLE.csv   channel table (default: the bundled one)\n"
-        "  --quiet                no progress lines on stderr\n"
-        "  --pair T S --json J    ISO/TS 18571 of one curve pair (time + one value column each)\n"
-        "  --filter CFC           filter the --pair curves, or (with --in/--out) filter a plain CSV\n",
-        to);
-}
-
-double parseNumber(const std::string& opt, const std::string& s) {
-    return thorlx::cli::numberOption(opt, s);
-}
-
 int parseClass(const std::string& opt, const std::string& s) {
-    const double v = parseNumber(opt, s);
-    if (v < 0 || v != std::floor(v) || v > 100000)
-        throw Error("option " + opt + ": '" + s + "' is not a CFC class (a whole number >= 0, e.g. 60, 180, 600, 1000)");
-    return static_cast<int>(v);
+    return int(thorlx::cli::wholeOption(opt, s, 0, 100000));
 }
 
 struct Args {
     std::vector<std::string> scenarios;
     std::string runs, measurements, out, map, weights, write_processed, table, in, json_out, model;
+    std::vector<std::pair<std::string, double>> sets;
     std::vector<std::string> pair;
     std::optional<int> cfc;
     std::optional<double> t0, filter;
-    bool quiet = false, help = false;
+    bool quiet = false;
 };
 
-Args parseArgs(int argc, char** argv) {
-    Args a;
-    for (int i = 1; i < argc; ++i) {
-        const std::string o = argv[i];
-        auto next = [&]() -> std::string {
-            if (i + 1 >= argc) throw Error("option " + o + " needs a value");
-            return argv[++i];
-        };
-        if (o == "--scenarios") {
-            while (i + 1 < argc && std::string(argv[i + 1]).rfind("--", 0) != 0) a.scenarios.push_back(argv[++i]);
-            if (a.scenarios.empty()) throw Error("option --scenarios needs at least one scenario file");
-        } else if (o == "--runs") a.runs = next();
-        else if (o == "--model") a.model = next();  // run the scenarios with this model file instead of their own
-        else if (o == "--measurements") a.measurements = next();
-        else if (o == "--out") a.out = next();
-        else if (o == "--map") a.map = next();
-        else if (o == "--weights") a.weights = next();
-        else if (o == "--cfc") a.cfc = parseClass(o, next());
-        else if (o == "--t0") a.t0 = parseNumber(o, next());
-        else if (o == "--write-processed") a.write_processed = next();
-        else if (o == "--channels") a.table = next();
-        else if (o == "--in") a.in = next();
-        else if (o == "--json") a.json_out = next();
-        else if (o == "--filter") {
-            a.filter = parseNumber(o, next());
-            if (!(*a.filter > 0)) throw Error("option --filter: the CFC class must be > 0");
-        } else if (o == "--pair") {
-            a.pair.push_back(next());
-            a.pair.push_back(next());
-        } else if (o == "--quiet") a.quiet = true;
-        else if (o == "-h" || o == "--help") a.help = true;
-        else throw Error("unknown argument '" + o + "' (see --help)");
-    }
-    return a;
+thorlx::cli::CommandLine commandLine(Args& a) {
+    thorlx::cli::CommandLine cl("thorlx-compare",
+                                "Compares simulations with measurements (ISO/TS 18571, CORA, injury criteria, failure "
+                                "windows, residuals against the model's state): prints a summary, writes comparison.json "
+                                "and report.html. Also rates one plain pair of curves, and filters a plain CSV.");
+    cl.usage("--scenarios S1.json [S2.json ...] --measurements DIR --out OUTDIR [options]")
+        .usage("--runs RUNDIR --measurements DIR --out OUTDIR [options]")
+        .usage("--pair TEST.csv SIM.csv --json OUT.json [--filter CFC]")
+        .usage("--filter CFC --in IN.csv --out OUT.csv")
+        .list("--scenarios", "SCENARIO", "scenario files or bundled names to run and compare",
+              [&](const std::string& v) { a.scenarios.push_back(v); })
+        .option("--runs", "RUNDIR", "thorlx-sim outputs RUNDIR/<name>/ (summary.json + iso-mme/ or channels.csv)",
+                [&](const std::string& v) { a.runs = v; })
+        .option("--measurements", "DIR", "measurement sets DIR/<test name>/ (ISO-MME *.mme, iso-mme/*.mme, or channels.csv)",
+                [&](const std::string& v) { a.measurements = v; })
+        .option("--out", "OUTDIR", "output folder (comparison.json, report.html); with --in: the filtered CSV file",
+                [&](const std::string& v) { a.out = v; })
+        .option("--model", "FILE", "run the --scenarios with this model file instead of the one they name",
+                [&](const std::string& v) { a.model = v; })
+        .option("--set", "PATH=VALUE", "override a model parameter of the --scenarios runs (element.param, SI); repeatable",
+                [&](const std::string& v) { a.sets.push_back(thorlx::cli::assignmentOption("--set", v)); })
+        .option("--map", "FILE", "measured name or code -> ISO code ('-' before the code: negate)",
+                [&](const std::string& v) { a.map = v; })
+        .option("--weights", "FILE", "lines 'test weight' or 'test/ISO_CODE weight' (default: weights 1)",
+                [&](const std::string& v) { a.weights = v; })
+        .option("--cfc", "N", "one CFC class for every channel, 0 = no filtering (default: from each code's last letter)",
+                [&](const std::string& v) { a.cfc = parseClass("--cfc", v); })
+        .option("--t0", "S", "the measurement's time S (s) is the simulation's time 0 (default: the impact onset)",
+                [&](const std::string& v) { a.t0 = thorlx::cli::numberOption("--t0", v); })
+        .option("--write-processed", "DIR", "also write the rated curves as DIR/<test>/<code>.csv (time,test,sim)",
+                [&](const std::string& v) { a.write_processed = v; })
+        .option("--channels", "TABLE.csv", "channel table (default: the bundled one)",
+                [&](const std::string& v) { a.table = v; })
+        .flag("--quiet", "no progress lines on stderr", [&] { a.quiet = true; })
+        .list("--pair", "TEST.csv SIM.csv", "ISO/TS 18571 of one curve pair (a time column and one value column each)",
+              [&](const std::string& v) { a.pair.push_back(v); })
+        .option("--json", "OUT.json", "where --pair writes its rating", [&](const std::string& v) { a.json_out = v; })
+        .option("--filter", "CFC", "filter the --pair curves, or (with --in and --out) a plain CSV, at this class (> 0)",
+                [&](const std::string& v) { a.filter = thorlx::cli::numberOption("--filter", v, 1e-300); })
+        .option("--in", "IN.csv", "the plain CSV --filter filters", [&](const std::string& v) { a.in = v; });
+    return cl;
 }
 
 // ------------------------------------------------------------------ --pair
@@ -143,6 +123,7 @@ std::vector<double> onlyColumn(const cmp::PlainCsv& c) {
 }
 
 int runPair(const Args& a) {
+    if (a.pair.size() != 2) throw Error("--pair needs two files, TEST.csv SIM.csv; got " + std::to_string(a.pair.size()));
     if (a.json_out.empty()) throw Error("--pair needs --json OUT.json");
     const cmp::PlainCsv test = cmp::readPlainCsv(a.pair[0]);
     const cmp::PlainCsv sim = cmp::readPlainCsv(a.pair[1]);
@@ -248,6 +229,15 @@ void printSummary(const cmp::Comparison& c) {
     }
     std::printf("%-12s %5s %7s %9.3f %7.3f  (%s)\n", "overall", "", "", c.iso_total, c.cora_total,
                 thorlx::signal::iso18571Grade(c.iso_total));
+    std::printf("\ninjury criteria (measured / model, the model's error):\n");
+    for (const auto& t : c.tests)
+        for (const auto& k : t.criteria)
+            if (k.available) {
+                char err[32] = "    (measured 0)";
+                if (std::isfinite(k.error_percent)) std::snprintf(err, sizeof err, "%+7.1f %%", k.error_percent);
+                std::printf("  %-10s %-40s %10.4g / %-10.4g %-3s %s\n", t.test.c_str(), k.name.c_str(), k.test, k.model,
+                            k.unit == "1" ? "" : k.unit.c_str(), err);
+            }
     std::printf("\nworst channels:\n");
     for (std::size_t r = 0; r < c.ranking.size() && r < 5; ++r) {
         const auto& t = c.tests[static_cast<std::size_t>(c.ranking[r].first)];
@@ -336,9 +326,12 @@ int runComparison(const Args& a) {
         c.tests.push_back(std::move(t));
     };
     if (!a.scenarios.empty()) {
-        for (const std::string& path : a.scenarios) {
-            thorlx::Scenario sc = thorlx::readScenarioFile(path);
-            if (!a.model.empty()) sc.model_file = a.model;
+        std::vector<thorlx::Scenario> read;
+        for (const std::string& arg : a.scenarios) {
+            read.push_back(thorlx::readScenarioFile(thorlx::findScenarioFile(arg)));
+            thorlx::cli::applyOverrides(read.back(), a.model, a.sets);
+        }
+        for (const thorlx::Scenario& sc : read) {
             int last_quarter = -1;
             auto progress = [&](const thorlx::RunProgress& p) {
                 if (a.quiet) return;
@@ -353,6 +346,7 @@ int runComparison(const Args& a) {
             const thorlx::RunResult r = thorlx::runScenario(sc, table, progress);
             if (tty && !a.quiet) std::fprintf(stderr, "\n");
             if (!r.completed) throw RunFailed("scenario '" + sc.file + "': the run failed: " + r.failure);
+            for (const std::string& w : r.warnings) std::fprintf(stderr, "thorlx-compare: warning: %s: %s\n", sc.name.c_str(), w.c_str());
             compareOne(cmp::simulationFromRun(sc.name, sc.file, r));
         }
     } else {
@@ -390,15 +384,13 @@ int runComparison(const Args& a) {
 
 int main(int argc, char** argv) {
     try {
-        const Args a = parseArgs(argc, argv);
-        if (a.help) {
-            usage(stdout);
-            return 0;
-        }
+        Args a;
+        const thorlx::cli::CommandLine cl = commandLine(a);
         if (argc < 2) {
-            usage(stderr);
-            return 2;
+            std::fputs(cl.help().c_str(), stderr);
+            return thorlx::cli::kBadInput;
         }
+        if (!cl.parse(argc, argv)) return thorlx::cli::kDone;
         if (!a.pair.empty()) return runPair(a);
         if (!a.in.empty()) return runFilter(a);
         if (a.filter && a.scenarios.empty() && a.runs.empty())
@@ -407,9 +399,9 @@ int main(int argc, char** argv) {
         return runComparison(a);
     } catch (const RunFailed& e) {
         std::cerr << "thorlx-compare: " << e.what() << "\n";
-        return 1;
+        return thorlx::cli::kFailed;
     } catch (const std::exception& e) {
         std::cerr << "thorlx-compare: " << e.what() << "\n";
-        return 2;
+        return thorlx::cli::kBadInput;
     }
 }

@@ -1,10 +1,13 @@
 // thorlx-sim: run scenarios and write their channels (ISO-MME and CSV) and a
 // JSON summary. With several scenarios it also prints a table of peaks.
 //
-//   thorlx-sim SCENARIO [SCENARIO ...] --out DIR [--solver NAME] [--accuracy A]
-//              [--fixed-step S] [--channels TABLE.csv] [--quiet] [--lcm URL [--lcm-every K]]
+//   thorlx-sim SCENARIO [SCENARIO ...] --out DIR [--model FILE] [--set PATH=VALUE ...]
+//              [--solver NAME] [--accuracy A] [--fixed-step S] [--channels TABLE.csv] [--quiet]
+//              [--lcm URL [--lcm-every K]]        (thorlx-sim --help: every option)
 //
-// One scenario writes into DIR; several write into DIR/<scenario name>/.
+// A SCENARIO is a file or the name of a bundled one (ball1, heel2, ...). One
+// scenario writes into DIR; several write into DIR/<scenario name>/. Each run
+// also writes its Tibia Index channels (criteria/, ISO-MME, from CFC 600 loads).
 // Outputs follow the output protocol (thorlx/io/output_folder.h): all runs'
 // files appear together when every run succeeded; a run that fails leaves DIR
 // as it was and exits with status 1 (bad usage or input: 2).
@@ -25,8 +28,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "common/option_values.h"
+#include "common/command_line.h"
+#include "common/scenario_overrides.h"
 #include "thorlx/channel_table.h"
+#include "thorlx/compare/injury_criteria.h"
 #include "thorlx/error.h"
 #include "thorlx/io/channel_csv.h"
 #include "thorlx/io/iso_mme.h"
@@ -40,19 +45,6 @@ using nlohmann::json;
 
 namespace {
 
-void usage() {
-    std::cerr << "usage: thorlx-sim SCENARIO [SCENARIO ...] --out DIR [--solver NAME] [--accuracy A]\n"
-                 "                  [--fixed-step S] [--channels TABLE.csv] [--quiet] [--lcm URL [--lcm-every K]]\n"
-                 "  --solver      integrator: rk-merson (default), rk3, rk-feldberg, explicit-euler,\n"
-                 "                semi-explicit-euler2, verlet, cpodes\n"
-                 "  --accuracy    relative accuracy of an adaptive integrator (default: the scenario's)\n"
-                 "  --fixed-step  fixed step in seconds (0: adaptive)\n"
-                 "  --lcm         stream the channels as LCM messages: memq://, tcpq://127.0.0.1:PORT (a hub:\n"
-                 "                java -cp /usr/share/java/lcm.jar lcm.lcm.TCPService PORT) or file:///PATH?mode=w;\n"
-                 "                udpm:// and non-loopback addresses are refused (docs/streaming.md)\n"
-                 "  --lcm-every   stream every K-th output sample (default 1: every sample)\n";
-}
-
 struct Peak { double min = INFINITY, max = -INFINITY, t_min = 0, t_max = 0; };
 
 Peak peakOf(const thorlx::ChannelSet& set, const thorlx::Channel& c) {
@@ -64,7 +56,13 @@ Peak peakOf(const thorlx::ChannelSet& set, const thorlx::Channel& c) {
     return p;
 }
 
-json summaryOf(const thorlx::Scenario& sc, const thorlx::RunResult& r) {
+json summaryOf(const thorlx::Scenario& sc, const thorlx::RunResult& r, const thorlx::ChannelSet& tibia_index) {
+    json criteria = json::object();
+    for (const thorlx::Channel& c : tibia_index.channels) {
+        const Peak p = peakOf(tibia_index, c);
+        criteria[c.iso_code] = {{"name", c.name}, {"max", p.max}, {"t_max_s", p.t_max}, {"cfc", c.cfc},
+                                {"critical_values", thorlx::compare::TibiaIndexLimits{}.source}};
+    }
     json ch = json::object();
     for (std::size_t k = 0; k < r.channels.channels.size(); ++k) {
         const thorlx::Channel& c = r.channels.channels[k];
@@ -86,6 +84,8 @@ json summaryOf(const thorlx::Scenario& sc, const thorlx::RunResult& r) {
             {"realizations", r.realizations},
             {"energy_reference_J", r.energy_reference},
             {"energy_error", r.energy_error},
+            {"warnings", r.warnings},
+            {"tibia_index", criteria},
             {"channels", ch}};
 }
 
@@ -99,7 +99,12 @@ void writeRun(const thorlx::Scenario& sc, const thorlx::RunResult& r, thorlx::io
     h.fields.push_back({"Comments", "libthorlx thorlx-sim, scenario " + sc.file + ", model " + sc.model_file});
     thorlx::io::writeIsoMme(r.channels, out.stage(prefix + "iso-mme"), h);
     thorlx::io::writeChannelCsv(r.channels, out.stage(prefix + "channels.csv"));
-    out.write(prefix + "summary.json", summaryOf(sc, r).dump(2) + "\n");
+    const thorlx::ChannelSet ti = thorlx::compare::tibiaIndexChannels(r.channels);
+    if (!ti.channels.empty()) {
+        h.fields.push_back({"Comments", "Tibia Index from the load cells' Fz, Mx, My at CFC 600 (Euro NCAP protocol)"});
+        thorlx::io::writeIsoMme(ti, out.stage(prefix + "criteria"), h);
+    }
+    out.write(prefix + "summary.json", summaryOf(sc, r, ti).dump(2) + "\n");
 }
 
 struct TableColumn { const char* header; const char* quantity; double scale; bool use_min; };
@@ -140,48 +145,63 @@ void printPeaks(const std::vector<std::pair<thorlx::Scenario, thorlx::RunResult>
 }  // namespace
 
 int main(int argc, char** argv) {
-    std::vector<std::string> scenarios;
-    std::string out, table_path = thorlx::defaultChannelTablePath(), solver, lcm_url;
-    int lcm_every = 1;
-    bool lcm = false;
-    double accuracy = -1, fixed_step = -1;
-    bool quiet = false;
-    bool inputs_read = false;
-    try {
-        for (int i = 1; i < argc; ++i) {
-            const std::string a = argv[i];
-            auto next = [&]() -> std::string {
-                if (i + 1 >= argc) throw thorlx::Error("option " + a + " needs a value");
-                return argv[++i];
-            };
-            if (a == "--out") out = next();
-            else if (a == "--solver") solver = next();
-            else if (a == "--accuracy") accuracy = thorlx::cli::numberOption(a, next(), 1e-300, 0.999);
-            else if (a == "--fixed-step") fixed_step = thorlx::cli::numberOption(a, next(), 0, 1);
-            else if (a == "--channels") table_path = next();
-            else if (a == "--quiet") quiet = true;
-            else if (a == "--lcm") lcm_url = next(), lcm = true;
-            else if (a == "--lcm-every") {
-                lcm_every = int(thorlx::cli::wholeOption(a, next(), 1, 1000000000));
-            }
-            else if (a == "-h" || a == "--help") { usage(); return 0; }
-            else if (!a.empty() && a[0] == '-') throw thorlx::Error("unknown option " + a);
-            else scenarios.push_back(a);
-        }
-        if (scenarios.empty() || out.empty()) { usage(); return 2; }
+    return thorlx::cli::runTool("thorlx-sim", [&](bool& inputs_read) -> int {
+        std::vector<std::string> scenarios;
+        std::string out, table_path = thorlx::defaultChannelTablePath(), solver, lcm_url, model_path;
+        std::vector<std::pair<std::string, double>> sets;
+        int lcm_every = 1;
+        double accuracy = -1, fixed_step = -1;
+        bool quiet = false;
+        thorlx::cli::CommandLine cl("thorlx-sim", "Runs scenarios and writes each run's channels (ISO-MME and CSV), its "
+                                                  "Tibia Index channels and a JSON summary.");
+        cl.usage("SCENARIO [SCENARIO ...] --out DIR [options]")
+            .positional("SCENARIO", "a scenario file, or the name of a bundled one (ball1, heel2, achilles3, ...)",
+                        [&](const std::string& v) { scenarios.push_back(v); })
+            .option("--out", "DIR", "output folder (one scenario: DIR; several: DIR/<name>/); required",
+                    [&](const std::string& v) { out = v; })
+            .option("--model", "FILE", "run this model file instead of the one each scenario names",
+                    [&](const std::string& v) { model_path = v; })
+            .option("--set", "PATH=VALUE", "override a model parameter (element.param, SI unit of the parameter); "
+                                           "repeatable",
+                    [&](const std::string& v) { sets.push_back(thorlx::cli::assignmentOption("--set", v)); })
+            .option("--solver", "NAME", "integrator: rk-merson, rk3, rk-feldberg, explicit-euler, semi-explicit-euler2, "
+                                        "verlet, cpodes (default: the scenario's)",
+                    [&](const std::string& v) { solver = v; })
+            .option("--accuracy", "A", "relative accuracy of an adaptive integrator, in (0, 1) (default: the scenario's)",
+                    [&](const std::string& v) { accuracy = thorlx::cli::numberOption("--accuracy", v, 1e-300, 0.999); })
+            .option("--fixed-step", "S", "fixed integrator step, s, 0 = adaptive (default: the scenario's)",
+                    [&](const std::string& v) { fixed_step = thorlx::cli::numberOption("--fixed-step", v, 0, 1); })
+            .option("--channels", "TABLE.csv", "channel table (default: the bundled one)",
+                    [&](const std::string& v) { table_path = v; })
+            .flag("--quiet", "no progress or result lines on stderr (warnings still)", [&] { quiet = true; })
+            .option("--lcm", "URL", "stream the channels as LCM messages: memq://, tcpq://127.0.0.1:PORT (a hub: java -cp "
+                                    "/usr/share/java/lcm.jar lcm.lcm.TCPService PORT) or file:///PATH?mode=w; udpm:// and "
+                                    "non-loopback addresses are refused (docs/streaming.md)",
+                    [&](const std::string& v) { lcm_url = v; })
+            .option("--lcm-every", "K", "stream every K-th output sample (default 1: every sample)",
+                    [&](const std::string& v) { lcm_every = int(thorlx::cli::wholeOption("--lcm-every", v, 1, 1000000000)); });
+        if (!cl.parse(argc, argv)) return thorlx::cli::kDone;
+        if (scenarios.empty() || out.empty()) throw thorlx::Error("need at least one SCENARIO and --out DIR (see --help)");
 
         const thorlx::ChannelTable table = thorlx::readChannelTable(table_path);
         std::unique_ptr<thorlx::stream::LcmChannelPublisher> publisher;
-        if (lcm) {
+        if (!lcm_url.empty()) {
             thorlx::stream::LcmPublisherOptions po;
             po.url = lcm_url;
             po.on_warning = [](const std::string& w) { std::fprintf(stderr, "thorlx-sim: warning: %s\n", w.c_str()); };
             publisher = std::make_unique<thorlx::stream::LcmChannelPublisher>(po);
         }
         std::vector<thorlx::Scenario> read;
-        for (const std::string& path : scenarios) {
-            read.push_back(thorlx::readScenarioFile(path));
-            if (scenarios.size() > 1) thorlx::io::checkOutputName(read.back().name, path + ": field 'name'");
+        for (const std::string& arg : scenarios) {
+            read.push_back(thorlx::readScenarioFile(thorlx::findScenarioFile(arg)));
+            thorlx::Scenario& sc = read.back();
+            if (scenarios.size() > 1) thorlx::io::checkOutputName(sc.name, sc.file + ": field 'name'");
+            thorlx::cli::applyOverrides(sc, model_path, sets);
+            if (!solver.empty()) sc.solver.integrator = solver;
+            if (accuracy > 0) sc.solver.accuracy = accuracy;
+            if (fixed_step >= 0) sc.solver.fixed_step = fixed_step;
+            const std::string why = sc.solver.validate();
+            if (!why.empty()) throw thorlx::Error(why);
         }
         thorlx::io::OutputFolder folder(out, "thorlx-sim");  // refuses a second writer before anything runs
         inputs_read = true;  // from here, a failure is the run's (exit status 1), not the input's
@@ -189,11 +209,6 @@ int main(int argc, char** argv) {
         int failures = 0;
         const bool tty = isatty(2);
         for (thorlx::Scenario& sc : read) {
-            if (!solver.empty()) sc.solver.integrator = solver;
-            if (accuracy > 0) sc.solver.accuracy = accuracy;
-            if (fixed_step >= 0) sc.solver.fixed_step = fixed_step;
-            const std::string why = sc.solver.validate();
-            if (!why.empty()) throw thorlx::Error(why);
             int last_quarter = -1;
             auto progress = [&](const thorlx::RunProgress& p) {
                 if (quiet) return;
@@ -220,6 +235,7 @@ int main(int argc, char** argv) {
                 ++failures;
                 continue;
             }
+            for (const std::string& w : r.warnings) std::fprintf(stderr, "thorlx-sim: warning: %s: %s\n", sc.name.c_str(), w.c_str());
             const std::string prefix = scenarios.size() == 1 ? "" : sc.name + "/";
             writeRun(sc, r, folder, prefix);
             if (!quiet)
@@ -231,13 +247,10 @@ int main(int argc, char** argv) {
         if (failures) {
             std::cerr << "thorlx-sim: " << failures << " of " << scenarios.size() << " runs failed: nothing written, '"
                       << out << "' is as it was\n";
-            return 1;
+            return thorlx::cli::kFailed;
         }
         folder.commit();
         if (runs.size() > 1) printPeaks(runs);
-        return 0;
-    } catch (const std::exception& e) {
-        std::cerr << "thorlx-sim: " << e.what() << "\n";
-        return inputs_read ? 1 : 2;
-    }
+        return thorlx::cli::kDone;
+    });
 }

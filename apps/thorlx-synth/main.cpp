@@ -17,7 +17,8 @@
 #include <string>
 #include <vector>
 
-#include "common/option_values.h"
+#include "common/command_line.h"
+#include "common/scenario_overrides.h"
 #include "thorlx/channel_table.h"
 #include "thorlx/error.h"
 #include "thorlx/io/iso_mme.h"
@@ -30,54 +31,52 @@
 namespace fs = std::filesystem;
 
 int main(int argc, char** argv) {
-    std::vector<std::string> scenarios;
-    std::vector<std::pair<std::string, double>> sets;
-    std::string out, model;
-    thorlx::SyntheticMeasurementOptions opt;
-    bool inputs_read = false;  // after: a failure is the run's (exit 1), before: the input's (2)
-    try {
-        for (int i = 1; i < argc; ++i) {
-            const std::string a = argv[i];
-            auto next = [&]() -> std::string {
-                if (i + 1 >= argc) throw thorlx::Error("option " + a + " needs a value");
-                return argv[++i];
-            };
-            if (a == "--out") out = next();
-            else if (a == "--model") model = next();
-            else if (a == "--noise") opt.noise_fraction = thorlx::cli::numberOption(a, next(), 0, 1);
-            else if (a == "--seed") opt.seed = static_cast<unsigned long long>(thorlx::cli::wholeOption(a, next(), 0, std::numeric_limits<long>::max()));
-            else if (a == "--cfc") opt.cfc = thorlx::cli::numberOption(a, next(), 0, 1e5);
-            else if (a == "--set") {
-                const std::string kv = next();
-                const auto eq = kv.find('=');
-                if (eq == std::string::npos) throw thorlx::Error("--set expects PATH=VALUE (SI), got '" + kv + "'");
-                sets.emplace_back(kv.substr(0, eq), thorlx::cli::numberOption("--set " + kv.substr(0, eq), kv.substr(eq + 1)));
-            } else if (a == "-h" || a == "--help") {
-                std::cout << "usage: thorlx-synth SCENARIO [SCENARIO ...] --out DIR [--model FILE] [--set PATH=VALUE ...] "
-                             "[--noise FRACTION] [--seed N] [--cfc CLASS]\n";
-                return 0;
-            } else if (!a.empty() && a[0] == '-') throw thorlx::Error("unknown option " + a);
-            else scenarios.push_back(a);
-        }
-        if (scenarios.empty() || out.empty()) throw thorlx::Error("need at least one scenario and --out DIR (see --help)");
-        if (!model.empty()) {
-            if (!fs::is_regular_file(model)) throw thorlx::Error("--model " + model + ": no such file");
-            (void)thorlx::readModelFile(model);  // a bad model file is reported once, by its own name
-        }
+    return thorlx::cli::runTool("thorlx-synth", [&](bool& inputs_read) -> int {
+        std::vector<std::string> scenarios;
+        std::vector<std::pair<std::string, double>> sets;
+        std::string out, model;
+        thorlx::SyntheticMeasurementOptions opt;
+        thorlx::cli::CommandLine cl("thorlx-synth", "Measurement-like ISO-MME data from the model: runs scenarios with "
+                                                    "parameters set (a hidden effect), keeps the instrument channels, "
+                                                    "adds sensor noise and CFC-filters.");
+        cl.usage("SCENARIO [SCENARIO ...] --out DIR [options]")
+            .positional("SCENARIO", "a scenario file, or the name of a bundled one (ball1, heel2, ...)",
+                        [&](const std::string& v) { scenarios.push_back(v); })
+            .option("--out", "DIR", "output folder: one ISO-MME data set per scenario, DIR/<scenario name>/; required",
+                    [&](const std::string& v) { out = v; })
+            .option("--model", "FILE", "run every scenario on this model file (with the plugins it names) instead of "
+                                       "the scenario's",
+                    [&](const std::string& v) { model = v; })
+            .option("--set", "PATH=VALUE", "set a model parameter (element.param, its SI unit): the hidden effect; "
+                                           "repeatable",
+                    [&](const std::string& v) { sets.push_back(thorlx::cli::assignmentOption("--set", v)); })
+            .option("--noise", "FRACTION", "white sensor noise, standard deviation as a fraction of each channel's peak, "
+                                           "in [0, 1] (default 0)",
+                    [&](const std::string& v) { opt.noise_fraction = thorlx::cli::numberOption("--noise", v, 0, 1); })
+            .option("--seed", "N", "noise seed of the first scenario; the k-th uses N + k (default 0)",
+                    [&](const std::string& v) {
+                        opt.seed = static_cast<unsigned long long>(
+                            thorlx::cli::wholeOption("--seed", v, 0, std::numeric_limits<long>::max()));
+                    })
+            .option("--cfc", "CLASS", "SAE J211 filter class applied to every channel: 0 (none), 60, 180, 600 or 1000 "
+                                      "(default 0)",
+                    [&](const std::string& v) { opt.cfc = thorlx::cli::numberOption("--cfc", v, 0, 1e5); });
+        if (!cl.parse(argc, argv)) return thorlx::cli::kDone;
+        if (scenarios.empty() || out.empty()) throw thorlx::Error("need at least one SCENARIO and --out DIR (see --help)");
         const thorlx::ChannelTable table = thorlx::readChannelTable(thorlx::defaultChannelTablePath());
         std::vector<thorlx::Scenario> read;
-        for (const std::string& path : scenarios) {
-            read.push_back(thorlx::readScenarioFile(path));
-            thorlx::io::checkOutputName(read.back().name, path + ": field 'name'");
+        for (const std::string& arg : scenarios) {
+            read.push_back(thorlx::readScenarioFile(thorlx::findScenarioFile(arg)));
+            thorlx::io::checkOutputName(read.back().name, read.back().file + ": field 'name'");
+            thorlx::cli::applyOverrides(read.back(), model, sets);
         }
         thorlx::io::OutputFolder folder(out, "thorlx-synth");  // every data set appears together, or none
         inputs_read = true;
         for (std::size_t k = 0; k < read.size(); ++k) {
-            thorlx::Scenario sc = read[k];
-            if (!model.empty()) sc.model_file = fs::absolute(model).string();
-            for (const auto& [path, value] : sets) sc.leg.parameters[path] = value;
+            const thorlx::Scenario& sc = read[k];
             const thorlx::RunResult r = thorlx::runScenario(sc, table);
             if (!r.completed) throw thorlx::Error(sc.file + ": " + r.failure);
+            for (const std::string& w : r.warnings) std::fprintf(stderr, "thorlx-synth: warning: %s: %s\n", sc.name.c_str(), w.c_str());
             thorlx::SyntheticMeasurementOptions o = opt;
             o.seed = opt.seed + k;  // independent noise per test
             const thorlx::ChannelSet m = thorlx::synthesizeMeasurement(r.channels, o);
@@ -90,9 +89,6 @@ int main(int argc, char** argv) {
                          (fs::path(folder.folder()) / sc.name).c_str());
         }
         folder.commit();
-        return 0;
-    } catch (const std::exception& e) {
-        std::cerr << "thorlx-synth: " << e.what() << "\n";
-        return inputs_read ? 1 : 2;
-    }
+        return thorlx::cli::kDone;
+    });
 }

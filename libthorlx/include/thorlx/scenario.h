@@ -28,4 +28,10 @@ struct Scenario {
 /// (unknown fields are errors: a misspelt field must not be silently ignored).
 Scenario readScenarioFile(const std::string& path);
 
+/// The scenario file a tool's argument names: the path itself when it is a file,
+/// else, for a bare name ("ball1", no '/'), the bundled scenario of that name
+/// (<data root>/data/scenarios/NAME.json, channel_table.h dataRoot).
+/// @throws thorlx::Error naming the argument and listing the bundled names.
+std::string findScenarioFile(const std::string& name_or_path);
+
 }  // namespace thorlx

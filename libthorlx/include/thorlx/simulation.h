@@ -52,6 +52,9 @@ struct RunOptions {
     /// fails (its channels are not those of any physical leg); 0: no limit. Only
     /// with check_energy.
     double max_energy_error = 0.05;
+    /// Above this fraction of the impact energy (and below max_energy_error) a run
+    /// completes with a warning (RunResult::warnings): trust its channels less.
+    double warn_energy_error = 1e-3;
 };
 
 struct RunResult {
@@ -64,6 +67,9 @@ struct RunResult {
     double wall_s = 0;          ///< wall time of the integration and sampling, s
     double energy_reference = 0;  ///< J: initial kinetic energy, else the largest |external work|
     double energy_error = 0;    ///< max |balance error| over the run / energy_reference (NaN: not checked)
+    /// What a completed run's user should know: an energy balance error above
+    /// RunOptions::warn_energy_error, a fixed step cut to the output interval.
+    std::vector<std::string> warnings;
 };
 
 /// Runs a built leg from its initial state.

@@ -29,6 +29,29 @@ std::string tibiaIndexCode(const std::string& side, const std::string& cell, cha
     return "11TIIN" + side + cell + "TH000" + std::string(1, filter_class);
 }
 
+ChannelSet tibiaIndexChannels(const ChannelSet& run, double cfc, const TibiaIndexLimits& limits) {
+    ChannelSet out;
+    out.test_name = run.test_name;
+    out.t0 = run.t0;
+    out.dt = run.dt;
+    auto findKey = [&](const std::string& key) -> const Channel* {
+        for (const Channel& c : run.channels)
+            if (c.iso_code.size() == 16 && c.iso_code.compare(0, 15, key) == 0) return &c;
+        return nullptr;
+    };
+    for (const std::string side : {"LE", "RI"})
+        for (const auto& [cell, label] : {std::pair<std::string, std::string>{"UP", "upper"}, {"LO", "lower"}}) {
+            const std::string k = "11TIBI" + side + cell + "TH";
+            const Channel *fz = findKey(k + "FOZ"), *mx = findKey(k + "MOX"), *my = findKey(k + "MOY");
+            if (!fz || !mx || !my) continue;
+            auto filtered = [&](const Channel* c) { return cfc > 0 ? signal::filterCfc(c->values, run.dt, cfc) : c->values; };
+            Channel ti{tibiaIndexCode(side, cell, signal::cfcClassLetter(cfc)), "Tibia Index, " + label + " tibia", "1",
+                       label + " load cell", int(cfc), tibiaIndex(filtered(fz), filtered(mx), filtered(my), limits)};
+            out.channels.push_back(std::move(ti));
+        }
+    return out;
+}
+
 namespace {
 
 struct Extreme {

@@ -95,6 +95,8 @@ const std::vector<Entry>& table() {
         // power
         {"W", "W", 1.0},
         {"kW", "W", 1e3},
+        // Dimensionless (an injury criterion such as the Tibia Index).
+        {"1", "1", 1.0},
     };
     return t;
 }

@@ -15,6 +15,7 @@
 #include "model/parameter_units.h"
 #include "io/json_text.h"
 #include "thorlx/error.h"
+#include "thorlx/channel_table.h"
 #include "thorlx/scenario.h"
 
 namespace thorlx {
@@ -102,6 +103,27 @@ private:
 };
 
 }  // namespace
+
+std::string findScenarioFile(const std::string& arg) {
+    namespace fs = std::filesystem;
+    if (fs::is_regular_file(arg)) return arg;
+    const fs::path bundled_dir = fs::path(dataRoot()) / "data" / "scenarios";
+    const bool bare = !arg.empty() && arg.find('/') == std::string::npos;
+    if (bare) {
+        const fs::path p = bundled_dir / (fs::path(arg).extension() == ".json" ? arg : arg + ".json");
+        if (fs::is_regular_file(p)) return p.string();
+    }
+    std::vector<std::string> names;
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(bundled_dir, ec))
+        if (e.path().extension() == ".json") names.push_back(e.path().stem().string());
+    std::sort(names.begin(), names.end());
+    std::string list;
+    for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
+    throw Error(arg + ": no such scenario file" +
+                (bare ? ", and no bundled scenario of that name (bundled: " + (list.empty() ? "none found in " + bundled_dir.string() : list) + ")"
+                      : std::string()));
+}
 
 Scenario readScenarioFile(const std::string& path) {
     std::ifstream in(path);

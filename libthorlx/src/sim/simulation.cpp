@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <memory>
 #include <stdexcept>
@@ -194,6 +195,22 @@ RunResult simulate(const Leg& leg, const ChannelTable& table, const RunOptions& 
         res.failure = "the energy balance is off by " + std::to_string(res.energy_error) + " of the impact energy (limit " +
                       std::to_string(o.max_energy_error) + "): these channels are not those of a physical leg; tighten " +
                       "solver.accuracy or shorten the fixed step (" + o.solver.integrator + ")";
+    }
+    if (res.completed && o.check_energy && o.warn_energy_error > 0 && res.energy_error > o.warn_energy_error) {
+        char w[320];
+        std::snprintf(w, sizeof w,
+                      "the energy balance is off by %.2e of the impact energy (above %.0e): the integration is loose; "
+                      "tighten solver.accuracy or shorten the fixed step (%s)",
+                      res.energy_error, o.warn_energy_error, o.solver.integrator.c_str());
+        res.warnings.push_back(w);
+    }
+    if (o.solver.fixed_step > dt && !dense) {
+        char w[320];
+        std::snprintf(w, sizeof w,
+                      "the fixed step %.3g s is longer than the output interval %.3g s and dense output is off: every "
+                      "step was cut to end at the next output time (steps of at most %.3g s)",
+                      o.solver.fixed_step, dt, dt);
+        res.warnings.push_back(w);
     }
     if (o.publisher) o.publisher->endRun({res.completed, res.failure, long(res.channels.sampleCount()), res.wall_s});
     return res;

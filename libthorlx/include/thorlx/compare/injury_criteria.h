@@ -25,6 +25,8 @@
 #include <string>
 #include <vector>
 
+#include "thorlx/channel_set.h"
+
 namespace thorlx::compare {
 
 struct TibiaIndexLimits {
@@ -68,6 +70,12 @@ struct CriterionCurves {
     /// Finds the pair for an ISO code (any filter character); nullptr when absent.
     std::function<const Pair*(const std::string& key)> find;
 };
+
+/// The Tibia Index channels of a run (or an unfiltered measurement): for each load
+/// cell whose Fz, Mx and My are in `run` (codes 11TIBI{S}{UP|LO}THFOZ/MOX/MOY, any
+/// filter class), TI(t) from the three filtered at CFC `cfc` (600, the Euro NCAP
+/// protocol's class for tibia loads), coded tibiaIndexCode. Same time base as `run`.
+ChannelSet tibiaIndexChannels(const ChannelSet& run, double cfc = 600, const TibiaIndexLimits& limits = {});
 
 /// The criteria for one test with side `side` ("LE" or "RI"), in the order an engineer
 /// reads them: the Tibia Index (upper, lower), tibia Fz (upper, lower), Achilles force,
