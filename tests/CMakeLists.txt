@@ -21,6 +21,7 @@ include(calibrate/tests.cmake OPTIONAL)
 include(embed/tests.cmake OPTIONAL)
 include(diagnose/tests.cmake OPTIONAL)
 include(stream/tests.cmake OPTIONAL)
+include(cli/tests.cmake OPTIONAL)
 
 # The installed package, as another project sees it (find_package + pkg-config).
 add_test(NAME install_and_consume

@@ -57,6 +57,23 @@ const CommandLine::Option* CommandLine::find(const std::string& name) const {
 
 namespace {
 bool isOptionWord(const std::string& a) { return a.size() > 2 && a[0] == '-' && a[1] == '-'; }
+
+// `text` as lines of at most 100 columns.
+std::string wrapped(const std::string& text) {
+    std::string out, line;
+    for (std::size_t start = 0; start < text.size();) {
+        std::size_t end = text.find(' ', start);
+        if (end == std::string::npos) end = text.size();
+        const std::string word = text.substr(start, end - start);
+        if (!line.empty() && line.size() + 1 + word.size() > 100) {
+            out += line + "\n";
+            line.clear();
+        }
+        line += (line.empty() ? "" : " ") + word;
+        start = end + 1;
+    }
+    return out + line + "\n";
+}
 }  // namespace
 
 bool CommandLine::parse(int argc, const char* const* argv) const {
@@ -112,7 +129,7 @@ bool CommandLine::parse(int argc, const char* const* argv) const {
 std::string CommandLine::help() const {
     std::string h;
     for (std::size_t k = 0; k < usages_.size(); ++k) h += (k ? "       " : "usage: ") + tool_ + " " + usages_[k] + "\n";
-    h += "\n" + purpose_ + "\n\n";
+    h += "\n" + wrapped(purpose_) + "\n";
     std::vector<std::pair<std::string, std::string>> rows;
     if (on_positional_) rows.emplace_back(positional_name_, positional_help_);
     for (const Option& o : options_) {
@@ -152,7 +169,7 @@ std::string CommandLine::help() const {
         }
         h += cur + "\n";
     }
-    for (const std::string& n : notes_) h += "\n" + n + "\n";
+    for (const std::string& n : notes_) h += "\n" + wrapped(n);
     h += "\nexit status: 0 done, 1 the run (fit, diagnosis) failed, 2 bad usage or input.\n";
     return h;
 }

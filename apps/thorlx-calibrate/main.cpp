@@ -33,7 +33,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "common/option_values.h"
+#include "common/command_line.h"
 #include "thorlx/calibrate/calibrator.h"
 #include "thorlx/calibrate/measured_test.h"
 #include "thorlx/calibrate/model_file_writer.h"
@@ -57,14 +57,6 @@ namespace {
 
 std::atomic<bool> g_stop{false};
 void onSigint(int) { g_stop = true; }
-
-void usage() {
-    std::cerr << "usage: thorlx-calibrate --model MODEL --measurements DIR [DIR ...] --params NAME[,NAME...] --out OUTDIR\n"
-                 "         [--scenarios SCENARIO_DIR] [--bounds NAME=LOWER:UPPER ...] [--channel-weight CODE=W ...]\n"
-                 "         [--loss none|huber|cauchy] [--loss-scale S] [--max-iterations N] [--threads N] [--lcm URL]\n"
-                 "  --lcm URL  stream each iteration as an LCM progress message (docs/streaming.md)\n"
-                 "  values and bounds in SI units; parameters are named element.param as in the model file\n";
-}
 
 compare::Comparison compareAll(const std::vector<std::unique_ptr<calibrate::TestResidual>>& tests,
                                const std::vector<std::vector<double>>& values_per_test) {
@@ -153,42 +145,53 @@ int main(int argc, char** argv) {
     calibrate::CalibrationOptions co;
     bool inputs_read = false;  // after: a failure is the fit's (exit 1), before: the input's (2)
     try {
-        for (int i = 1; i < argc; ++i) {
-            const std::string a = argv[i];
-            auto next = [&]() -> std::string {
-                if (i + 1 >= argc) throw Error("option " + a + " needs a value");
-                return argv[++i];
-            };
-            if (a == "--model") model_path = next();
-            else if (a == "--params") {
-                std::stringstream list(next());  // NAME[,NAME...]: the paths, split here once
-                for (std::string path; std::getline(list, path, ',');) param_paths.push_back(path);
-            }
-            else if (a == "--out") out = next();
-            else if (a == "--scenarios") scenario_dir = next();
-            else if (a == "--measurements") {
-                while (i + 1 < argc && argv[i + 1][0] != '-') measurement_dirs.push_back(argv[++i]);
-            } else if (a == "--bounds") {
-                const std::string b = next();
-                const auto eq = b.find('='), colon = b.find(':', eq == std::string::npos ? 0 : eq);
-                if (eq == std::string::npos || colon == std::string::npos)
-                    throw Error("--bounds expects NAME=LOWER:UPPER (SI), got '" + b + "'");
-                bounds[b.substr(0, eq)] = {cli::numberOption("--bounds " + b.substr(0, eq) + " (lower)", b.substr(eq + 1, colon - eq - 1)),
-                                            cli::numberOption("--bounds " + b.substr(0, eq) + " (upper)", b.substr(colon + 1))};
-            } else if (a == "--channel-weight") {
-                const std::string w = next();
-                const auto eq = w.find('=');
-                if (eq == std::string::npos) throw Error("--channel-weight expects CODE=WEIGHT, got '" + w + "'");
-                tro.channel_weights[w.substr(0, eq)] = cli::numberOption("--channel-weight " + w.substr(0, eq), w.substr(eq + 1), 0);
-            } else if (a == "--loss") co.loss = calibrate::parseLoss(next());
-            else if (a == "--loss-scale") co.loss_scale = cli::numberOption(a, next(), 1e-300);
-            else if (a == "--max-iterations") co.max_iterations = int(cli::wholeOption(a, next(), 0, 100000));
-            else if (a == "--threads") co.threads = int(cli::wholeOption(a, next(), 1, 256));
-            else if (a == "--lcm") lcm_url = next(), lcm = true;
-            else if (a == "-h" || a == "--help") { usage(); return 0; }
-            else throw Error("unknown option " + a);
-        }
-        if (model_path.empty() || param_paths.empty() || out.empty() || measurement_dirs.empty()) { usage(); return 2; }
+        cli::CommandLine cl("thorlx-calibrate",
+                            "Fits model parameters to measured tests with Ceres (Levenberg-Marquardt, simulations in the "
+                            "loop) and reports each fitted value with its standard error and identifiability. Ctrl-C stops "
+                            "after the current iteration and keeps the best parameters so far.");
+        cl.usage("--model MODEL --measurements DIR [DIR ...] --params NAME[,NAME...] --out OUTDIR [options]")
+            .option("--model", "MODEL", "the model file to fit; required", [&](const std::string& v) { model_path = v; })
+            .list("--measurements", "DIR", "measurement sets, one test each (its scenario: SCENARIO_DIR/<test>.json); required",
+                  [&](const std::string& v) { measurement_dirs.push_back(v); })
+            .option("--params", "NAME[,NAME...]", "the parameters to fit, element.param as in the model file; required",
+                    [&](const std::string& v) {
+                        std::stringstream list(v);  // NAME[,NAME...]: the paths, split here once
+                        for (std::string path; std::getline(list, path, ',');) param_paths.push_back(path);
+                    })
+            .option("--out", "OUTDIR", "output folder (fitted model, calibration.json, reports); required",
+                    [&](const std::string& v) { out = v; })
+            .option("--scenarios", "SCENARIO_DIR", "where the tests' scenarios are (default: the bundled data/scenarios)",
+                    [&](const std::string& v) { scenario_dir = v; })
+            .option("--bounds", "NAME=LOWER:UPPER", "bounds of a parameter, SI (default: [start/2, 2 start]; a parameter "
+                                                    "starting at 0: a catalogue effect's range, else required); repeatable",
+                    [&](const std::string& b) {
+                        const auto eq = b.find('='), colon = b.find(':', eq == std::string::npos ? 0 : eq);
+                        if (eq == std::string::npos || colon == std::string::npos)
+                            throw Error("--bounds expects NAME=LOWER:UPPER (SI), got '" + b + "'");
+                        bounds[b.substr(0, eq)] = {
+                            cli::numberOption("--bounds " + b.substr(0, eq) + " (lower)", b.substr(eq + 1, colon - eq - 1)),
+                            cli::numberOption("--bounds " + b.substr(0, eq) + " (upper)", b.substr(colon + 1))};
+                    })
+            .option("--channel-weight", "CODE=W", "weight of a measured channel (ISO code, filter letter ignored), W >= 0, "
+                                                  "0 drops it (default 1); repeatable",
+                    [&](const std::string& w) {
+                        const auto [code, weight] = cli::assignmentOption("--channel-weight", w);
+                        if (weight < 0) throw Error("option --channel-weight " + code + ": the weight must be >= 0");
+                        tro.channel_weights[code] = weight;
+                    })
+            .option("--loss", "none|huber|cauchy", "robust loss on each test's residuals (default none)",
+                    [&](const std::string& v) { co.loss = calibrate::parseLoss(v); })
+            .option("--loss-scale", "S", "scale of the robust loss, > 0 (default 1)",
+                    [&](const std::string& v) { co.loss_scale = cli::numberOption("--loss-scale", v, 1e-300); })
+            .option("--max-iterations", "N", "most Levenberg-Marquardt iterations, 0-100000 (default 25)",
+                    [&](const std::string& v) { co.max_iterations = int(cli::wholeOption("--max-iterations", v, 0, 100000)); })
+            .option("--threads", "N", "tests simulated in parallel, 1-256 (default 2)",
+                    [&](const std::string& v) { co.threads = int(cli::wholeOption("--threads", v, 1, 256)); })
+            .option("--lcm", "URL", "stream each iteration as an LCM progress message (docs/streaming.md)",
+                    [&](const std::string& v) { lcm_url = v, lcm = true; });
+        if (!cl.parse(argc, argv)) return cli::kDone;
+        if (model_path.empty() || param_paths.empty() || out.empty() || measurement_dirs.empty())
+            throw Error("need --model, --measurements, --params and --out (see --help)");
 
         std::unique_ptr<stream::LcmChannelPublisher> publisher;
         const std::string stream_id = stream::makeRunId("calibrate");

@@ -21,7 +21,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "common/option_values.h"
+#include "common/command_line.h"
 #include "thorlx/calibrate/calibration_parameter.h"
 #include "thorlx/calibrate/measured_test.h"
 #include "thorlx/calibrate/model_file_writer.h"
@@ -55,36 +55,35 @@ json excited(const std::vector<diagnose::Excitation>& ex) {
 int main(int argc, char** argv) {
     std::string model_path, out, base = kDefaultBase, scenario_dir = dataRoot() + "/data/scenarios", lcm_url;
     std::string excite_dir = dataRoot() + "/data/scenarios";  // scenarios to name for what the tests cannot see
-    bool families = true;
+    bool families = true, lcm = false;
     std::vector<std::string> dirs;
     diagnose::DiagnosisOptions o;
     bool inputs_read = false;  // after: a failure is the diagnosis's (exit 1), before: the input's (2)
     try {
-        for (int i = 1; i < argc; ++i) {
-            const std::string a = argv[i];
-            auto next = [&]() -> std::string {
-                if (i + 1 >= argc) throw Error("option " + a + " needs a value");
-                return argv[++i];
-            };
-            if (a == "--model") model_path = next();
-            else if (a == "--out") out = next();
-            else if (a == "--base") base = next();
-            else if (a == "--scenarios") scenario_dir = next();
-            else if (a == "--max-effects") o.max_effects = int(cli::wholeOption(a, next(), 0, 100));
-            else if (a == "--excite") excite_dir = next();
-            else if (a == "--no-excite") excite_dir.clear();
-            else if (a == "--no-families") families = false;
-            else if (a == "--lcm") lcm_url = next();  // stream each step as an LCM progress message
-            else if (a == "--measurements") { while (i + 1 < argc && argv[i + 1][0] != '-') dirs.push_back(argv[++i]); }
-            else if (a == "-h" || a == "--help") {
-                std::cout << "usage: thorlx-diagnose --model MODEL --measurements DIR [DIR ...] --out OUTDIR "
-                             "[--base NAME,...] [--scenarios DIR] [--max-effects N] [--no-families] [--excite DIR | --no-excite] "
-                             "[--lcm URL]\n"
-                             "  --no-families  the named catalogue only (no generic discrepancy families)\n"
-                             "  --excite DIR   scenarios to rank for effects the tests cannot see (default: the bundled ones)\n";
-                return 0;
-            } else throw Error("unknown option " + a);
-        }
+        cli::CommandLine cl("thorlx-diagnose",
+                            "Finds which physical effect the model is missing: fits the base model, screens every "
+                            "catalogue effect and discrepancy family, refits the most promising, accepts what passes, "
+                            "and says what remains (noise or a systematic residual, with its window).");
+        cl.usage("--model MODEL --measurements DIR [DIR ...] --out OUTDIR [options]")
+            .option("--model", "MODEL", "the model file to diagnose; required", [&](const std::string& v) { model_path = v; })
+            .list("--measurements", "DIR", "measurement sets, one test each (its scenario: SCENARIO_DIR/<test>.json); required",
+                  [&](const std::string& v) { dirs.push_back(v); })
+            .option("--out", "OUTDIR", "output folder (diagnosis.json, the diagnosed model, report.html); required",
+                    [&](const std::string& v) { out = v; })
+            .option("--base", "NAME[,NAME...]", std::string("base parameters refitted with every candidate (default: ") +
+                                                    kDefaultBase + ")",
+                    [&](const std::string& v) { base = v; })
+            .option("--scenarios", "DIR", "where the tests' scenarios are (default: the bundled data/scenarios)",
+                    [&](const std::string& v) { scenario_dir = v; })
+            .option("--max-effects", "N", "most effects accepted, 0-100 (default 3)",
+                    [&](const std::string& v) { o.max_effects = int(cli::wholeOption("--max-effects", v, 0, 100)); })
+            .flag("--no-families", "the named catalogue only (no generic discrepancy families)", [&] { families = false; })
+            .option("--excite", "DIR", "scenarios to rank for effects the tests cannot see (default: the bundled ones)",
+                    [&](const std::string& v) { excite_dir = v; })
+            .flag("--no-excite", "do not rank scenarios for unseen effects", [&] { excite_dir.clear(); })
+            .option("--lcm", "URL", "stream each step as an LCM progress message (docs/streaming.md)",
+                    [&](const std::string& v) { lcm_url = v, lcm = true; });
+        if (!cl.parse(argc, argv)) return cli::kDone;
         if (model_path.empty() || out.empty() || dirs.empty()) throw Error("need --model, --measurements and --out (see --help)");
         const ModelDescription model = readModelFile(model_path);
         const ChannelTable table = readChannelTable(defaultChannelTablePath());
@@ -104,7 +103,7 @@ int main(int argc, char** argv) {
         }
         std::unique_ptr<stream::LcmChannelPublisher> publisher;
         const std::string stream_id = stream::makeRunId("diagnose");
-        if (!lcm_url.empty()) {
+        if (lcm) {
             stream::LcmPublisherOptions po;
             po.url = lcm_url;
             po.on_warning = [](const std::string& w) { std::fprintf(stderr, "thorlx-diagnose: warning: %s\n", w.c_str()); };

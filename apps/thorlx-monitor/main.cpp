@@ -11,8 +11,9 @@
 // --record writes every message received on P/* to an LCM log (lcm-logger's
 // format). Ends on Ctrl-C or SIGTERM, after N runs ended (--runs), after S
 // seconds without a message (--timeout) or in all (--duration); every wait is
-// bounded. Exit status: 0; 2 on an error (URL refused, hub unreachable or
-// lost); 3 when --runs N runs did not end before --timeout or --duration.
+// bounded. Exit status: 0 done; 1 the hub was lost, or --runs N runs did not end
+// before --timeout or --duration; 2 bad usage or input (a URL refused, a hub
+// unreachable at the start).
 //
 // --log-to-iso: reads an LCM log (this tool's --record, or lcm-logger's) and
 // writes each run in it as a thorlx-sim output folder: DIR/iso-mme/ (ISO-MME),
@@ -38,7 +39,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "common/option_values.h"
+#include "common/command_line.h"
 #include "thorlx/error.h"
 #include "thorlx/io/channel_csv.h"
 #include "thorlx/io/iso_mme.h"
@@ -56,24 +57,6 @@ namespace {
 
 std::atomic<bool> g_stop{false};
 void onSignal(int) { g_stop = true; }
-
-void usage() {
-    std::cerr << "usage: thorlx-monitor --lcm URL [--prefix P] [--run ID] [--record FILE.lcm] [--channels CODE,...]\n"
-                 "                      [--runs N] [--timeout S] [--duration S] [--plain] [--summary FILE.json] [--quiet]\n"
-                 "       thorlx-monitor --log-to-iso LOG --out DIR [--prefix P] [--run ID]\n"
-                 "  --lcm URL      memq://, tcpq://127.0.0.1:PORT (an LCM hub: java -cp /usr/share/java/lcm.jar\n"
-                 "                 lcm.lcm.TCPService PORT) or file:///LOG (plays a log); udpm:// is refused\n"
-                 "  --prefix P     channel prefix of the stream (default THORLX)\n"
-                 "  --run ID       only this run\n"
-                 "  --record FILE  write every stream message received to an LCM log\n"
-                 "  --channels     ISO codes to show (default: all)\n"
-                 "  --runs N       exit after N runs have ended\n"
-                 "  --timeout S    exit after S seconds without a message\n"
-                 "  --duration S   exit after S seconds\n"
-                 "  --plain        plain lines even on a terminal\n"
-                 "  --summary F    write what was received (runs, frames, losses, bad messages) as JSON\n"
-                 "  --log-to-iso   convert an LCM log into thorlx-sim output folders (ISO-MME, summary.json)\n";
-}
 
 double positive(const std::string& opt, const std::string& v) {
     const double x = thorlx::cli::numberOption(opt, v);
@@ -259,7 +242,7 @@ int live(const LiveArgs& a) {
             }
         } catch (const Error& e) {
             stop_reason = e.what();
-            status = 2;
+            status = 1;  // the stream was lost during the work
             break;
         }
         const auto now = Clock::now();
@@ -300,12 +283,12 @@ int live(const LiveArgs& a) {
         }
         if (a.timeout > 0 && now - last_message >= std::chrono::duration<double>(a.timeout)) {
             stop_reason = "no message for " + secs(a.timeout);
-            if (a.runs > 0) status = 3;
+            if (a.runs > 0) status = 1;
             break;
         }
         if (a.duration > 0 && now - start >= std::chrono::duration<double>(a.duration)) {
             stop_reason = "duration of " + secs(a.duration) + " reached";
-            if (a.runs > 0) status = 3;
+            if (a.runs > 0) status = 1;
             break;
         }
     }
@@ -423,36 +406,43 @@ int main(int argc, char** argv) {
     LiveArgs a;
     std::string log_to_iso, out;
     try {
-        for (int i = 1; i < argc; ++i) {
-            const std::string o = argv[i];
-            auto next = [&]() -> std::string {
-                if (i + 1 >= argc) throw Error("option " + o + " needs a value");
-                return argv[++i];
-            };
-            if (o == "--lcm") a.url = next();
-            else if (o == "--prefix") a.prefix = next();
-            else if (o == "--run") a.run = next();
-            else if (o == "--record") a.record = next();
-            else if (o == "--summary") a.summary = next();
-            else if (o == "--channels") {
-                std::stringstream ss(next());
-                for (std::string c; std::getline(ss, c, ',');)
-                    if (!c.empty()) a.channels.insert(c);
-            } else if (o == "--runs") a.runs = long(positive(o, next()));
-            else if (o == "--timeout") a.timeout = positive(o, next());
-            else if (o == "--duration") a.duration = positive(o, next());
-            else if (o == "--plain") a.plain = true;
-            else if (o == "--quiet") a.quiet = true;
-            else if (o == "--log-to-iso") log_to_iso = next();
-            else if (o == "--out") out = next();
-            else if (o == "-h" || o == "--help") { usage(); return 0; }
-            else throw Error("unknown option " + o);
-        }
+        cli::CommandLine cl("thorlx-monitor", "Shows the channel stream of running tools live (LCM), records it, or "
+                                              "converts a recorded log into thorlx-sim output folders.");
+        cl.usage("--lcm URL [options]")
+            .usage("--log-to-iso LOG --out DIR [--prefix P] [--run ID]")
+            .option("--lcm", "URL", "memq://, tcpq://127.0.0.1:PORT (an LCM hub: java -cp /usr/share/java/lcm.jar "
+                                    "lcm.lcm.TCPService PORT) or file:///LOG (plays a log); udpm:// is refused",
+                    [&](const std::string& v) { a.url = v; })
+            .option("--prefix", "P", "channel prefix of the stream, 1-12 letters, digits or '_' (default THORLX)",
+                    [&](const std::string& v) { a.prefix = v; })
+            .option("--run", "ID", "only this run (default: every run)", [&](const std::string& v) { a.run = v; })
+            .option("--record", "FILE.lcm", "write every stream message received to an LCM log",
+                    [&](const std::string& v) { a.record = v; })
+            .option("--channels", "CODE,...", "ISO codes to show (default: all)",
+                    [&](const std::string& v) {
+                        std::stringstream ss(v);
+                        for (std::string c; std::getline(ss, c, ',');)
+                            if (!c.empty()) a.channels.insert(c);
+                    })
+            .option("--runs", "N", "exit after N runs have ended (default: no limit)",
+                    [&](const std::string& v) { a.runs = cli::wholeOption("--runs", v, 1, 1000000000); })
+            .option("--timeout", "S", "exit after S seconds without a message, > 0 (default: none)",
+                    [&](const std::string& v) { a.timeout = positive("--timeout", v); })
+            .option("--duration", "S", "exit after S seconds in all, > 0 (default: none)",
+                    [&](const std::string& v) { a.duration = positive("--duration", v); })
+            .flag("--plain", "plain lines even on a terminal", [&] { a.plain = true; })
+            .flag("--quiet", "no live lines, only the closing summary", [&] { a.quiet = true; })
+            .option("--summary", "FILE.json", "write what was received (runs, frames, losses, bad messages) as JSON",
+                    [&](const std::string& v) { a.summary = v; })
+            .option("--log-to-iso", "LOG", "convert an LCM log into thorlx-sim output folders (ISO-MME, summary.json)",
+                    [&](const std::string& v) { log_to_iso = v; })
+            .option("--out", "DIR", "where --log-to-iso writes", [&](const std::string& v) { out = v; });
+        if (!cl.parse(argc, argv)) return cli::kDone;
         if (!log_to_iso.empty()) {
             if (out.empty()) throw Error("--log-to-iso needs --out DIR");
             return logToIso(log_to_iso, out, a.prefix, a.run);
         }
-        if (a.url.empty()) { usage(); return 2; }
+        if (a.url.empty()) throw Error("need --lcm URL or --log-to-iso LOG (see --help)");
         if (a.prefix.empty() || a.prefix.size() > 12 ||
             a.prefix.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_") != std::string::npos)
             throw Error("--prefix '" + a.prefix + "': 1 to 12 letters, digits or '_'");

@@ -150,6 +150,7 @@ int main(int argc, char** argv) {
         std::string out, table_path = thorlx::defaultChannelTablePath(), solver, lcm_url, model_path;
         std::vector<std::pair<std::string, double>> sets;
         int lcm_every = 1;
+        bool lcm = false;  // --lcm given (an empty URL is then an error, not "no streaming")
         double accuracy = -1, fixed_step = -1;
         bool quiet = false;
         thorlx::cli::CommandLine cl("thorlx-sim", "Runs scenarios and writes each run's channels (ISO-MME and CSV), its "
@@ -177,7 +178,7 @@ int main(int argc, char** argv) {
             .option("--lcm", "URL", "stream the channels as LCM messages: memq://, tcpq://127.0.0.1:PORT (a hub: java -cp "
                                     "/usr/share/java/lcm.jar lcm.lcm.TCPService PORT) or file:///PATH?mode=w; udpm:// and "
                                     "non-loopback addresses are refused (docs/streaming.md)",
-                    [&](const std::string& v) { lcm_url = v; })
+                    [&](const std::string& v) { lcm_url = v, lcm = true; })
             .option("--lcm-every", "K", "stream every K-th output sample (default 1: every sample)",
                     [&](const std::string& v) { lcm_every = int(thorlx::cli::wholeOption("--lcm-every", v, 1, 1000000000)); });
         if (!cl.parse(argc, argv)) return thorlx::cli::kDone;
@@ -185,7 +186,7 @@ int main(int argc, char** argv) {
 
         const thorlx::ChannelTable table = thorlx::readChannelTable(table_path);
         std::unique_ptr<thorlx::stream::LcmChannelPublisher> publisher;
-        if (!lcm_url.empty()) {
+        if (lcm) {
             thorlx::stream::LcmPublisherOptions po;
             po.url = lcm_url;
             po.on_warning = [](const std::string& w) { std::fprintf(stderr, "thorlx-sim: warning: %s\n", w.c_str()); };

@@ -1,6 +1,7 @@
 #include "thorlx/diagnose/diagnosis.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <chrono>
 #include <cmath>
 #include <future>
@@ -128,6 +129,19 @@ std::vector<MeasuredQuantity> measuredQuantities(const Blocks& blocks, const Cha
     return out;
 }
 
+// A fit's options that report each iteration through `say` (unless the caller set
+// their own progress): a diagnosis is long, and its user sees every step of it.
+calibrate::CalibrationOptions withProgress(calibrate::CalibrationOptions f, const std::string& label,
+                                           const std::function<void(const std::string&)>& say) {
+    if (!f.progress)
+        f.progress = [label, say](int it, double cost, double elapsed, const std::vector<double>&) {
+            char line[160];
+            std::snprintf(line, sizeof line, ": iteration %d, cost %.6g, %.1f s", it, cost, elapsed);
+            say(label + line);
+        };
+    return f;
+}
+
 // One greedy round's screening and refits over one group of candidates (the named
 // catalogue, or the families), against the current base.
 class Round {
@@ -139,10 +153,12 @@ public:
         for (const auto& b : base) values_.push_back(b.start);
     }
 
-    std::vector<CandidateResult> screen(const std::vector<const CandidateEffect*>& group, int round) {
+    std::vector<CandidateResult> screen(const std::vector<const CandidateEffect*>& group, int round,
+                                        const std::function<void(const std::string&)>& say) {
         std::vector<CandidateResult> screened;
         std::map<std::string, Eigen::VectorXd> sperp;
         for (const CandidateEffect* e : group) {
+            say("  screening " + std::to_string(screened.size() + 1) + "/" + std::to_string(group.size()) + ": " + e->name);
             CandidateResult c;
             c.effect = *e;
             c.round = round;
@@ -194,7 +210,7 @@ public:
             say("refitting with " + c.effect.name);
             calibrate::CalibrationResult rf;
             try {
-                rf = calibrate::fitParameters(params, view(blocks), o_.fit);
+                rf = calibrate::fitParameters(params, view(blocks), withProgress(o_.fit, "  refit with " + c.effect.name, say));
             } catch (const std::exception& ex) {  // e.g. the screening's strength is where the leg cannot run
                 c.verdict = std::string("could not be refitted: ") + ex.what();
                 say(c.effect.name + ": " + c.verdict);
@@ -401,7 +417,7 @@ Diagnosis diagnose(const ModelDescription& model, const std::vector<DiagnosisTes
     Blocks base_blocks;
     for (const auto& t : tests)
         base_blocks.push_back(std::make_unique<calibrate::TestResidual>(model, t.scenario, t.measurement, base, table));
-    calibrate::CalibrationResult fit = calibrate::fitParameters(base, view(base_blocks), o.fit);
+    calibrate::CalibrationResult fit = calibrate::fitParameters(base, view(base_blocks), withProgress(o.fit, "  base fit", say));
     d.simulations += fit.evaluations + long(tests.size());
     d.effective_samples = fit.effective_samples;
     std::vector<double> r0 = fit.residuals;
@@ -453,7 +469,7 @@ Diagnosis diagnose(const ModelDescription& model, const std::vector<DiagnosisTes
         // more (a faster impactor is not an Achilles cell's gain error just because the
         // gain comes first).
         auto screenGroup = [&](const std::vector<const CandidateEffect*>& group, const char* label) {
-            std::vector<CandidateResult> g = r.screen(group, round);
+            std::vector<CandidateResult> g = r.screen(group, round, say);
             std::string line = "round " + std::to_string(round) + " " + label + ":";
             for (std::size_t i = 0; i < std::min<std::size_t>(5, g.size()); ++i)
                 line += " " + g[i].effect.name + " " + std::to_string(int(std::round(100 * g[i].explained_share))) + "%";
