@@ -425,8 +425,9 @@ TEST(StreamProcesses, CalibrationStreamsItsProgress) {
     const std::string dir = workDir();
     REQUIRE_HUB(hub);
     auto monitor = startMonitor(hub, dir, "monitor", {"--timeout", "60"});
+    // A parameter Ball 1 responds to (its tibia slider is locked: K0 would be a failed fit, exit 1).
     const ToolResult cal = run({THORLX_CALIBRATE_EXE, "--model", src("models/thorlx_left.urdf"), "--measurements",
-                                src("data/measurements/ball1"), "--params", "tibia_compliance_spring.K0",
+                                src("data/measurements/ball1"), "--params", "ankle_dorsi_soft_stop.moment_scale",
                                 "--max-iterations", "2", "--out", dir + "/cal", "--lcm", hub.url()},
                                dir, "calibrate", 300.0);
     ASSERT_EQ(cal.status, 0) << cal.err;
@@ -437,5 +438,5 @@ TEST(StreamProcesses, CalibrationStreamsItsProgress) {
     EXPECT_GE(j["counts"]["progress"].get<int>(), 1) << j.dump(2);
     const std::string out = readFile(dir + "/monitor.out");
     EXPECT_NE(out.find("(thorlx-calibrate): iteration 0  cost "), std::string::npos) << out;
-    EXPECT_NE(out.find("tibia_compliance_spring.K0"), std::string::npos) << out;
+    EXPECT_NE(out.find("ankle_dorsi_soft_stop.moment_scale"), std::string::npos) << out;
 }
