@@ -32,6 +32,10 @@ if(THORLX_SIMBODY STREQUAL "release")
 endif()
 
 include(GNUInstallDirs)
+# Relocatable install: installed tools and libraries find libthorlx beside them
+# ($ORIGIN, RUNPATH), wherever the prefix is moved.
+file(RELATIVE_PATH THORLX_BIN_TO_LIB "${CMAKE_INSTALL_FULL_BINDIR}" "${CMAKE_INSTALL_FULL_LIBDIR}")
+set(CMAKE_INSTALL_RPATH "$ORIGIN/${THORLX_BIN_TO_LIB};$ORIGIN")
 include(cmake/ThorlxDependencies.cmake)
 
 option(THORLX_BUILD_TESTS "Build the GoogleTest suite" ON)
@@ -95,6 +99,8 @@ if(THORLX_SIMBODY STREQUAL "release")
   set(THORLX_PC_NDEBUG "-DNDEBUG")
   set(THORLX_PC_SIMBODY_LIBS "-L${THORLX_SIMBODY_PREFIX}/lib -Wl,-rpath,${THORLX_SIMBODY_PREFIX}/lib")
 endif()
+# prefix relative to the .pc file (${pcfiledir}): the package works wherever it is moved.
+file(RELATIVE_PATH THORLX_PC_TO_PREFIX "${CMAKE_INSTALL_FULL_LIBDIR}/pkgconfig" "${CMAKE_INSTALL_PREFIX}")
 configure_file(cmake/thorlx.pc.in "${PROJECT_BINARY_DIR}/thorlx.pc" @ONLY)
 install(FILES "${PROJECT_BINARY_DIR}/thorlx.pc" DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 install(DIRECTORY models data DESTINATION ${CMAKE_INSTALL_DATADIR}/thorlx)

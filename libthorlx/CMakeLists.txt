@@ -1,6 +1,6 @@
 # libthorlx: the THOR-LX leg library. Each module lists its own sources in a
 # sources.cmake beside them (appending to THORLX_SOURCES).
-set(THORLX_SOURCES src/channel_set.cpp)
+set(THORLX_SOURCES src/channel_set.cpp src/install_layout.cpp)
 include(src/model/sources.cmake)
 include(src/forces/sources.cmake)
 include(src/sim/sources.cmake)
@@ -29,10 +29,15 @@ if(THORLX_SIMBODY STREQUAL "release")
 endif()
 target_compile_options(thorlx PRIVATE -Wall -Wextra)
 set_target_properties(thorlx PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+# Bundled files: the source tree's for the library in its build directory; for an
+# installed copy, found relative to the library (src/install_layout.h), so the install
+# tree can be moved anywhere.
+file(RELATIVE_PATH THORLX_LIB_TO_DATA "${CMAKE_INSTALL_FULL_LIBDIR}" "${CMAKE_INSTALL_FULL_DATADIR}/thorlx")
 target_compile_definitions(thorlx PRIVATE THORLX_DATA_DIR="${THORLX_SOURCE_DATA_DIR}"
-                                         THORLX_INSTALL_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/thorlx"
-                                         THORLX_PLUGIN_BUILD_DIR="${PROJECT_BINARY_DIR}/plugins"
-                                         THORLX_PLUGIN_INSTALL_DIR="${CMAKE_INSTALL_FULL_LIBDIR}/thorlx/plugins")
+                                         THORLX_BUILD_LIBRARY_DIR="${CMAKE_CURRENT_BINARY_DIR}"
+                                         THORLX_LIB_TO_DATA="${THORLX_LIB_TO_DATA}"
+                                         THORLX_PLUGIN_BUILD_DIR="${PROJECT_BINARY_DIR}/plugins")
+target_link_libraries(thorlx PRIVATE ${CMAKE_DL_LIBS})
 
 install(TARGETS thorlx EXPORT thorlxTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -33,7 +33,9 @@ ChannelTable readChannelTable(const std::string& path);
 
 /// The bundled table (data/channels/thorlx_channels.csv in the source or install tree).
 std::string defaultChannelTablePath();
-/// Root of the bundled data (models/, data/): $THORLX_DATA_DIR, else the source tree.
+/// Root of the bundled data (models/, data/): the source tree for the library in its
+/// build directory, else the installed tree beside the library (<libdir>/../share/thorlx,
+/// wherever the install tree was moved); $THORLX_DATA_DIR overrides both.
 std::string dataRoot();
 
 }  // namespace thorlx

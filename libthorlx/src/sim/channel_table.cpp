@@ -1,5 +1,7 @@
 #include "thorlx/channel_table.h"
 
+#include "install_layout.h"
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -72,10 +74,10 @@ std::vector<ChannelSpec> ChannelTable::forSide(const std::string& side) const {
 }
 
 std::string dataRoot() {
-    if (const char* d = std::getenv("THORLX_DATA_DIR")) return d;
-    // The source tree when running from a build, the install tree otherwise.
-    if (std::filesystem::exists(std::string(THORLX_DATA_DIR) + "/data/channels")) return THORLX_DATA_DIR;
-    return THORLX_INSTALL_DATA_DIR;
+    if (const char* d = std::getenv("THORLX_DATA_DIR")) return d;  // an override, never needed
+    // The source tree for the library in its build directory; an installed copy's own tree otherwise.
+    if (install::runningFromBuildTree()) return THORLX_DATA_DIR;
+    return install::installedDataDirectory().string();
 }
 
 std::string defaultChannelTablePath() { return dataRoot() + "/data/channels/thorlx_channels.csv"; }

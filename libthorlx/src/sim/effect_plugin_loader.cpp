@@ -10,6 +10,7 @@
 #include <sstream>
 #include <vector>
 
+#include "install_layout.h"
 #include "sim/element_types.h"
 #include "thorlx/error.h"
 
@@ -27,8 +28,8 @@ std::vector<fs::path> searchDirectories(const ModelDescription& model) {
             if (!d.empty()) dirs.push_back(d);
     }
     dirs.push_back(fs::absolute(model.file).parent_path());
-    dirs.push_back(THORLX_PLUGIN_BUILD_DIR);
-    dirs.push_back(THORLX_PLUGIN_INSTALL_DIR);
+    if (install::runningFromBuildTree()) dirs.push_back(THORLX_PLUGIN_BUILD_DIR);
+    else dirs.push_back(install::installedPluginDirectory());
     return dirs;
 }
 
