@@ -168,7 +168,7 @@ static double pan_intrusion(double t, double* rate) {
 int main(int argc, char** argv) {
     const char* plugin = NULL;
     const char* model = NULL;
-    const char* out_path = "thorlx_host_example.csv";
+    const char* out_path = NULL; /* no --out: run and report, write nothing (a bare run leaves no file behind) */
     double host_step = 1e-5, leg_step = 0, duration = 0.120;
     struct api a;
     void* lib;
@@ -217,9 +217,9 @@ int main(int argc, char** argv) {
         !check(&a, leg, a.get_channel_count(leg, &nc), "thorlx_get_channel_count"))
         goto done;
 
-    out = fopen(out_path, "w");
+    out = fopen(out_path ? out_path : "/dev/null", "w");
     if (!out) {
-        fprintf(stderr, "thorlx-host-example: cannot write %s\n", out_path);
+        fprintf(stderr, "thorlx-host-example: cannot write %s\n", out_path ? out_path : "/dev/null");
         goto done;
     }
     row = (double*)malloc(sizeof(double) * (size_t)nc);
@@ -287,7 +287,8 @@ int main(int argc, char** argv) {
            "energy: kinetic %.3f J, stored %.3f J, dissipated %.3f J, external work %.3f J, balance error %.2e J\n",
            duration * 1e3, host_step * 1e6, peak_pan, peak_knee, e[THORLX_ENERGY_KINETIC], e[THORLX_ENERGY_STORED],
            e[THORLX_ENERGY_DISSIPATED], e[THORLX_ENERGY_EXTERNAL_WORK], e[THORLX_ENERGY_BALANCE_ERROR]);
-    printf("thorlx-host-example: wrote %s (%d channels + the host's 4 columns)\n", out_path, nc);
+    if (out_path) printf("thorlx-host-example: wrote %s (%d channels + the host's 4 columns)\n", out_path, nc);
+    else printf("thorlx-host-example: no --out FILE.csv given: the %d channels were not written\n", nc);
     status = 0;
 close:
     free(row);

@@ -431,6 +431,22 @@ std::string channelJson(const TestComparison& t, const ChannelComparison& ch, st
 }
 
 /// The progress points as JSON (cost null where it cannot go on a log axis).
+// The channels a test could not rate, one line: each reason once, with its channels
+// (unrated_channels holds "CODE: reason").
+std::string unratedSummary(const TestComparison& t) {
+    std::vector<std::pair<std::string, std::string>> groups;  // reason, codes
+    for (const std::string& u : t.unrated_channels) {
+        const auto colon = u.find(": ");
+        const std::string code = u.substr(0, colon), why = colon == std::string::npos ? "?" : u.substr(colon + 2);
+        auto g = std::find_if(groups.begin(), groups.end(), [&](const auto& x) { return x.first == why; });
+        if (g == groups.end()) groups.emplace_back(why, "<code>" + htmlEscape(code) + "</code>");
+        else g->second += " <code>" + htmlEscape(code) + "</code>";
+    }
+    std::string h;
+    for (const auto& [why, codes] : groups) h += (h.empty() ? "" : "; ") + htmlEscape(why) + ": " + codes;
+    return h;
+}
+
 // The injury criteria of every test, measurement against model: what a lab decides with.
 std::string criteriaSection(const Comparison& c) {
     bool any = false;
@@ -802,9 +818,7 @@ std::string buildPage(const Comparison& c, const HtmlReportOptions& o, const std
         std::string missing;
         for (std::size_t i = 0; i < t.missing_channels.size(); ++i)
             missing += (i ? ", " : "") + std::string("<code>") + htmlEscape(t.missing_channels[i]) + "</code>";
-        std::string unrated;
-        for (std::size_t i = 0; i < t.unrated_channels.size(); ++i)
-            unrated += (i ? "; " : "") + htmlEscape(t.unrated_channels[i]);
+        const std::string unrated = unratedSummary(t);
         h += "<tr><td><a href=\"#test-" + std::to_string(ti) + "\">" + htmlEscape(t.test) + "</a></td><td class=\"num\">" +
              general(t.weight) + "</td><td class=\"num\">" + std::to_string(t.channels.size()) +
              "</td><td class=\"num " + gradeClass(t.iso_total) + "\">" + fixed(t.iso_total, 3) +
@@ -851,11 +865,7 @@ std::string buildPage(const Comparison& c, const HtmlReportOptions& o, const std
             h += "; measured but not simulated:";
             for (const auto& m : t.missing_channels) h += " <code>" + htmlEscape(m) + "</code>";
         }
-        if (!t.unrated_channels.empty()) {
-            h += "; not rated:";
-            for (std::size_t i = 0; i < t.unrated_channels.size(); ++i)
-                h += (i ? "; " : " ") + htmlEscape(t.unrated_channels[i]);
-        }
+        if (!t.unrated_channels.empty()) h += "; not rated: " + unratedSummary(t);
         h += ".</p>\n" + provenance(t);
         for (std::size_t ci = 0; ci < t.channels.size(); ++ci) {
             const ChannelComparison& ch = t.channels[ci];
