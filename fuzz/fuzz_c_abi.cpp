@@ -41,6 +41,12 @@ void requireFinite(int rc, const double* v, int k) {
         if (!std::isfinite(v[i])) __builtin_trap();  // OK with a non-finite result: a finding
 }
 
+// A positive step below 0.1 us is raised to it: such a step is valid, and its many
+// millions of steps per advance are the work budget's to stop (tests/sim/work_budget_test),
+// minutes under the sanitizers -- a fuzz timeout, not a finding. Zero, negative, NaN and
+// huge steps pass through unchanged, for the validation to see.
+double longStep(double v) { return v > 0 && v < 1e-7 ? 1e-7 : v; }
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -53,7 +59,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         double v[16] = {0};
         switch (op) {
             case 0: thorlx_set_solver(leg, in.take<std::uint8_t>() % 2 ? "rk3" : "rk-merson", in.take<double>(),
-                                      in.take<double>(), in.take<double>()); break;
+                                      longStep(in.take<double>()), longStep(in.take<double>())); break;
             case 1: thorlx_set_output_rate(leg, in.take<double>()); break;
             case 2: thorlx_set_knee_mount(leg, in.take<int>()); break;
             case 3: { const std::string s = in.text(); thorlx_set_parameter(leg, s.c_str(), in.take<double>()); } break;

@@ -189,6 +189,8 @@ TEST(PluginMisuse, NaNAndInfiniteInputs) {
     EXPECT_FAILS(leg, thorlx_set_leg_step(leg, kNaN), THORLX_ERR_INVALID_ARGUMENT, "leg_step");
     EXPECT_FAILS(leg, thorlx_set_leg_step(leg, -1e-5), THORLX_ERR_INVALID_ARGUMENT, ">= 0");
     EXPECT_FAILS(leg, thorlx_set_output_rate(leg, kNaN), THORLX_ERR_INVALID_ARGUMENT, "rate");
+    // fuzz_c_abi found 655 MHz: a 2 ms advance then records 1.3 million samples (minutes of work).
+    EXPECT_FAILS(leg, thorlx_set_output_rate(leg, 655360054.0), THORLX_ERR_INVALID_ARGUMENT, "rate must lie in [0, 1000000] Hz");
     EXPECT_FAILS(leg, thorlx_set_joint(leg, "ankle_dorsi", kNaN, 0), THORLX_ERR_INVALID_ARGUMENT, "position");
     const double g[3] = {0, kNaN, 0};
     EXPECT_FAILS(leg, thorlx_set_gravity(leg, g), THORLX_ERR_INVALID_ARGUMENT, "gravity[1]");
@@ -340,7 +342,7 @@ TEST(PluginMisuse, SampleRangesThatWouldOverflowAreRefused) {
 TEST(PluginMisuse, AnOutputSizeBeyondMemoryIsRefusedBeforeAllocating) {
     thorlx_leg* leg = makeLeg(false);
     ASSERT_NE(leg, nullptr);
-    ASSERT_EQ(thorlx_set_output_rate(leg, 1e9), THORLX_OK) << errorOf(leg);
+    ASSERT_EQ(thorlx_set_output_rate(leg, 1e6), THORLX_OK) << errorOf(leg);  // the highest rate: 10 s are > 2 GB
     ASSERT_EQ(thorlx_init_leg(leg), THORLX_OK) << errorOf(leg);
     EXPECT_FAILS(leg, thorlx_advance(leg, 10.0), THORLX_ERR_INVALID_ARGUMENT, "GB");
     thorlx_destroy_leg(leg);

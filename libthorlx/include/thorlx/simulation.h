@@ -26,6 +26,11 @@ struct RunProgress {
     long steps = 0;
 };
 
+/// The highest output rate a run or an embedded leg records at, Hz: SAE J211 channels
+/// are sampled at up to about 100 kHz; far beyond it a short advance means millions of
+/// samples (work, not information).
+inline constexpr double kMaxOutputRate = 1e6;
+
 struct RunOptions {
     double duration = 0.120;     ///< s
     double output_rate = 10000;  ///< Hz

@@ -128,7 +128,7 @@ THORLX_PLUGIN_API int thorlx_set_solver(thorlx_leg* leg, const char* integrator,
 /* s, >= 0. 0: the leg integrates to every host time. > 0: it advances in whole leg
  * steps (after thorlx_advance(t) its time is the last multiple of leg_step not after t). */
 THORLX_PLUGIN_API int thorlx_set_leg_step(thorlx_leg* leg, double leg_step);
-/* Hz, >= 0: the channel row is recorded at i / rate (thorlx_get_samples); 0: not recorded. */
+/* Hz, in [0, 1e6]: the channel row is recorded at i / rate (thorlx_get_samples); 0: not recorded. */
 THORLX_PLUGIN_API int thorlx_set_output_rate(thorlx_leg* leg, double rate);
 /* THORLX_KNEE_FIXED or THORLX_KNEE_HOST. */
 THORLX_PLUGIN_API int thorlx_set_knee_mount(thorlx_leg* leg, int mount);

@@ -448,33 +448,45 @@ std::string unratedSummary(const TestComparison& t) {
 }
 
 // The injury criteria of every test, measurement against model: what a lab decides with.
+// One row a test, one column a criterion (criteria in injury_criteria.h's order).
 std::string criteriaSection(const Comparison& c) {
-    bool any = false;
-    for (const TestComparison& t : c.tests) any = any || !t.criteria.empty();
-    if (!any) return "";
-    std::string h = "<section class=\"criteria\" id=\"criteria\">\n<h2>Injury criteria</h2>\n<p class=\"note\">The "
-                    "Tibia Index and the peaks labs report, from the measurement and from the model on the compared "
-                    "curves (the filter class is the comparison&rsquo;s; Euro NCAP computes the Tibia Index from CFC 600 "
-                    "loads). Error: 100 (model &minus; measured) / |measured|.</p>\n";
-    h += "<table class=\"list\"><tr><th>test</th><th>criterion</th><th class=\"num\">measured</th><th class=\"num\">"
-         "model</th><th class=\"num\">error %</th><th>at (measured / model)</th><th>from</th></tr>\n";
+    std::vector<std::pair<std::string, std::string>> columns;  // id, header
     for (const TestComparison& t : c.tests)
-        for (const CriterionComparison& k : t.criteria) {
-            const std::string unit = k.unit == "1" ? "" : " " + htmlEscape(k.unit);
-            h += "<tr><td>" + htmlEscape(t.test) + "</td><td>" + htmlEscape(k.name) + "</td>";
-            if (!k.available) {
-                h += "<td colspan=\"4\" class=\"note\">" + htmlEscape(k.note) + "</td><td><code>" + htmlEscape(k.channels) +
-                     "</code></td></tr>\n";
+        for (const CriterionComparison& k : t.criteria)
+            if (std::none_of(columns.begin(), columns.end(), [&](const auto& x) { return x.first == k.id; }))
+                columns.emplace_back(k.id, k.name + (k.unit == "1" ? "" : " [" + k.unit + "]"));
+    if (columns.empty()) return "";
+    std::string h = "<section class=\"criteria\" id=\"criteria\">\n<h2>Injury criteria</h2>\n<p class=\"note\">The "
+                    "Tibia Index and the peaks labs report: measured / model, and the model&rsquo;s error, 100 (model "
+                    "&minus; measured) / |measured|, on the compared curves (the comparison&rsquo;s filter class; Euro NCAP "
+                    "computes the Tibia Index from CFC 600 loads, M_Rc 225 N&middot;m, F_Zc 35.9 kN). Hover a cell for "
+                    "when it occurs and what it is computed from.</p>\n";
+    h += "<div class=\"wide\"><table class=\"list criteria\"><tr><th>test</th>";
+    for (const auto& col : columns) h += "<th class=\"num\">" + htmlEscape(col.second) + "</th>";
+    h += "</tr>\n";
+    for (const TestComparison& t : c.tests) {
+        if (t.criteria.empty()) continue;
+        h += "<tr><td>" + htmlEscape(t.test) + "</td>";
+        for (const auto& col : columns) {
+            auto k = std::find_if(t.criteria.begin(), t.criteria.end(), [&](const auto& x) { return x.id == col.first; });
+            if (k == t.criteria.end() || !k->available) {
+                h += "<td class=\"num grade-none\" title=\"" + htmlEscape(k == t.criteria.end() ? "" : k->note) +
+                     "\">&ndash;</td>";
                 continue;
             }
-            const double e = k.error_percent;
-            const std::string grade = !std::isfinite(e) ? "" : std::abs(e) <= 10 ? "grade-good" : std::abs(e) <= 25 ? "grade-fair" : "grade-poor";
-            h += "<td class=\"num\">" + general(k.test) + unit + "</td><td class=\"num\">" + general(k.model) + unit +
-                 "</td><td class=\"num " + grade + "\">" + (std::isfinite(e) ? signedFixed(e, 1) : "&ndash;") +
-                 "</td><td>" + fixed(1e3 * k.test_time, 1) + " / " + fixed(1e3 * k.model_time, 1) + " ms</td><td><code>" +
-                 htmlEscape(k.channels) + "</code>" + (k.cfc > 0 ? ", CFC " + std::to_string(k.cfc) : "") + "</td></tr>\n";
+            const double e = k->error_percent;
+            const std::string grade =
+                !std::isfinite(e) ? "grade-none" : std::abs(e) <= 10 ? "grade-good" : std::abs(e) <= 25 ? "grade-fair" : "grade-poor";
+            const std::string title = "at " + fixed(1e3 * k->test_time, 1) + " / " + fixed(1e3 * k->model_time, 1) +
+                                      " ms; " + k->how + "; from " + k->channels +
+                                      (k->cfc > 0 ? ", CFC " + std::to_string(k->cfc) : "") + (k->note.empty() ? "" : "; " + k->note);
+            h += "<td class=\"num\" title=\"" + htmlEscape(title) + "\">" + general(k->test) + " / " + general(k->model) +
+                 "<br><span class=\"" + grade + "\">" + (std::isfinite(e) ? signedFixed(e, 1) + " %" : "&ndash;") +
+                 "</span></td>";
         }
-    return h + "</table>\n</section>\n";
+        h += "</tr>\n";
+    }
+    return h + "</table></div>\n</section>\n";
 }
 
 std::string progressJson(const std::vector<Comparison::ProgressPoint>& progress) {
@@ -570,6 +582,9 @@ td.bar { width: 90px; } td.bar span { display: block; height: 8px; border-radius
 .residuals figure { margin: 0; flex: 0 1 420px; }
 .residuals .plot.residual { height: 320px; }
 .residuals figcaption { font-size: 12px; color: var(--muted); }
+div.wide { overflow-x: auto; }
+table.criteria td, table.criteria th { white-space: nowrap; }
+details summary { cursor: pointer; color: var(--muted); margin: 4px 0; }
 p.note { font-size: 12px; color: var(--muted); margin: 2px 0 6px; max-width: 1000px; }
 #script-errors { background: #fde8e8; color: #8a1010; border: 1px solid #e0a0a0; padding: 8px 12px; margin: 10px 20px; }
 #script-errors[hidden] { display: none; }
@@ -838,7 +853,11 @@ std::string buildPage(const Comparison& c, const HtmlReportOptions& o, const std
     h += "<table class=\"list\"><tr><th class=\"num\">#</th><th>test</th><th>channel</th><th class=\"num\">ISO</th>"
          "<th class=\"num\">CORA</th><th>kind of error</th><th>failure windows (start&ndash;end, corridor, phase)</th>"
          "</tr>\n";
+    const std::size_t shown = 10;  // the worst; the others folded, so the plots come soon
     for (std::size_t k = 0; k < ranking.size(); ++k) {
+        if (k == shown)
+            h += "</table>\n<details><summary>the other " + std::to_string(ranking.size() - shown) +
+                 " channels</summary>\n<table class=\"list\">\n";
         const auto ti = static_cast<std::size_t>(ranking[k].first), ci = static_cast<std::size_t>(ranking[k].second);
         const TestComparison& t = c.tests[ti];
         const ChannelComparison& ch = t.channels[ci];
@@ -849,9 +868,9 @@ std::string buildPage(const Comparison& c, const HtmlReportOptions& o, const std
              fixed(ch.cora.overall, 3) + "</td><td>" + toString(ch.error_kind) + "</td><td>" + windowsList(ch) +
              "</td></tr>\n";
     }
-    h += "</table>\n";
+    h += ranking.size() > shown ? "</table>\n</details>\n" : "</table>\n";
 
-    // ---- per test, per channel
+    // ---- per test, per channel (the worst rated first)
     std::string data = "{\"channels\":[";
     bool first = true;
     for (std::size_t ti = 0; ti < c.tests.size(); ++ti) {
@@ -867,7 +886,13 @@ std::string buildPage(const Comparison& c, const HtmlReportOptions& o, const std
         }
         if (!t.unrated_channels.empty()) h += "; not rated: " + unratedSummary(t);
         h += ".</p>\n" + provenance(t);
-        for (std::size_t ci = 0; ci < t.channels.size(); ++ci) {
+        std::vector<std::size_t> order(t.channels.size());
+        for (std::size_t ci = 0; ci < order.size(); ++ci) order[ci] = ci;
+        std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+            const double ra = t.channels[a].iso.overall, rb = t.channels[b].iso.overall;
+            return (std::isfinite(ra) ? ra : 2.0) < (std::isfinite(rb) ? rb : 2.0);
+        });
+        for (const std::size_t ci : order) {
             const ChannelComparison& ch = t.channels[ci];
             const std::string id = channelId(ti, ci);
             h += "<article class=\"channel\" id=\"" + id + "\">\n<h3>" + htmlEscape(channelLabel(ch)) + " <code>" +

@@ -7,6 +7,7 @@
 
 #include "thorlx/forces/host_loads.h"
 #include "thorlx/host_knee_mount.h"
+#include "thorlx/simulation.h"
 
 namespace thorlx::embed {
 
@@ -45,7 +46,9 @@ std::string LegInstance::Options::validate() const {
     const std::string s = solver.validate();
     if (!s.empty()) return s;
     if (!(leg_step >= 0) || !std::isfinite(leg_step)) return "leg_step: must be >= 0 s and finite, got " + num(leg_step);
-    if (!(output_rate >= 0) || !std::isfinite(output_rate)) return "output_rate: must be >= 0 Hz and finite, got " + num(output_rate);
+    if (!(output_rate >= 0) || !(output_rate <= kMaxOutputRate))
+        return "output_rate: must lie in [0, " + num(kMaxOutputRate) + "] Hz (SAE J211 channels are sampled at up to about "
+               "100 kHz), got " + num(output_rate);
     return "";
 }
 

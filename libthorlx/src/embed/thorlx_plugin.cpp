@@ -17,6 +17,7 @@
 #include "thorlx/embed/leg_instance.h"
 #include "thorlx/model_description.h"
 #include "thorlx/scenario.h"
+#include "thorlx/simulation.h"
 
 #ifndef THORLX_PLUGIN_SOVERSION
 #define THORLX_PLUGIN_SOVERSION THORLX_PLUGIN_ABI_VERSION
@@ -318,7 +319,9 @@ int thorlx_set_output_rate(thorlx_leg* leg, double rate) {
     return guarded(leg, "thorlx_set_output_rate", THORLX_ERR_INVALID_ARGUMENT, [&] {
         requireConfiguring(leg);
         finite(rate, "rate");
-        if (rate < 0) fail(THORLX_ERR_INVALID_ARGUMENT, "rate must be >= 0 Hz, got " + num(rate));
+        if (rate < 0 || rate > thorlx::kMaxOutputRate)
+            fail(THORLX_ERR_INVALID_ARGUMENT, "rate must lie in [0, " + num(thorlx::kMaxOutputRate) +
+                                                  "] Hz (SAE J211 channels are sampled at up to about 100 kHz), got " + num(rate));
         leg->options.output_rate = rate;
         return THORLX_OK;
     });

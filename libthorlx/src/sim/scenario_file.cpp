@@ -17,6 +17,7 @@
 #include "thorlx/error.h"
 #include "thorlx/channel_table.h"
 #include "thorlx/scenario.h"
+#include "thorlx/simulation.h"
 
 namespace thorlx {
 
@@ -150,7 +151,7 @@ Scenario readScenarioFile(const std::string& path) {
     r.within(j["duration_s"], "duration_s", 0, 60, "an impact test lasts milliseconds to seconds");
     if (j.contains("output_rate_hz")) {
         sc.output_rate = r.positive(j["output_rate_hz"], "output_rate_hz");
-        r.within(j["output_rate_hz"], "output_rate_hz", 0, 1e6, "SAE J211 channels are sampled at up to about 100 kHz");
+        r.within(j["output_rate_hz"], "output_rate_hz", 0, kMaxOutputRate, "SAE J211 channels are sampled at up to about 100 kHz");
     }
     if (j.contains("dissipation")) sc.leg.dissipation = r.boolean(j["dissipation"], "dissipation");
     if (j.contains("gravity_m_s2")) {
