@@ -44,11 +44,6 @@ CommandLine& CommandLine::positional(std::string value_name, std::string help, s
     return *this;
 }
 
-CommandLine& CommandLine::note(std::string text) {
-    notes_.push_back(std::move(text));
-    return *this;
-}
-
 const CommandLine::Option* CommandLine::find(const std::string& name) const {
     for (const Option& o : options_)
         if (o.name == name) return &o;
@@ -169,7 +164,6 @@ std::string CommandLine::help() const {
         }
         h += cur + "\n";
     }
-    for (const std::string& n : notes_) h += "\n" + wrapped(n);
     h += "\nexit status: 0 done, 1 the run (fit, diagnosis) failed, 2 bad usage or input.\n";
     return h;
 }

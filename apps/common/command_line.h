@@ -44,8 +44,6 @@ public:
                       std::function<void(const std::string&)> on);
     /// The arguments that are not options (scenario files, ...).
     CommandLine& positional(std::string value_name, std::string help, std::function<void(const std::string&)> on);
-    /// A paragraph printed after the options.
-    CommandLine& note(std::string text);
 
     /// Parses the arguments, calling each option's action in order. Returns false when
     /// it printed --help or --version (the tool then exits 0).
@@ -70,7 +68,7 @@ private:
     const Option* find(const std::string& name) const;
 
     std::string tool_, purpose_;
-    std::vector<std::string> usages_, notes_;
+    std::vector<std::string> usages_;
     std::vector<Option> options_;
     std::string positional_name_, positional_help_;
     std::function<void(const std::string&)> on_positional_;

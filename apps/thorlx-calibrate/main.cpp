@@ -204,8 +204,8 @@ int main(int argc, char** argv) {
         const ModelDescription model = readModelFile(model_path);
         // A parameter starting at 0 has no size of its own to scale by: its bounds come from
         // --bounds or, for the strength of a catalogue effect, from the catalogue's range.
+        const std::vector<std::string> all = model.parameterPaths();
         for (const std::string& path : param_paths) {
-            const std::vector<std::string> all = model.parameterPaths();
             if (bounds.count(path) || std::find(all.begin(), all.end(), path) == all.end()) continue;
             if (model.parameterByPath(path).value != 0) continue;
             for (const diagnose::CandidateEffect& c : diagnose::catalogueFor(model))

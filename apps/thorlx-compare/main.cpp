@@ -56,10 +56,6 @@ using thorlx::Error;
 
 namespace {
 
-int parseClass(const std::string& opt, const std::string& s) {
-    return int(thorlx::cli::wholeOption(opt, s, 0, 100000));
-}
-
 struct Args {
     std::vector<std::string> scenarios;
     std::string runs, measurements, out, map, weights, write_processed, table, in, json_out, model;
@@ -96,7 +92,7 @@ thorlx::cli::CommandLine commandLine(Args& a) {
         .option("--weights", "FILE", "lines 'test weight' or 'test/ISO_CODE weight' (default: weights 1)",
                 [&](const std::string& v) { a.weights = v; })
         .option("--cfc", "N", "one CFC class for every channel, 0 = no filtering (default: from each code's last letter)",
-                [&](const std::string& v) { a.cfc = parseClass("--cfc", v); })
+                [&](const std::string& v) { a.cfc = int(thorlx::cli::wholeOption("--cfc", v, 0, 100000)); })
         .option("--t0", "S", "the measurement's time S (s) is the simulation's time 0 (default: the impact onset)",
                 [&](const std::string& v) { a.t0 = thorlx::cli::numberOption("--t0", v); })
         .option("--write-processed", "DIR", "also write the rated curves as DIR/<test>/<code>.csv (time,test,sim)",

@@ -110,10 +110,9 @@ std::vector<const CriterionCurves::Pair*> pairsFor(CriterionComparison& c, const
 std::vector<CriterionComparison> injuryCriteria(const CriterionCurves& curves, const std::string& side,
                                                 const TibiaIndexLimits& limits) {
     std::vector<CriterionComparison> out;
-    const std::string S = side;
     // Channel keys: the code without its filter class (channel_matching.h).
     auto key = [&](const std::string& main, const std::string& fine2, const std::string& dim_dir) {
-        return "11" + main + S + fine2 + "TH" + dim_dir;
+        return "11" + main + side + fine2 + "TH" + dim_dir;
     };
     for (const auto& [cell, label] : {std::pair<std::string, std::string>{"UP", "upper"}, {"LO", "lower"}}) {
         CriterionComparison c;
@@ -125,7 +124,7 @@ std::vector<CriterionComparison> injuryCriteria(const CriterionCurves& curves, c
         if (!p.empty()) {
             setValues(c, tibiaIndex(p[0]->test, p[1]->test, p[2]->test, limits),
                       tibiaIndex(p[0]->sim, p[1]->sim, p[2]->sim, limits), Pick::kMax, 1.0, curves);
-            c.channels = tibiaIndexCode(S, cell, signal::cfcClassLetter(c.cfc)) + " from " + c.channels;
+            c.channels = tibiaIndexCode(side, cell, signal::cfcClassLetter(c.cfc)) + " from " + c.channels;
         }
         out.push_back(c);
     }
