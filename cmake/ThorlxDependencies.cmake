@@ -30,3 +30,4 @@ pkg_check_modules(LCM REQUIRED IMPORTED_TARGET lcm)   # streaming (private to th
 find_package(Threads REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Ceres 2.1 REQUIRED)
+find_package(ZLIB REQUIRED)  # gzip for the HTML report's inlined plotly.js

@@ -14,6 +14,9 @@ include(src/diagnose/sources.cmake OPTIONAL)
 
 add_library(thorlx SHARED ${THORLX_SOURCES})
 add_library(thorlx::thorlx ALIAS thorlx)
+if(TARGET thorlx_plotly_min)
+  add_dependencies(thorlx thorlx_plotly_min)  # the HTML report reads the minified plotly.js
+endif()
 target_include_directories(thorlx
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
@@ -21,7 +24,7 @@ target_include_directories(thorlx
 target_link_libraries(thorlx
   PUBLIC ${Simbody_LIBRARIES} Threads::Threads
   PRIVATE PkgConfig::URDFDOM PkgConfig::TINYXML Eigen3::Eigen nlohmann_json::nlohmann_json Ceres::ceres
-          PkgConfig::LCM thorlx_lcm_types ${CMAKE_DL_LIBS})
+          PkgConfig::LCM thorlx_lcm_types ZLIB::ZLIB ${CMAKE_DL_LIBS})
 target_include_directories(thorlx PUBLIC ${Simbody_INCLUDE_DIR})
 if(THORLX_SIMBODY STREQUAL "release")
   # Code that includes Simbody's headers must agree with its NDEBUG (CMakeLists.txt): consumers too.

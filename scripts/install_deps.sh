@@ -17,6 +17,8 @@ PACKAGES=(
   python3-venv         # the FMU test (ctest fmu_fmpy) installs FMPy from PyPI into a venv of the build tree
   dpkg-dev             # apt-get source: Simbody's Debian source package for the Release build
   python3-plotly       # plotly.js, inlined into the HTML comparison report (/usr/share/python3-plotly/plotly.js)
+  esbuild              # minifies that plotly.js at build time (8.7 MB -> 3.8 MB; the report gzips it further)
+  zlib1g-dev           # gzip for the report's inlined plotly.js
   chromium             # headless browser that tests the HTML comparison report
   clang libclang-rt-14-dev   # libFuzzer, AddressSanitizer and UBSan runtimes: ctest embed_sanitizers, fuzz_smoke
 )

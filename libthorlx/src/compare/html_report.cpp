@@ -2,9 +2,10 @@
 /// The self-contained HTML comparison report (see html_report.h).
 ///
 /// The tables and scores are written here as HTML (readable even if scripts
-/// fail); the curves go into one inline JSON block (numbers rounded to 6
-/// significant digits) that a small inline script hands to plotly.js, which
-/// is inlined from the file found by plotlyJsPath(). Every string from the
+/// fail); the curves go into one inline JSON block (in display units, each
+/// curve rounded to 5 significant digits of its peak) that a small inline
+/// script hands to plotly.js, inlined gzipped and base64-encoded (unpacked by
+/// the browser's DecompressionStream) from the file plotlySource() finds. Every string from the
 /// Comparison is escaped for where it goes: HTML text and attributes
 /// (htmlEscape), the JSON block (jsonString: also <, >, & and U+2028/2029 as
 /// \u escapes, so nothing can end the script element), and plotly's own
@@ -30,8 +31,11 @@
 
 #include <unistd.h>
 
+#include "install_layout.h"
 #include "thorlx/error.h"
+#include "thorlx/io/gzip_base64.h"
 #include "thorlx/io/output_folder.h"
+#include "thorlx/io/units.h"
 #include "thorlx/signal/iso18571.h"
 
 #ifndef THORLX_PLOTLY_JS_DEFAULT
@@ -48,9 +52,16 @@ struct PlotlySource {
     std::string origin;  // where the path came from, for messages
 };
 
+/// The environment's choice; else the copy minified at build time (the build
+/// tree's, or the installed one beside the bundled data); else Debian's file.
 PlotlySource plotlySource() {
     const char* env = std::getenv("THORLX_PLOTLY_JS");
     if (env != nullptr && env[0] != '\0') return {env, "environment variable THORLX_PLOTLY_JS"};
+    const std::filesystem::path minified = install::runningFromBuildTree()
+                                               ? std::filesystem::path(THORLX_PLOTLY_MIN_JS_BUILD)
+                                               : install::installedDataDirectory() / "plotly.min.js";
+    std::error_code ec;
+    if (std::filesystem::is_regular_file(minified, ec)) return {minified.string(), "minified at build time"};
     return {THORLX_PLOTLY_JS_DEFAULT, "build setting THORLX_PLOTLY_JS"};
 }
 
@@ -70,31 +81,9 @@ std::string readPlotly() {
     if (in.bad() || js.empty())
         throw Error("writeHtmlReport: plotly.js at '" + src.path + "' (" + src.origin + ") is empty or unreadable" +
                     hint);
-    // Nothing inside a script element may close it or open an HTML comment.
-    // Inside JS strings, regular expressions and comments "<\/" and "<\!" mean
-    // the same as "</" and "<!".
-    std::string out;
-    out.reserve(js.size() + 64);
-    for (std::size_t i = 0; i < js.size(); ++i) {
-        if (js[i] == '<' && i + 1 < js.size()) {
-            const char n = js[i + 1];
-            if (n == '/' && js.size() - i >= 8) {
-                std::string tag = js.substr(i + 2, 6);
-                std::transform(tag.begin(), tag.end(), tag.begin(), [](unsigned char ch) { return std::tolower(ch); });
-                if (tag == "script") {
-                    out += "<\\/";
-                    ++i;
-                    continue;
-                }
-            } else if (n == '!' && js.compare(i, 4, "<!--") == 0) {
-                out += "<\\!";
-                ++i;
-                continue;
-            }
-        }
-        out += js[i];
-    }
-    return out;
+    // Inlined as base64 and run from the unpacked text (kDrawScript), so no
+    // sequence in it can end the script element it travels in.
+    return js;
 }
 
 std::string plotlyVersion(const std::string& js) {
@@ -169,11 +158,45 @@ void appendNumber(std::string& o, double x, int digits = 6) {
     o += buf;
 }
 
-void appendArray(std::string& o, const std::vector<double>& v) {
+/// A curve to plot, as a JSON array: each value times @p scale (to its display
+/// unit), rounded to 5 significant digits of the curve's peak |value| (a
+/// 10^-4 step of the peak: far below a pixel, and half the size of 6 digits
+/// of every value); null where not finite.
+void appendCurve(std::string& o, const std::vector<double>& v, double scale = 1.0) {
+    double peak = 0;
+    for (double x : v)
+        if (std::isfinite(x * scale)) peak = std::max(peak, std::fabs(x * scale));
+    const int decimals = peak > 0 ? std::clamp(4 - static_cast<int>(std::floor(std::log10(peak))), 0, 15) : 0;
     o += '[';
+    char buf[48];
     for (std::size_t i = 0; i < v.size(); ++i) {
         if (i) o += ',';
-        appendNumber(o, v[i]);
+        const double x = v[i] * scale;
+        if (!std::isfinite(x)) {
+            o += "null";
+            continue;
+        }
+        int len = std::snprintf(buf, sizeof buf, "%.*f", decimals, x);
+        if (std::strchr(buf, '.')) {
+            while (len > 0 && buf[len - 1] == '0') --len;
+            if (len > 0 && buf[len - 1] == '.') --len;
+        }
+        buf[len] = '\0';
+        o += std::strcmp(buf, "-0") == 0 ? "0" : buf;
+    }
+    o += ']';
+}
+
+/// Runs of equal values as [[value, count], ...] (the phases of a curve).
+template <class T>
+void appendRuns(std::string& o, const std::vector<T>& v) {
+    o += '[';
+    for (std::size_t i = 0; i < v.size();) {
+        std::size_t j = i;
+        while (j < v.size() && v[j] == v[i]) ++j;
+        if (i) o += ',';
+        o += '[' + std::to_string(static_cast<int>(v[i])) + ',' + std::to_string(j - i) + ']';
+        i = j;
     }
     o += ']';
 }
@@ -243,11 +266,12 @@ void checkComparison(const Comparison& c) {
             if (!ch.phases.empty() && ch.phases.size() != n)
                 throw Error("writeHtmlReport: " + where(t, ch) + ": " + std::to_string(ch.phases.size()) +
                             " phases for " + std::to_string(n) + " samples");
+            // The page draws the residual as sim - measurement (what residuals.h makes it).
             for (const StateResidual& r : ch.residuals)
-                if (r.state.size() != r.residual.size())
+                if (r.state.size() != n)
                     throw Error("writeHtmlReport: " + where(t, ch) + ", residual against '" + r.state_quantity +
-                                "': " + std::to_string(r.state.size()) + " state values, " +
-                                std::to_string(r.residual.size()) + " residuals");
+                                "': " + std::to_string(r.state.size()) + " state values for " + std::to_string(n) +
+                                " samples");
             for (const auto& [label, curve] : ch.sim_references)
                 if (curve.size() != n)
                     throw Error("writeHtmlReport: " + where(t, ch) + ", reference simulation '" + label + "': " +
@@ -351,44 +375,75 @@ std::string scoresTable(const ChannelComparison& ch) {
     return o;
 }
 
-/// The corridor half-width as JSON: a number if constant, else an array; the
-/// ISO/TS 18571 default fraction of max|T| if the comparison gives none.
+/// The corridor half-width as JSON (times @p scale): a number if constant, else an
+/// array; the ISO/TS 18571 default fraction of max|T| if the comparison gives none.
 void appendHalfWidth(std::string& o, const std::vector<double>& w, const std::vector<double>& test,
-                     double default_fraction) {
+                     double default_fraction, double scale) {
     if (w.empty()) {
         double m = 0;
         for (double x : test)
             if (std::isfinite(x)) m = std::max(m, std::fabs(x));
-        appendNumber(o, default_fraction * m);
+        appendNumber(o, default_fraction * m * scale);
         return;
     }
     if (std::all_of(w.begin(), w.end(), [&](double x) { return x == w.front(); })) {
-        appendNumber(o, w.front());
+        appendNumber(o, w.front() * scale);
         return;
     }
-    appendArray(o, w);
+    appendCurve(o, w, scale);
 }
 
-std::string channelJson(const TestComparison& t, const ChannelComparison& ch, std::size_t ti, std::size_t ci) {
+/// The states the residuals are drawn against, each written once per test
+/// (the tibia Fz channels and the compression share one tibia displacement).
+class StateTable {
+public:
+    std::size_t indexOf(std::size_t test, const StateResidual& r) {
+        for (std::size_t k = 0; k < entries_.size(); ++k)
+            if (entries_[k].first == test && entries_[k].second->state_quantity == r.state_quantity &&
+                entries_[k].second->state_unit == r.state_unit && entries_[k].second->state == r.state)
+                return k;
+        entries_.emplace_back(test, &r);
+        return entries_.size() - 1;
+    }
+    std::string json() const {
+        std::string o = "[";
+        for (std::size_t k = 0; k < entries_.size(); ++k) {
+            const StateResidual& r = *entries_[k].second;
+            const io::SiUnit shown = io::displayUnit(r.state_unit);
+            if (k) o += ',';
+            o += "{\"quantity\":" + jsonString(r.state_quantity) + ",\"unit\":" + jsonString(shown.unit) + ",\"x\":";
+            appendCurve(o, r.state, shown.scale);
+            o += '}';
+        }
+        return o + "]";
+    }
+
+private:
+    std::vector<std::pair<std::size_t, const StateResidual*>> entries_;
+};
+
+std::string channelJson(const TestComparison& t, const ChannelComparison& ch, std::size_t ti, std::size_t ci,
+                        StateTable& states) {
     const signal::Iso18571Options iso_defaults;
+    const io::SiUnit shown = io::displayUnit(ch.unit);
     std::string o = "{\"id\":";
     o += jsonString(channelId(ti, ci));
     o += ",\"label\":" + jsonString(channelLabel(ch));
     o += ",\"code\":" + jsonString(ch.iso_code);
     o += ",\"test\":" + jsonString(t.test);
-    o += ",\"unit\":" + jsonString(ch.unit);
+    o += ",\"unit\":" + jsonString(shown.unit);
     o += ",\"t0\":";
     appendNumber(o, ch.t0, 12);
     o += ",\"dt\":";
     appendNumber(o, ch.dt, 12);
     o += ",\"meas\":";
-    appendArray(o, ch.test);
+    appendCurve(o, ch.test, shown.scale);
     o += ",\"sim\":";
-    appendArray(o, ch.sim);
+    appendCurve(o, ch.sim, shown.scale);
     o += ",\"inner\":";
-    appendHalfWidth(o, ch.inner_half_width, ch.test, iso_defaults.a0);
+    appendHalfWidth(o, ch.inner_half_width, ch.test, iso_defaults.a0, shown.scale);
     o += ",\"outer\":";
-    appendHalfWidth(o, ch.outer_half_width, ch.test, iso_defaults.b0);
+    appendHalfWidth(o, ch.outer_half_width, ch.test, iso_defaults.b0, shown.scale);
     o += ",\"windows\":[";
     for (std::size_t i = 0; i < ch.windows.size(); ++i) {
         const FailureWindow& w = ch.windows[i];
@@ -401,33 +456,68 @@ std::string channelJson(const TestComparison& t, const ChannelComparison& ch, st
         appendNumber(o, w.t_end * 1e3, 8);
         o += '}';
     }
-    o += "],\"phases\":[";
-    for (std::size_t i = 0; i < ch.phases.size(); ++i) {
-        if (i) o += ',';
-        o += std::to_string(static_cast<int>(ch.phases[i]));
-    }
-    o += "],\"residuals\":[";
+    o += "],\"phases\":";
+    appendRuns(o, ch.phases);
+    o += ",\"residuals\":[";
     for (std::size_t r = 0; r < ch.residuals.size(); ++r) {
-        const StateResidual& sr = ch.residuals[r];
         if (r) o += ',';
-        o += "{\"id\":" + jsonString(channelId(ti, ci) + "-r" + std::to_string(r));
-        o += ",\"quantity\":" + jsonString(sr.state_quantity);
-        o += ",\"unit\":" + jsonString(sr.state_unit);
-        o += ",\"x\":";
-        appendArray(o, sr.state);
-        o += ",\"y\":";
-        appendArray(o, sr.residual);
-        o += '}';
+        o += "{\"id\":" + jsonString(channelId(ti, ci) + "-r" + std::to_string(r)) +
+             ",\"state\":" + std::to_string(states.indexOf(ti, ch.residuals[r])) + '}';
     }
     o += "],\"refs\":[";
     for (std::size_t r = 0; r < ch.sim_references.size(); ++r) {
         if (r) o += ',';
         o += "{\"label\":" + jsonString(ch.sim_references[r].first) + ",\"y\":";
-        appendArray(o, ch.sim_references[r].second);
+        appendCurve(o, ch.sim_references[r].second, shown.scale);
         o += '}';
     }
     o += "]}";
     return o;
+}
+
+/// A test's energy ledger as JSON (null if it has none), at most kEnergyPoints
+/// points: the plot is an overview, and the balance error is reported exactly
+/// in the caption (energyCaption).
+constexpr std::size_t kEnergyPoints = 400;
+
+std::string energyJson(const EnergyCurves& e, std::size_t ti) {
+    if (e.empty()) return "null";
+    const std::size_t n = e.kinetic.size(), stride = std::max<std::size_t>(1, (n + kEnergyPoints - 1) / kEnergyPoints);
+    auto thin = [&](const std::vector<double>& v) {
+        std::vector<double> out;
+        for (std::size_t i = 0; i < v.size(); i += stride) out.push_back(v[i]);
+        return out;
+    };
+    std::string o = "{\"id\":\"energy-" + std::to_string(ti) + "\",\"t0\":";
+    appendNumber(o, e.t0, 12);
+    o += ",\"dt\":";
+    appendNumber(o, e.dt * static_cast<double>(stride), 12);
+    const std::pair<const char*, const std::vector<double>*> parts[] = {
+        {"kinetic", &e.kinetic}, {"stored", &e.stored}, {"dissipated", &e.dissipated},
+        {"external", &e.external_work}, {"error", &e.balance_error}};
+    for (const auto& [name, curve] : parts) {
+        o += ",\"" + std::string(name) + "\":";
+        appendCurve(o, thin(*curve));
+    }
+    return o + "}";
+}
+
+/// The energy plot's place and caption: the largest balance error against the
+/// largest energy in play.
+std::string energySection(const EnergyCurves& e, std::size_t ti) {
+    if (e.empty()) return "";
+    double err = 0, scale = 0;
+    for (std::size_t i = 0; i < e.kinetic.size(); ++i) {
+        if (std::isfinite(e.balance_error[i])) err = std::max(err, std::fabs(e.balance_error[i]));
+        for (const auto* v : {&e.kinetic, &e.stored, &e.dissipated, &e.external_work})
+            if (i < v->size() && std::isfinite((*v)[i])) scale = std::max(scale, std::fabs((*v)[i]));
+    }
+    return "<article class=\"channel energy\" id=\"energy-" + std::to_string(ti) + "\"><h3>Energy balance of the simulation</h3>\n<div class=\"plot energy\" "
+           "id=\"plot-energy-" + std::to_string(ti) + "\"></div>\n<p class=\"note\">Kinetic, stored (elastic and "
+           "gravity), dissipated and external work, J, on the simulation&rsquo;s clock. The balance error (kinetic + "
+           "stored + dissipated &minus; initial &minus; external work, right axis) peaks at " + general(err) +
+           " J, " + general(scale > 0 ? err / scale : 0.0) + " of the largest energy in play (" + general(scale) +
+           " J).</p></article>\n";
 }
 
 /// The progress points as JSON (cost null where it cannot go on a log axis).
@@ -442,9 +532,12 @@ std::string unratedSummary(const TestComparison& t) {
         if (g == groups.end()) groups.emplace_back(why, "<code>" + htmlEscape(code) + "</code>");
         else g->second += " <code>" + htmlEscape(code) + "</code>";
     }
-    std::string h;
-    for (const auto& [why, codes] : groups) h += (h.empty() ? "" : "; ") + htmlEscape(why) + ": " + codes;
-    return h;
+    if (groups.empty()) return "";
+    // Folded: the count and (if there is only one) the reason; the codes inside.
+    std::string h = "<details class=\"unrated\"><summary>" + std::to_string(t.unrated_channels.size()) + " not rated" +
+                    (groups.size() == 1 ? ": " + htmlEscape(groups.front().first) : "") + "</summary>";
+    for (const auto& [why, codes] : groups) h += "<p>" + (groups.size() > 1 ? htmlEscape(why) + ": " : "") + codes + "</p>";
+    return h + "</details>";
 }
 
 // The injury criteria of every test, measurement against model: what a lab decides with.
@@ -566,6 +659,9 @@ article.channel h3 .meta { color: var(--muted); font-weight: normal; font-size: 
 .plot { min-width: 0; }
 .plot.overlay { flex: 1 1 640px; height: 380px; }
 .plot.progress { flex: 1 1 640px; height: 340px; }
+.plot.energy { height: 340px; max-width: 960px; }
+details.unrated summary { color: var(--muted); font-size: 12px; }
+details.unrated p { font-size: 12px; margin: 2px 0 4px 14px; }
 .progress-table { flex: 0 1 520px; max-height: 340px; overflow-y: auto; }
 .progress-table table.list { font-size: 13px; }
 table.scores { font-size: 13px; flex: 0 0 330px; }
@@ -609,9 +705,29 @@ const char* kErrorScript = R"JS(
 })();
 )JS";
 
+// Unpacks the inlined plotly.js (gzip + base64), runs it, then draws.
 const char* kDrawScript = R"JS(
 (function () {
   'use strict';
+  function loadPlotly() {
+    var el = document.getElementById('plotly-js');
+    if (typeof DecompressionStream === 'undefined')
+      return Promise.reject(new Error('this browser cannot unpack the inlined plotly.js (it needs DecompressionStream: ' +
+                                      'Chromium 80, Firefox 113, Safari 16.4 or later)'));
+    var bin = atob(el.textContent), bytes = new Uint8Array(bin.length);
+    for (var i = 0; i < bin.length; i++) bytes[i] = bin.charCodeAt(i);
+    var text = new Blob([bytes]).stream().pipeThrough(new DecompressionStream('gzip'));
+    return new Response(text).text().then(function (js) {
+      var s = document.createElement('script');
+      s.textContent = js;
+      document.head.appendChild(s);
+    });
+  }
+  loadPlotly().then(drawAll, function (e) {
+    window.thorlxReportError('plotly.js did not load (' + e.message + '); no plots drawn');
+    document.body.setAttribute('data-plots-drawn', '0');
+  });
+function drawAll() {
   if (typeof Plotly === 'undefined') { window.thorlxReportError('plotly.js did not load; no plots drawn'); return; }
   var D = JSON.parse(document.getElementById('report-data').textContent);
   var PHASES = ['pre-impact', 'loading', 'peak', 'unloading', 'rebound'];
@@ -621,6 +737,22 @@ const char* kDrawScript = R"JS(
   // plotly reads labels as pseudo-HTML: escape what it would interpret.
   function esc(s) { return String(s).replace(/&/g, '&amp;').replace(/</g, '&lt;').replace(/>/g, '&gt;'); }
   function unitOf(u) { return u ? ' [' + esc(u) + ']' : ''; }
+  // A y-axis title that fits beside a 300 px plot: the quantity the unit
+  // measures (the channel's full name heads the plot already).
+  var QUANTITY = { 'N': 'force', 'Nm': 'moment', 'mm': 'displacement', 'm': 'displacement', 'deg': 'angle',
+                   'rad': 'angle', 'deg/s': 'angular rate', 'rad/s': 'angular rate', 'g': 'acceleration',
+                   'm/s**2': 'acceleration', 'm/s': 'velocity', 'J': 'energy', 'W': 'power', '1': 'index' };
+  function axisTitle(c) {
+    var q = QUANTITY[c.unit];
+    if (!q) q = c.label.length > 28 ? c.label.slice(0, 27) + '\u2026' : c.label;
+    return esc(q) + unitOf(c.unit);
+  }
+  // Phases come as runs [[phase, count], ...].
+  function phasesOf(c) {
+    var out = [];
+    c.phases.forEach(function (r) { for (var k = 0; k < r[1]; k++) out.push(r[0]); });
+    return out;
+  }
   var FONT = { family: 'system-ui, -apple-system, "Segoe UI", Roboto, Arial, sans-serif', size: 12, color: '#1d232a' };
   var CONFIG = { displaylogo: false, responsive: true, showLink: false, showSendToCloud: false,
                  modeBarButtonsToRemove: ['lasso2d', 'select2d'] };
@@ -670,21 +802,27 @@ const char* kDrawScript = R"JS(
     draw('plot-' + c.id, traces, {
       font: FONT, margin: { l: 64, r: 12, t: 10, b: 40 }, shapes: shapes, hovermode: 'x',
       xaxis: { title: { text: 'time [ms]' }, zeroline: false, gridcolor: '#e6e9ed' },
-      yaxis: { title: { text: esc(c.label) + unitOf(c.unit) }, gridcolor: '#e6e9ed', zerolinecolor: '#c0c6cc' },
+      yaxis: { title: { text: axisTitle(c) }, automargin: true, gridcolor: '#e6e9ed', zerolinecolor: '#c0c6cc' },
       legend: { orientation: 'h', x: 0, y: 1.0, yanchor: 'bottom' },
       paper_bgcolor: '#ffffff', plot_bgcolor: '#ffffff'
     });
   }
-  function residual(c, r) {
-    var n = r.x.length, t = times(c), traces = [];
-    if (c.phases.length === n && n > 0) {
+  function residual(c, ref) {
+    // The residual is sim - measurement (residuals.h), against one of the test's states.
+    var st = D.states[ref.state], n = st.x.length, t = times(c), phases = phasesOf(c), traces = [];
+    var r = { id: ref.id, quantity: st.quantity, unit: st.unit, x: st.x, y: new Array(n) };
+    for (var j = 0; j < n; j++) {
+      var a = c.sim[j], b = c.meas[j];
+      r.y[j] = (a === null || b === null) ? null : +(a - b).toPrecision(6);
+    }
+    if (phases.length === n && n > 0) {
       // One trace per phase, in time order; a new stretch of a phase starts at
       // the last point of the stretch before it, so the line stays unbroken.
       var byPhase = {};
       for (var i = 0; i < n; i++) {
-        var p = c.phases[i], tr = byPhase[p];
+        var p = phases[i], tr = byPhase[p];
         if (!tr) tr = byPhase[p] = { x: [], y: [], t: [] };
-        if (i > 0 && c.phases[i - 1] !== p) {
+        if (i > 0 && phases[i - 1] !== p) {
           if (tr.x.length) { tr.x.push(null); tr.y.push(null); tr.t.push(null); }
           tr.x.push(r.x[i - 1]); tr.y.push(r.y[i - 1]); tr.t.push(t[i - 1]);
         }
@@ -704,8 +842,9 @@ const char* kDrawScript = R"JS(
                              marker: { symbol: 'circle-open', size: 9, color: '#111111' }, hoverinfo: 'skip' });
     draw('plot-' + r.id, traces, {
       font: FONT, margin: { l: 64, r: 10, t: 10, b: 40 }, hovermode: 'closest',
-      xaxis: { title: { text: esc(r.quantity) + unitOf(r.unit) }, gridcolor: '#e6e9ed', zerolinecolor: '#c0c6cc' },
-      yaxis: { title: { text: 'sim \u2212 meas' + unitOf(c.unit) }, gridcolor: '#e6e9ed', zeroline: true, zerolinecolor: '#9aa0a6' },
+      xaxis: { title: { text: esc(r.quantity) + unitOf(r.unit) }, automargin: true, gridcolor: '#e6e9ed', zerolinecolor: '#c0c6cc' },
+      yaxis: { title: { text: 'sim \u2212 meas' + unitOf(c.unit) }, automargin: true, gridcolor: '#e6e9ed', zeroline: true,
+               zerolinecolor: '#9aa0a6' },
       legend: { orientation: 'h', x: 0, y: 1.0, yanchor: 'bottom', font: { size: 11 } },
       paper_bgcolor: '#ffffff', plot_bgcolor: '#ffffff'
     });
@@ -735,6 +874,29 @@ const char* kDrawScript = R"JS(
       paper_bgcolor: '#ffffff', plot_bgcolor: '#ffffff'
     });
   }
+  function energyPlot(e) {
+    var n = e.kinetic.length, t = new Array(n);
+    for (var i = 0; i < n; i++) t[i] = +((e.t0 + i * e.dt) * 1000).toPrecision(9);
+    var line = function (y, name, color, extra) {
+      var tr = { x: t, y: y, mode: 'lines', name: name, line: { color: color, width: 2 },
+                 hovertemplate: name + ' %{y:.4g} J<extra></extra>' };
+      for (var k in extra) tr[k] = extra[k];
+      return tr;
+    };
+    draw('plot-' + e.id, [
+      line(e.kinetic, 'kinetic', '#1f5fbf'), line(e.stored, 'stored', '#1a7f37'),
+      line(e.dissipated, 'dissipated', '#c28a00'), line(e.external, 'external work', '#111111', { line: { color: '#111111', width: 1.5, dash: 'dash' } }),
+      line(e.error, 'balance error (right)', '#c62828', { yaxis: 'y2', line: { color: '#c62828', width: 1.5, dash: 'dot' } })
+    ], {
+      font: FONT, margin: { l: 64, r: 72, t: 10, b: 40 }, hovermode: 'x',
+      xaxis: { title: { text: 'simulation time [ms]' }, zeroline: false, gridcolor: '#e6e9ed' },
+      yaxis: { title: { text: 'energy [J]' }, automargin: true, gridcolor: '#e6e9ed', zerolinecolor: '#c0c6cc' },
+      yaxis2: { title: { text: 'balance error [J]' }, automargin: true, overlaying: 'y', side: 'right', showgrid: false,
+                zeroline: false, exponentformat: 'e' },
+      legend: { orientation: 'h', x: 0, y: 1.0, yanchor: 'bottom' },
+      paper_bgcolor: '#ffffff', plot_bgcolor: '#ffffff'
+    });
+  }
   if (D.progress && D.progress.length) {
     try { progress(D.progress); }
     catch (e) { window.thorlxReportError('progress: ' + e.message); }
@@ -743,7 +905,13 @@ const char* kDrawScript = R"JS(
     try { overlay(c); c.residuals.forEach(function (r) { residual(c, r); }); }
     catch (e) { window.thorlxReportError('channel ' + c.code + ': ' + e.message); }
   });
+  D.energy.forEach(function (e) {
+    if (!e) return;
+    try { energyPlot(e); }
+    catch (err) { window.thorlxReportError('energy plot: ' + err.message); }
+  });
   document.body.setAttribute('data-plots-drawn', String(drawn));
+}
 })();
 )JS";
 
@@ -791,7 +959,8 @@ std::string channelProvenance(const ChannelComparison& ch) {
     return o + ".</p>\n";
 }
 
-std::string buildPage(const Comparison& c, const HtmlReportOptions& o, const std::string& plotly,
+/// @p plotly_packed: plotly.js gzipped and base64-encoded (io/gzip_base64.h).
+std::string buildPage(const Comparison& c, const HtmlReportOptions& o, const std::string& plotly_packed,
                       const std::string& plotly_version) {
     const auto ranking = rankingOf(c);
     std::size_t n_channels = 0, n_inner = 0, n_outer = 0;
@@ -802,7 +971,7 @@ std::string buildPage(const Comparison& c, const HtmlReportOptions& o, const std
         }
 
     std::string h;
-    h.reserve(plotly.size() + 1'000'000);
+    h.reserve(plotly_packed.size() + 4'000'000);
     h += "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
     h += "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n";
     h += "<meta name=\"generator\" content=\"libthorlx writeHtmlReport\">\n";
@@ -871,7 +1040,8 @@ std::string buildPage(const Comparison& c, const HtmlReportOptions& o, const std
     h += ranking.size() > shown ? "</table>\n</details>\n" : "</table>\n";
 
     // ---- per test, per channel (the worst rated first)
-    std::string data = "{\"channels\":[";
+    std::string data = "{\"channels\":[", energy = "[";
+    StateTable states;
     bool first = true;
     for (std::size_t ti = 0; ti < c.tests.size(); ++ti) {
         const TestComparison& t = c.tests[ti];
@@ -884,8 +1054,7 @@ std::string buildPage(const Comparison& c, const HtmlReportOptions& o, const std
             h += "; measured but not simulated:";
             for (const auto& m : t.missing_channels) h += " <code>" + htmlEscape(m) + "</code>";
         }
-        if (!t.unrated_channels.empty()) h += "; not rated: " + unratedSummary(t);
-        h += ".</p>\n" + provenance(t);
+        h += ".</p>\n" + unratedSummary(t) + provenance(t);
         std::vector<std::size_t> order(t.channels.size());
         for (std::size_t ci = 0; ci < order.size(); ++ci) order[ci] = ci;
         std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
@@ -897,7 +1066,7 @@ std::string buildPage(const Comparison& c, const HtmlReportOptions& o, const std
             const std::string id = channelId(ti, ci);
             h += "<article class=\"channel\" id=\"" + id + "\">\n<h3>" + htmlEscape(channelLabel(ch)) + " <code>" +
                  htmlEscape(ch.iso_code) + "</code> <span class=\"meta\">" +
-                 (ch.unit.empty() ? std::string() : "[" + htmlEscape(ch.unit) + "], ") +
+                 (ch.unit.empty() ? std::string() : "[" + htmlEscape(io::displayUnit(ch.unit).unit) + "], ") +
                  (ch.cfc > 0 ? "CFC " + std::to_string(ch.cfc) : std::string("unfiltered")) + ", weight " +
                  general(ch.weight) + (ch.quantity.empty() ? "" : ", " + htmlEscape(ch.quantity)) +
                  "</span></h3>\n" + channelProvenance(ch);
@@ -923,10 +1092,11 @@ std::string buildPage(const Comparison& c, const HtmlReportOptions& o, const std
                 h += "<p class=\"note\">" + std::string(kResidualNote) + "</p><div class=\"grid\">";
                 for (std::size_t r = 0; r < ch.residuals.size(); ++r) {
                     const StateResidual& sr = ch.residuals[r];
+                    const std::string state_unit = io::displayUnit(sr.state_unit).unit;
                     h += "<figure><div class=\"plot residual\" id=\"plot-" + id + "-r" + std::to_string(r) +
                          "\"></div><figcaption>" + htmlEscape(channelLabel(ch)) + " residual against <code>" +
                          htmlEscape(sr.state_quantity) + "</code>" +
-                         (sr.state_unit.empty() ? "" : " [" + htmlEscape(sr.state_unit) + "]") +
+                         (state_unit.empty() ? "" : " [" + htmlEscape(state_unit) + "]") +
                          "</figcaption></figure>";
                 }
                 h += "</div>";
@@ -934,16 +1104,19 @@ std::string buildPage(const Comparison& c, const HtmlReportOptions& o, const std
             h += "</div>\n</article>\n";
             if (!first) data += ',';
             first = false;
-            data += channelJson(t, ch, ti, ci);
+            data += channelJson(t, ch, ti, ci, states);
         }
-        h += "</section>\n";
+        h += energySection(t.energy, ti) + "</section>\n";
+        energy += (ti ? "," : "") + energyJson(t.energy, ti);
     }
-    data += "],\"progress\":" + progressJson(c.progress) + "}";
+    data += "],\"states\":" + states.json() + ",\"energy\":" + energy + "],\"progress\":" +
+            progressJson(c.progress) + "}";
 
     h += "<footer>Written by libthorlx. Plots: plotly.js" +
          (plotly_version.empty() ? std::string() : " " + htmlEscape(plotly_version)) +
          " (MIT licence), inlined; the page needs no network.</footer>\n</main>\n";
-    h += "<script id=\"plotly-js\">" + plotly + "\n</script>\n";
+    h += "<script type=\"application/octet-stream\" id=\"plotly-js\" data-encoding=\"gzip+base64\">" +
+         plotly_packed + "</script>\n";
     h += "<script type=\"application/json\" id=\"report-data\">" + data + "</script>\n";
     h += "<script>" + std::string(kDrawScript) + "</script>\n</body>\n</html>\n";
     return h;
@@ -955,7 +1128,7 @@ void writeHtmlReport(const Comparison& c, const std::string& path, const HtmlRep
     if (path.empty()) throw Error("writeHtmlReport: empty output path");
     checkComparison(c);
     const std::string plotly = readPlotly();
-    io::writeFileAtomically(path, buildPage(c, o, plotly, plotlyVersion(plotly)), "HTML report");
+    io::writeFileAtomically(path, buildPage(c, o, io::gzipBase64(plotly), plotlyVersion(plotly)), "HTML report");
 }
 
 }  // namespace thorlx::compare

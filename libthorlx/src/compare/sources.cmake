@@ -20,10 +20,27 @@ list(APPEND THORLX_SOURCES
   src/compare/comparison_json.cpp
   src/compare/plain_csv.cpp
   src/compare/processed_curves.cpp)
-# The HTML report inlines plotly.js from THORLX_PLOTLY_JS (Debian's python3-plotly
-# by default); the environment variable THORLX_PLOTLY_JS overrides it at run time.
+# The HTML report inlines plotly.js, gzipped. Debian's python3-plotly ships it
+# unminified (8.7 MB); esbuild (Debian package) minifies it at build time into
+# the build tree's share/thorlx, installed beside the bundled data. Without
+# esbuild the report inlines Debian's file as it is (reports about 1 MB larger).
+# The environment variable THORLX_PLOTLY_JS overrides both at run time.
 set(THORLX_PLOTLY_JS "/usr/share/python3-plotly/plotly.js" CACHE FILEPATH
     "plotly.js inlined into HTML comparison reports (Debian package python3-plotly)")
+find_program(THORLX_ESBUILD esbuild DOC "esbuild, which minifies plotly.js for the HTML report")
+set(THORLX_PLOTLY_MIN_JS "${PROJECT_BINARY_DIR}/share/thorlx/plotly.min.js")
 list(APPEND THORLX_SOURCES src/compare/html_report.cpp)
 set_property(SOURCE src/compare/html_report.cpp APPEND PROPERTY
-  COMPILE_DEFINITIONS "THORLX_PLOTLY_JS_DEFAULT=\"${THORLX_PLOTLY_JS}\"")
+  COMPILE_DEFINITIONS "THORLX_PLOTLY_JS_DEFAULT=\"${THORLX_PLOTLY_JS}\""
+                      "THORLX_PLOTLY_MIN_JS_BUILD=\"${THORLX_PLOTLY_MIN_JS}\"")
+if(THORLX_ESBUILD AND EXISTS "${THORLX_PLOTLY_JS}")
+  add_custom_command(OUTPUT "${THORLX_PLOTLY_MIN_JS}"
+    COMMAND ${CMAKE_COMMAND} -DESBUILD=${THORLX_ESBUILD} -DIN=${THORLX_PLOTLY_JS} -DOUT=${THORLX_PLOTLY_MIN_JS}
+            -P ${PROJECT_SOURCE_DIR}/cmake/MinifyPlotly.cmake
+    DEPENDS "${THORLX_PLOTLY_JS}" ${PROJECT_SOURCE_DIR}/cmake/MinifyPlotly.cmake
+    COMMENT "Minifying plotly.js for the HTML report (esbuild)")
+  add_custom_target(thorlx_plotly_min ALL DEPENDS "${THORLX_PLOTLY_MIN_JS}")
+  install(FILES "${THORLX_PLOTLY_MIN_JS}" DESTINATION ${CMAKE_INSTALL_DATADIR}/thorlx)
+else()
+  message(STATUS "esbuild or ${THORLX_PLOTLY_JS} not found: HTML reports inline plotly.js unminified")
+endif()

@@ -10,6 +10,27 @@
 
 namespace thorlx::compare {
 
+namespace {
+
+/// The run's energy ledger, by the channels' quantities; empty unless all five are there.
+EnergyCurves energyCurves(const SimulationData& sim) {
+    EnergyCurves e;
+    const std::pair<const char*, std::vector<double>*> parts[] = {
+        {"energy.kinetic", &e.kinetic},       {"energy.stored", &e.stored},
+        {"energy.dissipated", &e.dissipated}, {"energy.external_work", &e.external_work},
+        {"energy.balance_error", &e.balance_error}};
+    for (const auto& [quantity, curve] : parts) {
+        for (std::size_t k = 0; k < sim.quantities.size() && k < sim.channels.channels.size(); ++k)
+            if (sim.quantities[k] == quantity) *curve = sim.channels.channels[k].values;
+        if (curve->empty()) return {};
+    }
+    e.t0 = sim.channels.t0;
+    e.dt = sim.channels.dt;
+    return e;
+}
+
+}  // namespace
+
 TestComparison compareTest(const MeasurementSet& m, const SimulationData& sim, const CompareOptions& o) {
     const MatchResult match = matchChannels(m, sim.channels);
     if (match.matches.empty()) {
@@ -120,6 +141,7 @@ TestComparison compareTest(const MeasurementSet& m, const SimulationData& sim, c
         };
         tc.criteria = injuryCriteria(criterion_curves, side);
     }
+    if (o.rate) tc.energy = energyCurves(sim);
     return tc;
 }
 

@@ -150,4 +150,12 @@ std::string convertToSi(std::vector<double>& values, const std::string& unit,
     return si.unit;
 }
 
+SiUnit displayUnit(const std::string& si_unit) {
+    if (si_unit == "m") return {"mm", 1e3};
+    if (si_unit == "rad") return {"deg", 1 / kDeg};
+    if (si_unit == "rad/s") return {"deg/s", 1 / kDeg};
+    if (si_unit == "m/s**2") return {"g", 1 / kG0};
+    return {si_unit, 1.0};
+}
+
 }  // namespace thorlx::io

@@ -72,6 +72,15 @@ struct ChannelComparison {
     std::vector<std::pair<std::string, std::vector<double>>> sim_references;
 };
 
+/// A run's energy ledger (thorlx/energy.h) as the run wrote it: the five
+/// channels 11ENRG00{KI,ST,DI,EW,ER}THEN00 on the simulation's own time base.
+struct EnergyCurves {
+    double t0 = 0;  ///< s, simulation clock
+    double dt = 0;  ///< s
+    std::vector<double> kinetic, stored, dissipated, external_work, balance_error;  ///< J
+    bool empty() const { return kinetic.empty(); }
+};
+
 struct TestComparison {
     std::string test;             ///< scenario name
     /// The injury criteria and peaks, measurement and model (injury_criteria.h);
@@ -93,6 +102,9 @@ struct TestComparison {
     double test_onset = 0;        ///< s, in the measurement's own clock ("onset" only)
     double sim_onset = 0;         ///< s ("onset" only)
     double time_shift = 0;        ///< s
+    /// The simulation's energy ledger, for the report's energy-balance plot;
+    /// empty when the run has no energy channels or the comparison was not rated.
+    EnergyCurves energy;
 };
 
 struct Comparison {

@@ -48,4 +48,10 @@ SiUnit toSi(const std::string& unit, const std::string& context);
 std::string convertToSi(std::vector<double>& values, const std::string& unit,
                         const std::string& context);
 
+/// The unit a test engineer reads a plot of an SI quantity in: m -> mm,
+/// rad -> deg, rad/s -> deg/s, m/s**2 -> g; any other unit is shown as it is.
+/// `scale` takes an SI value to it (value shown = scale * SI value). One of the
+/// table's units, so `toSi(displayUnit(u).unit)` undoes it.
+SiUnit displayUnit(const std::string& si_unit);
+
 }  // namespace thorlx::io
