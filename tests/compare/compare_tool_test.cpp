@@ -334,3 +334,28 @@ TEST(CompareTool, ErrorsExit2AndLeaveTheOutputFolderAsItWas) {
     EXPECT_EQ(r.status, 2);
     EXPECT_HAS(r.err, "--bogus");
 }
+
+// The report on the bundled data: all ten correlation tests, under the 5 MB
+// goal (it was 14.4 MB with plotly.js inlined as Debian ships it), every
+// test with its energy-balance plot, plotly.js inlined once.
+TEST(CompareTool, TheReportOnTheTenBundledTestsStaysUnderFiveMegabytes) {
+    TempDir d;
+    const std::string src = THORLX_SOURCE_DIR;
+    std::string scenarios;
+    for (const char* t : {"ball1", "ball2", "ball3", "heel1", "heel2", "achilles1", "achilles2", "achilles3", "skin1",
+                          "skin2"})
+        scenarios += " " + std::string(t);  // bundled scenarios by name
+    const ToolRun r = tool(d, "--scenarios" + scenarios + " --measurements " + q(src + "/data/measurements") +
+                                  " --out " + q(d / "out") + " --quiet");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const fs::path report = d / "out" / "report.html";
+    const auto size = fs::file_size(report);
+    std::cout << "report on the ten bundled tests: " << size << " bytes\n";
+    EXPECT_LT(size, 5'000'000u);
+    const std::string page = readText(report);
+    for (int t = 0; t < 10; ++t) EXPECT_HAS(page, "id=\"plot-energy-" + std::to_string(t) + "\"");
+    std::size_t libraries = 0;
+    for (auto p = page.find("id=\"plotly-js\""); p != std::string::npos; p = page.find("id=\"plotly-js\"", p + 1))
+        ++libraries;
+    EXPECT_EQ(libraries, 1u);
+}

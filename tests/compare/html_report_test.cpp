@@ -21,6 +21,7 @@
 #include "thorlx/compare/comparison.h"
 #include "thorlx/compare/html_report.h"
 #include "thorlx/error.h"
+#include "thorlx/io/gzip_base64.h"
 #include "thorlx/signal/iso18571.h"
 #include "thorlx/signal/metrics.h"
 
@@ -149,7 +150,8 @@ ChannelComparison makeChannel(const std::string& name, const std::string& code, 
     return ch;
 }
 
-/// A residual that opens a loop against the state (a hysteresis-like ellipse).
+/// A state that opens a loop against the channel's residual (sim - test, as
+/// residuals.h makes it): an angle or a rate over the event.
 StateResidual loopResidual(const ChannelComparison& ch, const std::string& quantity, const std::string& unit,
                            bool velocity) {
     StateResidual r;
@@ -162,14 +164,30 @@ StateResidual loopResidual(const ChannelComparison& ch, const std::string& quant
         const double angle = in ? 20 * std::sin(u) : 0.0;
         const double rate = in ? 20 * std::cos(u) * kPi / 0.06 : 0.0;
         r.state.push_back(velocity ? rate : angle);
-        r.residual.push_back(in ? 8 * std::sin(2 * u) + 3 * std::cos(u) - 3 : 0.0);
+        r.residual.push_back(ch.sim[i] - ch.test[i]);
     }
     return r;
 }
 
+/// A plausible energy ledger over @p n samples: impact energy 50 J passing
+/// from kinetic to stored and dissipated, a balance error of 1e-4 J.
+EnergyCurves makeEnergy(std::size_t n) {
+    EnergyCurves e;
+    e.dt = 1e-4;
+    for (std::size_t i = 0; i < n; ++i) {
+        const double s = static_cast<double>(i) / static_cast<double>(n);
+        e.kinetic.push_back(50 * (1 - s) * (1 - s));
+        e.stored.push_back(50 * s * (1 - s));
+        e.dissipated.push_back(50 * s);
+        e.external_work.push_back(0);
+        e.balance_error.push_back(1e-4 * std::sin(10 * s));
+    }
+    return e;
+}
+
 /// Two tests: the first (hostile name) with a channel that leaves the outer
 /// corridor and has two residual plots (a loop), and a late channel with one;
-/// the second with one good channel and no residuals.
+/// the second with one good channel, no residuals and no energy ledger.
 Comparison makeComparison() {
     Comparison c;
     TestComparison a;
@@ -188,6 +206,7 @@ Comparison makeComparison() {
     ChannelComparison m = makeChannel("Lower tibia My", "11TIBILELOMOYB", "N·m", 110, 1.1, 3.0, 0.0);
     m.residuals.push_back(loopResidual(m, "achilles.stretch", "mm", false));
     a.channels = {f, m};
+    a.energy = makeEnergy(f.test.size());
     a.iso_total = (f.iso.overall + m.iso.overall) / 2;
     a.cora_total = (f.cora.overall + m.cora.overall) / 2;
     TestComparison b;
@@ -207,7 +226,7 @@ Comparison makeComparison() {
     return c;
 }
 
-const int kExpectedPlots = 3 /* overlays */ + 3 /* residuals */;
+const int kExpectedPlots = 3 /* overlays */ + 3 /* residuals */ + 1 /* energy */;
 
 // Hostile label: the reference's legend entry must come out escaped too.
 const std::string kRefLabel = "before <calibration> & 'x'";
@@ -234,13 +253,22 @@ Comparison makeComparisonWithReferencesAndProgress() {
 
 const int kExpectedPlotsWithProgress = kExpectedPlots + 1 /* progress */;
 
+const std::string kLibraryOpen = "<script type=\"application/octet-stream\" id=\"plotly-js\" data-encoding=\"gzip+base64\">";
+
 /// The page without the inlined plotly.js.
 std::string withoutLibrary(const std::string& html) {
-    const std::string open = "<script id=\"plotly-js\">";
-    const auto a = html.find(open);
+    const auto a = html.find(kLibraryOpen);
     if (a == std::string::npos) return html;
     const auto b = html.find("</script>", a);
     return html.substr(0, a) + html.substr(b == std::string::npos ? html.size() : b);
+}
+
+/// The inlined plotly.js, unpacked (empty if the page has none).
+std::string inlinedLibrary(const std::string& html) {
+    const auto a = html.find(kLibraryOpen);
+    if (a == std::string::npos) return "";
+    const auto b = html.find("</script>", a);
+    return thorlx::io::gunzipBase64(html.substr(a + kLibraryOpen.size(), b - a - kLibraryOpen.size()));
 }
 
 /// The DOM without the contents of script and style elements (the inlined
@@ -278,8 +306,10 @@ struct BrowserRun {
 BrowserRun runChromium(const fs::path& html, const std::string& extra) {
     const fs::path profile = freshDir("thorlx-chromium-profile");
     const fs::path out = profile.string() + ".out", err = profile.string() + ".err";
+    // The virtual time budget lets the page unpack plotly.js (a promise) before the dump.
     const std::string cmd = std::string("timeout -k 5 60 ") + kChromium +
                             " --headless --no-sandbox --disable-gpu --disable-quic --no-first-run"
+                            " --virtual-time-budget=20000"
                             " --disable-background-networking --disable-component-update --disable-sync"
                             " --user-data-dir='" + profile.string() + "' " + extra + " 'file://" +
                             fs::absolute(html).string() + "' >'" + out.string() + "' 2>'" + err.string() + "'";
@@ -346,19 +376,20 @@ TEST(HtmlReport, HasNoExternalUrls) {
     fs::remove_all(dir);
 }
 
-TEST(HtmlReport, RoundsDataToSixDigitsAndKeepsEverySample) {
+TEST(HtmlReport, RoundsCurvesToFiveDigitsOfTheirPeakAndKeepsEverySample) {
     Comparison c = makeComparison();
-    ChannelComparison& ch = c.tests[1].channels[0];
+    ChannelComparison& ch = c.tests[1].channels[0];  // peak |meas| about 700: a step of 0.01
     ch.test[5] = 0.123456789;
-    ch.sim[5] = -98765.4321;
+    ch.sim[5] = -98765.4321;                          // peak |sim| 98765: a step of 1
+    ch.sim[6] = 0.4;
     const fs::path dir = freshDir("thorlx-html");
     const fs::path file = dir / "report.html";
     writeHtmlReport(c, file.string());
     const std::string page = withoutLibrary(readFile(file));
-    EXPECT_NE(page.find("0.123457"), std::string::npos);
-    EXPECT_EQ(page.find("0.1234568"), std::string::npos);
-    EXPECT_NE(page.find("-98765.4"), std::string::npos);
-    EXPECT_EQ(page.find("-98765.43"), std::string::npos);
+    EXPECT_NE(page.find(",0.12,"), std::string::npos);
+    EXPECT_EQ(page.find("0.123"), std::string::npos);
+    EXPECT_NE(page.find(",-98765,0,"), std::string::npos);  // 0.4 on a step of 1; no "-0"
+    EXPECT_EQ(page.find("-98765.4"), std::string::npos);
     // No decimation: the data block holds every sample (1200 per curve).
     const auto a = page.find("<script type=\"application/json\" id=\"report-data\">");
     ASSERT_NE(a, std::string::npos);
@@ -422,22 +453,68 @@ TEST(HtmlReport, MissingPlotlyIsAnErrorNamingPathAndPackage) {
     fs::remove_all(dir);
 }
 
-TEST(HtmlReport, EnvironmentOverridesPlotlyAndScriptCannotCloseEarly) {
+TEST(HtmlReport, ShowsCurvesAndStatesInDisplayUnits) {
+    Comparison c = makeComparison();
+    ChannelComparison& m = c.tests[0].channels[1];
+    // An angle channel (peak 1.1 rad = 63 deg: a step of 0.001 deg) against a
+    // length state (peak 0.02 m = 20 mm: a step of 0.001 mm).
+    m.unit = "rad";
+    for (auto* v : {&m.test, &m.sim}) for (double& x : *v) x /= 100;
+    m.test[10] = 0.5;  // 28.648 deg
+    m.residuals[0].state_unit = "m";
+    for (double& x : m.residuals[0].state) x /= 1000;
+    m.residuals[0].state[10] = 0.0123;  // 12.3 mm
+    const fs::path dir = freshDir("thorlx-html");
+    const fs::path file = dir / "report.html";
+    writeHtmlReport(c, file.string());
+    const std::string page = withoutLibrary(readFile(file));
+    EXPECT_NE(page.find("\"code\":\"11TIBILELOMOYB\",\"test\":"), std::string::npos);
+    EXPECT_NE(page.find("\"unit\":\"deg\""), std::string::npos);
+    EXPECT_EQ(page.find("\"unit\":\"rad\""), std::string::npos);
+    EXPECT_NE(page.find(",28.648,"), std::string::npos) << "0.5 rad in deg";
+    EXPECT_NE(page.find("{\"quantity\":\"achilles.stretch\",\"unit\":\"mm\",\"x\":["), std::string::npos);
+    EXPECT_NE(page.find(",12.3,"), std::string::npos) << "0.0123 m in mm";
+    EXPECT_NE(page.find("<code>achilles.stretch</code> [mm]"), std::string::npos);
+    fs::remove_all(dir);
+}
+
+TEST(HtmlReport, SharesAStateBetweenChannelsAndShowsTheEnergyBalance) {
+    Comparison c = makeComparison();
+    // Two channels of one test explained by one state: written once.
+    ChannelComparison& m = c.tests[0].channels[1];
+    m.residuals[0] = c.tests[0].channels[0].residuals[0];
+    const fs::path dir = freshDir("thorlx-html");
+    const fs::path file = dir / "report.html";
+    writeHtmlReport(c, file.string());
+    const std::string page = withoutLibrary(readFile(file));
+    EXPECT_EQ(count(page, "{\"quantity\":\"ankle_dorsi.angle\""), 1u);
+    EXPECT_EQ(count(page, "{\"quantity\":"), 2u);  // angle and rate
+    // The energy plot for the test with a ledger, its caption with the peak error; none for the other.
+    EXPECT_NE(page.find("id=\"plot-energy-0\""), std::string::npos);
+    EXPECT_EQ(page.find("id=\"plot-energy-1\""), std::string::npos);
+    EXPECT_NE(page.find("peaks at 0.0001 J"), std::string::npos);
+    EXPECT_NE(page.find("\"energy\":[{\"id\":\"energy-0\""), std::string::npos);
+    EXPECT_NE(page.find("},null],\"progress\""), std::string::npos);
+    fs::remove_all(dir);
+}
+
+TEST(HtmlReport, InlinesPlotlyOnceGzippedAndUnpackedItIsTheFile) {
     const fs::path dir = freshDir("thorlx-html");
     const fs::path fake = dir / "fake-plotly.js";
+    const std::string js = "/* fake plotly for the test */ var s = \"</script><b>x</b>\", t = '<!-- c'; "
+                           "window.Plotly = { newPlot: function () {} };\n";
     {
-        std::ofstream js(fake);
-        js << "/* fake plotly for the test */ var s = \"</script><b>x</b>\", t = '<!-- c'; "
-              "window.Plotly = { newPlot: function () {} };\n";
+        std::ofstream out(fake);
+        out << js;
     }
     EnvGuard env("THORLX_PLOTLY_JS", fake.string());
     const fs::path file = dir / "report.html";
     writeHtmlReport(makeComparison(), file.string());
     const std::string page = readFile(file);
-    EXPECT_NE(page.find("fake plotly for the test"), std::string::npos);
-    EXPECT_EQ(page.find("\"</script><b>"), std::string::npos);
-    EXPECT_NE(page.find("\"<\\/script><b>x</b>\""), std::string::npos);
-    EXPECT_EQ(page.find("<!-- c"), std::string::npos);
+    EXPECT_EQ(inlinedLibrary(page), js);
+    EXPECT_EQ(count(page, kLibraryOpen), 1u);
+    EXPECT_EQ(page.find("fake plotly for the test"), std::string::npos);  // only packed
+    EXPECT_EQ(count(page, "</script>"), 4u);
     fs::remove_all(dir);
 }
 
@@ -558,6 +635,7 @@ TEST(HtmlReportBrowser, PlotlyRendersEveryPlotAndScreenshotIsKept) {
     EXPECT_EQ(count(d, "data-drawn=\"1\""), static_cast<std::size_t>(kExpectedPlots));
     EXPECT_EQ(count(d, " js-plotly-plot\""), static_cast<std::size_t>(kExpectedPlots));
     EXPECT_GE(count(d, "class=\"main-svg\""), static_cast<std::size_t>(kExpectedPlots));
+    EXPECT_NE(d.find("id=\"plot-energy-0\" data-drawn=\"1\""), std::string::npos) << "no energy plot drawn";
     // Corridor bands (plotly's fills) in every overlay: outer and inner.
     EXPECT_GE(count(d, "class=\"js-fill\""), 2u * 3u);
     // The hostile strings arrive as text, not markup.
