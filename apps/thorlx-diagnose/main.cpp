@@ -28,6 +28,7 @@
 #include "thorlx/channel_table.h"
 #include "thorlx/compare/comparison_json.h"
 #include "thorlx/compare/html_report.h"
+#include "thorlx/diagnose/diagnosis_report.h"
 #include "thorlx/compare/measurement_set.h"
 #include "thorlx/diagnose/diagnosis.h"
 #include "thorlx/error.h"
@@ -166,7 +167,8 @@ int main(int argc, char** argv) {
             std::printf("(%zu more screened, in diagnosis.json)\n", d.candidates.size() - shown);
         json steps = json::array();
         for (const auto& s : d.steps)
-            steps.push_back({{"label", s.label}, {"cost", s.cost}, {"iso_total", s.iso_total}, {"floor_multiple", num(s.floor_multiple)}});
+            steps.push_back({{"label", s.label}, {"cost", s.cost}, {"iso_total", s.iso_total}, {"floor_multiple", num(s.floor_multiple)},
+                             {"elapsed_s", s.elapsed_s}});
         json located = json::array();
         for (const auto& l : d.located) {
             json law = json::array();
@@ -182,6 +184,7 @@ int main(int argc, char** argv) {
         compare::writeComparisonJson(d.report, folder.stage("comparison.json"));
         compare::HtmlReportOptions ro;
         ro.title = "libthorlx diagnosis: the error step by step";
+        ro.sections = {diagnose::diagnosisReportSection(d)};
         compare::writeHtmlReport(d.report, folder.stage("report.html"), ro);
         const json j = {{"accepted", d.accepted}, {"candidates", cands},
                         {"residual_kind", {{"kind", d.residual_kind.kind}, {"where", d.residual_kind.where},

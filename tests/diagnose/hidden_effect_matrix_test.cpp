@@ -82,7 +82,8 @@ TEST_P(HiddenEffect, IsRankedFirstRecoveredAndTheErrorFallsToTheNoiseFloor) {
     double floor = 0;
     const diagnose::Diagnosis d = runHiddenCase(c, "matrix_" + ec.effect, &floor);
 
-    const std::vector<std::string>& order = d.screening_order.at(0);
+    std::vector<std::string> order;
+    for (const auto& r : d.rounds.at(0).screened) order.push_back(r.effect.name);
     const std::string first = d.accepted.empty() ? "(nothing)" : d.accepted.front();
     const std::size_t rank = std::size_t(std::find(order.begin(), order.end(), ec.effect) - order.begin()) + 1;
     const bool lookalike_first = std::count(effect.lookalikes.begin(), effect.lookalikes.end(), first) > 0;

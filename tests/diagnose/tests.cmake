@@ -13,3 +13,5 @@ target_compile_definitions(test_diagnose_hidden_effect_matrix PRIVATE
 thorlx_add_test(test_diagnose_families diagnose/family_effect_test.cpp)
 target_link_libraries(test_diagnose_families PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(test_diagnose_families PRIVATE THORLX_CONFUSION_DIR="${PROJECT_BINARY_DIR}/artifacts/confusion")
+# The diagnosis as a section of the HTML report.
+thorlx_add_test(test_diagnose_report diagnose/diagnosis_report_test.cpp)

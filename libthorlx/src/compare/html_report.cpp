@@ -615,6 +615,50 @@ std::string progressSection(const std::vector<Comparison::ProgressPoint>& progre
     return h;
 }
 
+/// A tool's own section (HtmlReportOptions::sections): paragraphs, then tables.
+std::string extraSection(const ReportSection& sec) {
+    std::string h = "<section class=\"extra\" id=\"" + sec.id + "\">\n<h2>" + htmlEscape(sec.title) + "</h2>\n";
+    for (const std::string& p : sec.paragraphs) h += "<p class=\"lead\">" + htmlEscape(p) + "</p>\n";
+    for (const ReportTable& t : sec.tables) {
+        if (!t.caption.empty()) h += "<h3>" + htmlEscape(t.caption) + "</h3>\n";
+        std::string head = "<tr>";
+        for (std::size_t k = 0; k < t.columns.size(); ++k)
+            head += std::string(k < t.numeric.size() && t.numeric[k] ? "<th class=\"num\">" : "<th>") +
+                    htmlEscape(t.columns[k]) + "</th>";
+        head += "</tr>\n";
+        h += "<table class=\"list\">" + head;
+        for (std::size_t r = 0; r < t.rows.size(); ++r) {
+            if (t.shown_rows > 0 && r == t.shown_rows)
+                h += "</table>\n<details><summary>" + std::to_string(t.rows.size() - r) +
+                     " more</summary>\n<table class=\"list\">" + head;
+            const bool mark = r < t.marked.size() && t.marked[r];
+            h += mark ? "<tr class=\"marked\">" : "<tr>";
+            for (std::size_t k = 0; k < t.rows[r].size(); ++k)
+                h += std::string(k < t.numeric.size() && t.numeric[k] ? "<td class=\"num\">" : "<td>") +
+                     htmlEscape(t.rows[r][k]) + "</td>";
+            h += "</tr>\n";
+        }
+        h += t.shown_rows > 0 && t.rows.size() > t.shown_rows ? "</table>\n</details>\n" : "</table>\n";
+    }
+    return h + "</section>\n";
+}
+
+void checkSections(const std::vector<ReportSection>& sections) {
+    for (const ReportSection& sec : sections) {
+        if (sec.id.empty() || !std::all_of(sec.id.begin(), sec.id.end(), [](unsigned char ch) {
+                return std::isalnum(ch) || ch == '-';
+            }))
+            throw Error("writeHtmlReport: section '" + sec.title + "': id '" + sec.id +
+                        "' must be letters, digits and '-' (and not empty)");
+        for (const ReportTable& t : sec.tables)
+            for (std::size_t r = 0; r < t.rows.size(); ++r)
+                if (t.rows[r].size() != t.columns.size())
+                    throw Error("writeHtmlReport: section '" + sec.title + "', table '" + t.caption + "': row " +
+                                std::to_string(r + 1) + " has " + std::to_string(t.rows[r].size()) + " cells for " +
+                                std::to_string(t.columns.size()) + " columns");
+    }
+}
+
 // ---------------------------------------------------------------- static text
 
 const char* kCss = R"CSS(
@@ -660,6 +704,8 @@ article.channel h3 .meta { color: var(--muted); font-weight: normal; font-size: 
 .plot.overlay { flex: 1 1 640px; height: 380px; }
 .plot.progress { flex: 1 1 640px; height: 340px; }
 .plot.energy { height: 340px; max-width: 960px; }
+tr.marked td { background: #e7f4ea; font-weight: 600; }
+p.lead { max-width: 1100px; margin: 4px 0 8px; }
 details.unrated summary { color: var(--muted); font-size: 12px; }
 details.unrated p { font-size: 12px; margin: 2px 0 4px 14px; }
 .progress-table { flex: 0 1 520px; max-height: 340px; overflow-y: auto; }
@@ -1012,6 +1058,7 @@ std::string buildPage(const Comparison& c, const HtmlReportOptions& o, const std
     }
     h += "</table>\n</div></header>\n<main>\n";
     h += criteriaSection(c);
+    for (const ReportSection& sec : o.sections) h += extraSection(sec);
     if (!c.progress.empty()) h += progressSection(c.progress);
 
     // ---- where it fails
@@ -1127,6 +1174,7 @@ std::string buildPage(const Comparison& c, const HtmlReportOptions& o, const std
 void writeHtmlReport(const Comparison& c, const std::string& path, const HtmlReportOptions& o) {
     if (path.empty()) throw Error("writeHtmlReport: empty output path");
     checkComparison(c);
+    checkSections(o.sections);
     const std::string plotly = readPlotly();
     io::writeFileAtomically(path, buildPage(c, o, io::gzipBase64(plotly), plotlyVersion(plotly)), "HTML report");
 }

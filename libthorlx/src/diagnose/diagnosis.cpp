@@ -405,6 +405,7 @@ std::string fixed(double x, int digits) {
 Diagnosis diagnose(const ModelDescription& model, const std::vector<DiagnosisTest>& tests,
                    const std::vector<CandidateEffect>& catalogue, const ChannelTable& table, const DiagnosisOptions& o) {
     const auto t0 = std::chrono::steady_clock::now();
+    auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
     auto say = [&](const std::string& s) { if (o.progress) o.progress(s); };
     if (tests.empty()) throw Error("diagnose: no measured tests");
     Diagnosis d;
@@ -433,7 +434,7 @@ Diagnosis diagnose(const ModelDescription& model, const std::vector<DiagnosisTes
         " times it");
 
     std::vector<compare::Comparison> step_reports{compareStep(base_blocks, startValues(base))};
-    d.steps.push_back({"base", cost_base, step_reports.back().iso_total, multiple(cost_base)});
+    d.steps.push_back({"base", cost_base, step_reports.back().iso_total, multiple(cost_base), elapsed()});
     d.final_parameters = fit.params;
 
     std::vector<CandidateEffect> families;
@@ -463,7 +464,6 @@ Diagnosis diagnose(const ModelDescription& model, const std::vector<DiagnosisTes
         std::vector<CandidateResult> screened;
         int winner = -1;
         calibrate::CalibrationResult winner_fit;
-        d.screening_order.emplace_back();
         // The named catalogue first; the families when none of it passes, or when the
         // catalogue's winner leaves the cost above the floor and one of them explains far
         // more (a faster impactor is not an Achilles cell's gain error just because the
@@ -474,7 +474,6 @@ Diagnosis diagnose(const ModelDescription& model, const std::vector<DiagnosisTes
             for (std::size_t i = 0; i < std::min<std::size_t>(5, g.size()); ++i)
                 line += " " + g[i].effect.name + " " + std::to_string(int(std::round(100 * g[i].explained_share))) + "%";
             say(line);
-            for (const auto& c : g) d.screening_order.back().push_back(c.effect.name);
             return g;
         };
         auto bestShare = [](const std::vector<CandidateResult>& g) {
@@ -518,6 +517,7 @@ Diagnosis diagnose(const ModelDescription& model, const std::vector<DiagnosisTes
             winner = wn;
             winner_fit = fit_n;
         }
+        d.rounds.push_back({round, screened, winner >= 0 ? screened[std::size_t(winner)].effect.name : "", elapsed()});
         if (winner < 0) {
             final_screening = screened;
             at_final_base = true;
@@ -536,7 +536,7 @@ Diagnosis diagnose(const ModelDescription& model, const std::vector<DiagnosisTes
         r0 = fit.residuals;
         cost_base = halfSquares(r0);
         step_reports.push_back(compareStep(base_blocks, startValues(base)));
-        d.steps.push_back({"+ " + win.effect.name, cost_base, step_reports.back().iso_total, multiple(cost_base)});
+        d.steps.push_back({"+ " + win.effect.name, cost_base, step_reports.back().iso_total, multiple(cost_base), elapsed()});
         d.final_parameters = fit.params;
         auto drop = [&](std::vector<const CandidateEffect*>& v) {
             v.erase(std::remove_if(v.begin(), v.end(), [&](const CandidateEffect* e) { return e->name == win.effect.name; }), v.end());
@@ -651,8 +651,8 @@ Diagnosis diagnose(const ModelDescription& model, const std::vector<DiagnosisTes
                     if (old.iso_code == ch.iso_code && old.sim.size() == ch.sim.size())
                         ch.sim_references.push_back({d.steps[s].label, old.sim});
     for (std::size_t s = 0; s < d.steps.size(); ++s)
-        d.report.progress.push_back({int(s), d.steps[s].label, d.steps[s].cost, d.steps[s].iso_total, 0});
-    d.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        d.report.progress.push_back({int(s), d.steps[s].label, d.steps[s].cost, d.steps[s].iso_total, d.steps[s].elapsed_s});
+    d.wall_s = elapsed();
     return d;
 }
 

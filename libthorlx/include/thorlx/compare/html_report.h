@@ -24,18 +24,43 @@
 /// python3-plotly, /usr/share/python3-plotly/plotly.js).
 
 #include <string>
+#include <vector>
 
 #include "thorlx/compare/comparison.h"
 
 namespace thorlx::compare {
 
-struct HtmlReportOptions { std::string title = "libthorlx comparison"; };
+/// A table a tool adds to the report. Every cell is plain text (escaped on the page).
+struct ReportTable {
+    std::string caption;                        ///< above the table (may be empty)
+    std::vector<std::string> columns;
+    std::vector<bool> numeric;                  ///< per column, right-aligned (missing: false)
+    std::vector<std::vector<std::string>> rows; ///< each as many cells as columns
+    std::vector<bool> marked;                   ///< per row, highlighted (e.g. the accepted candidate)
+    std::size_t shown_rows = 0;                 ///< rows shown before the rest is folded (0: all)
+};
+
+/// A section a tool adds to the report, after the injury criteria and before
+/// the progress plot (e.g. a diagnosis: its rounds' candidate tables and what remains).
+struct ReportSection {
+    std::string id;                       ///< HTML id (letters, digits, '-')
+    std::string title;
+    std::vector<std::string> paragraphs;  ///< plain text, before the tables
+    std::vector<ReportTable> tables;
+};
+
+struct HtmlReportOptions {
+    std::string title = "libthorlx comparison";
+    std::vector<ReportSection> sections;
+};
 
 /// Writes one self-contained HTML file (opens offline: scripts and data inlined). Atomic: temp + rename.
 /// @throws thorlx::Error if plotly.js is missing or unreadable (the path and
 ///         the package to install named), if the comparison is inconsistent
 ///         (curve lengths that disagree, reference curves included; a
-///         ranking entry out of range; test and channel named), or if the file cannot be written (path named).
+///         ranking entry out of range; test and channel named; a section's
+///         table row of the wrong width or an id that is not letters, digits and
+///         '-'), or if the file cannot be written (path named).
 void writeHtmlReport(const Comparison& c, const std::string& path, const HtmlReportOptions& o = {});
 
 }  // namespace thorlx::compare

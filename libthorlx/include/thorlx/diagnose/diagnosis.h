@@ -118,6 +118,17 @@ struct DiagnosisStep {
     double cost = 0;
     double iso_total = 0;
     double floor_multiple = 0;  ///< cost / noise floor
+    double elapsed_s = 0;       ///< wall time from the start of the diagnosis to the step's model, s
+};
+
+/// One greedy round: every candidate screened against the base of that round, in
+/// screening order (the catalogue, then the families if they were screened), as
+/// the round left it (refitted, accepted, verdict).
+struct DiagnosisRound {
+    int round = 0;                         ///< 1, 2, ...
+    std::vector<CandidateResult> screened;
+    std::string accepted;                  ///< the effect it added; empty: nothing passed
+    double elapsed_s = 0;                  ///< wall time from the start of the diagnosis to the round's end, s
 };
 
 struct Diagnosis {
@@ -131,8 +142,9 @@ struct Diagnosis {
     std::vector<LocatedDiscrepancy> located;
     double noise_floor = 0;                   ///< the cost noise alone leaves (sum of n sigma^2 / 2)
     std::vector<CandidateResult> candidates;  ///< last screening of every candidate, best first
-    /// Per greedy round, the candidates in screening order (best score first).
-    std::vector<std::vector<std::string>> screening_order;
+    /// Every greedy round's screening (the last one accepts nothing, unless the
+    /// rounds ran out or the noise floor was reached).
+    std::vector<DiagnosisRound> rounds;
     ResidualDescription residual_kind;        ///< what remains
     std::vector<DiagnosisStep> steps;
     /// The final model against the measurements, rated; each earlier step's
