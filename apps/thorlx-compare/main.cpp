@@ -1,6 +1,8 @@
 // thorlx-compare: compare simulations with measurements (ISO/TS 18571, CORA,
 // failure windows, residuals against the model's state), print a summary,
-// write comparison.json and report.html. Also rates a plain pair of curves
+// write comparison.json and report.html, and each test's Tibia Index channels,
+// measured and simulated, as ISO-MME (criteria/<test>/{measurement,model}/).
+// Also rates a plain pair of curves
 // and filters a plain CSV, so each step can be used and checked on its own.
 //
 //   thorlx-compare --scenarios S1.json [S2.json ...] --measurements DIR --out OUTDIR
@@ -34,6 +36,7 @@
 #include "thorlx/compare/comparison.h"
 #include "thorlx/compare/comparison_json.h"
 #include "thorlx/compare/html_report.h"
+#include "thorlx/compare/injury_criteria.h"
 #include "thorlx/compare/measurement_set.h"
 #include "thorlx/compare/plain_csv.h"
 #include "thorlx/compare/processed_curves.h"
@@ -41,6 +44,7 @@
 #include "thorlx/compare/test_comparison.h"
 #include "thorlx/compare/totals.h"
 #include "thorlx/error.h"
+#include "thorlx/io/iso_mme.h"
 #include "thorlx/io/output_folder.h"
 #include "thorlx/io/units.h"
 #include "thorlx/scenario.h"
@@ -81,7 +85,7 @@ thorlx::cli::CommandLine commandLine(Args& a) {
                 [&](const std::string& v) { a.runs = v; })
         .option("--measurements", "DIR", "measurement sets DIR/<test name>/ (ISO-MME *.mme, iso-mme/*.mme, or channels.csv)",
                 [&](const std::string& v) { a.measurements = v; })
-        .option("--out", "OUTDIR", "output folder (comparison.json, report.html); with --in: the filtered CSV file",
+        .option("--out", "OUTDIR", "output folder (comparison.json, report.html, criteria/); with --in: the filtered CSV file",
                 [&](const std::string& v) { a.out = v; })
         .option("--model", "FILE", "run the --scenarios with this model file instead of the one they name",
                 [&](const std::string& v) { a.model = v; })
@@ -314,6 +318,22 @@ int runComparison(const Args& a) {
         const fs::path mdir = fs::path(a.measurements) / sim.name;
         const cmp::MeasurementSet m = cmp::readMeasurementSet(mdir.string(), map ? &*map : nullptr);
         cmp::TestComparison t = cmp::compareTest(m, sim, opt);
+        // The Tibia Index of both sides, each on its own clock (the measurement's, the run's),
+        // the model's at the measurement's filter class (CFC 600 unless its data are coarser).
+        thorlx::ChannelSet measured_ti = cmp::measuredTibiaIndexChannels(m);
+        const int ti_cfc = measured_ti.channels.empty() ? 600 : measured_ti.channels.front().cfc;
+        const std::pair<const char*, thorlx::ChannelSet> criteria[] = {
+            {"measurement", std::move(measured_ti)}, {"model", cmp::tibiaIndexChannels(sim.channels, ti_cfc)}};
+        for (const auto& [side, ti] : criteria) {
+            if (ti.channels.empty()) continue;
+            io::IsoMmeHeader h;
+            h.test_number = sim.name;
+            h.data_source = side == std::string("model") ? "simulation" : "measurement";
+            h.fields.push_back({"Comments", std::string("Tibia Index of the ") + side + " (" +
+                                                (side == std::string("model") ? sim.source : m.file) +
+                                                ") by libthorlx thorlx-compare, Euro NCAP critical values"});
+            io::writeIsoMme(ti, folder.stage("criteria/" + sim.name + "/" + side), h);
+        }
         char line[256];
         std::snprintf(line, sizeof line, "%s: %zu channels rated, %zu missing, time shift %.3f ms (%s)",
                       sim.name.c_str(), t.channels.size(), t.missing_channels.size(), t.time_shift * 1e3,

@@ -337,7 +337,8 @@ TEST(CompareTool, ErrorsExit2AndLeaveTheOutputFolderAsItWas) {
 
 // The report on the bundled data: all ten correlation tests, under the 5 MB
 // goal (it was 14.4 MB with plotly.js inlined as Debian ships it), every
-// test with its energy-balance plot, plotly.js inlined once.
+// test with its energy-balance plot, plotly.js inlined once; and the Tibia
+// Index channels of both sides.
 TEST(CompareTool, TheReportOnTheTenBundledTestsStaysUnderFiveMegabytes) {
     TempDir d;
     const std::string src = THORLX_SOURCE_DIR;
@@ -358,4 +359,14 @@ TEST(CompareTool, TheReportOnTheTenBundledTestsStaysUnderFiveMegabytes) {
     for (auto p = page.find("id=\"plotly-js\""); p != std::string::npos; p = page.find("id=\"plotly-js\"", p + 1))
         ++libraries;
     EXPECT_EQ(libraries, 1u);
+    // Each test's Tibia Index, measured and simulated, as ISO-MME at the measurement's class (CFC 60 here).
+    for (const char* side : {"measurement", "model"}) {
+        const fs::path ch = d / "out" / "criteria" / "heel1" / side / "Channel";
+        ASSERT_TRUE(fs::exists(ch / "heel1.001")) << ch;
+        EXPECT_HAS(readText(ch / "heel1.001"), "11TIINLEUPTH000D");
+        EXPECT_HAS(readText(ch / "heel1.002"), "11TIINLELOTH000D");
+        EXPECT_HAS(readText(ch / "heel1.001"), std::string("Data source                 :") +
+                                                   (side == std::string("model") ? "simulation" : "measurement"));
+    }
+    EXPECT_HAS(readText(d / "out" / "criteria" / "ball1" / "measurement" / "ball1.mme"), "Tibia Index of the measurement");
 }

@@ -255,12 +255,22 @@ const int kExpectedPlotsWithProgress = kExpectedPlots + 1 /* progress */;
 
 const std::string kLibraryOpen = "<script type=\"application/octet-stream\" id=\"plotly-js\" data-encoding=\"gzip+base64\">";
 
-/// The page without the inlined plotly.js.
-std::string withoutLibrary(const std::string& html) {
-    const auto a = html.find(kLibraryOpen);
-    if (a == std::string::npos) return html;
-    const auto b = html.find("</script>", a);
-    return html.substr(0, a) + html.substr(b == std::string::npos ? html.size() : b);
+const std::string kDataOpen = "<script type=\"application/octet-stream\" id=\"report-data\" data-encoding=\"gzip+base64\">";
+
+/// The page as a reader of its source checks it: without the inlined plotly.js,
+/// and with the data block unpacked (as <script type="application/json" id="report-data">).
+std::string readable(const std::string& html) {
+    std::string page = html;
+    if (const auto a = page.find(kLibraryOpen); a != std::string::npos) {
+        const auto b = page.find("</script>", a);
+        page = page.substr(0, a) + page.substr(b == std::string::npos ? page.size() : b);
+    }
+    if (const auto a = page.find(kDataOpen); a != std::string::npos) {
+        const auto b = page.find("</script>", a);
+        const std::string data = thorlx::io::gunzipBase64(page.substr(a + kDataOpen.size(), b - a - kDataOpen.size()));
+        page = page.substr(0, a) + "<script type=\"application/json\" id=\"report-data\">" + data + page.substr(b);
+    }
+    return page;
 }
 
 /// The inlined plotly.js, unpacked (empty if the page has none).
@@ -333,7 +343,7 @@ TEST(HtmlReport, EscapesEveryString) {
     HtmlReportOptions o;
     o.title = "Report <b>&</b> \"t\" 'q'";
     writeHtmlReport(makeComparison(), file.string(), o);
-    const std::string page = withoutLibrary(readFile(file));
+    const std::string page = readable(readFile(file));
     // HTML text: escaped.
     EXPECT_NE(page.find("heel&lt;1&gt; &amp; &quot;A&quot; &#39;B&#39;"), std::string::npos);
     EXPECT_NE(page.find("Tibia Fz &lt;lower&gt; &amp; &quot;quoted&quot; &#39;x&#39;"), std::string::npos);
@@ -354,7 +364,7 @@ TEST(HtmlReport, HasNoExternalUrls) {
     const fs::path file = dir / "report.html";
     writeHtmlReport(makeComparison(), file.string());
     const std::string full = readFile(file);
-    const std::string page = withoutLibrary(full);
+    const std::string page = readable(full);
     ASSERT_LT(page.size(), full.size()) << "the plotly.js script element was not found";
     EXPECT_EQ(page.find("http://"), std::string::npos);
     EXPECT_EQ(page.find("https://"), std::string::npos);
@@ -385,7 +395,7 @@ TEST(HtmlReport, RoundsCurvesToFiveDigitsOfTheirPeakAndKeepsEverySample) {
     const fs::path dir = freshDir("thorlx-html");
     const fs::path file = dir / "report.html";
     writeHtmlReport(c, file.string());
-    const std::string page = withoutLibrary(readFile(file));
+    const std::string page = readable(readFile(file));
     EXPECT_NE(page.find(",0.12,"), std::string::npos);
     EXPECT_EQ(page.find("0.123"), std::string::npos);
     EXPECT_NE(page.find(",-98765,0,"), std::string::npos);  // 0.4 on a step of 1; no "-0"
@@ -406,7 +416,7 @@ TEST(HtmlReport, ShowsTotalsRankingAndWindows) {
     const fs::path dir = freshDir("thorlx-html");
     const fs::path file = dir / "report.html";
     writeHtmlReport(c, file.string());
-    const std::string page = withoutLibrary(readFile(file));
+    const std::string page = readable(readFile(file));
     char buf[32];
     std::snprintf(buf, sizeof buf, "%.3f", c.iso_total);
     EXPECT_NE(page.find(buf), std::string::npos);
@@ -467,7 +477,7 @@ TEST(HtmlReport, ShowsCurvesAndStatesInDisplayUnits) {
     const fs::path dir = freshDir("thorlx-html");
     const fs::path file = dir / "report.html";
     writeHtmlReport(c, file.string());
-    const std::string page = withoutLibrary(readFile(file));
+    const std::string page = readable(readFile(file));
     EXPECT_NE(page.find("\"code\":\"11TIBILELOMOYB\",\"test\":"), std::string::npos);
     EXPECT_NE(page.find("\"unit\":\"deg\""), std::string::npos);
     EXPECT_EQ(page.find("\"unit\":\"rad\""), std::string::npos);
@@ -486,7 +496,7 @@ TEST(HtmlReport, SharesAStateBetweenChannelsAndShowsTheEnergyBalance) {
     const fs::path dir = freshDir("thorlx-html");
     const fs::path file = dir / "report.html";
     writeHtmlReport(c, file.string());
-    const std::string page = withoutLibrary(readFile(file));
+    const std::string page = readable(readFile(file));
     EXPECT_EQ(count(page, "{\"quantity\":\"ankle_dorsi.angle\""), 1u);
     EXPECT_EQ(count(page, "{\"quantity\":"), 2u);  // angle and rate
     // The energy plot for the test with a ledger, its caption with the peak error; none for the other.
@@ -565,7 +575,7 @@ TEST(HtmlReport, ShowsReferencesAndProgress) {
     const fs::path dir = freshDir("thorlx-html");
     const fs::path file = dir / "report.html";
     writeHtmlReport(c, file.string());
-    const std::string page = withoutLibrary(readFile(file));
+    const std::string page = readable(readFile(file));
     // The reference curves go into the data block, one per reference, labelled (escaped).
     EXPECT_EQ(count(page, "\"refs\":["), 3u);  // one list per channel
     EXPECT_NE(page.find("{\"label\":\"before \\u003ccalibration\\u003e \\u0026 'x'\",\"y\":["), std::string::npos);
@@ -588,7 +598,7 @@ TEST(HtmlReport, ShowsReferencesAndProgress) {
               std::string::npos);
     // Without progress points: no section, and an empty list in the data.
     writeHtmlReport(makeComparison(), file.string());
-    const std::string plain = withoutLibrary(readFile(file));
+    const std::string plain = readable(readFile(file));
     EXPECT_EQ(plain.find("<h2>Progress</h2>"), std::string::npos);
     EXPECT_EQ(plain.find("plot-progress\""), std::string::npos);
     EXPECT_NE(plain.find("\"progress\":[]"), std::string::npos);

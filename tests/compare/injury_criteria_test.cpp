@@ -133,3 +133,64 @@ TEST(InjuryCriteria, OnBall1MatchTheMeasurementSet) {
     EXPECT_EQ(tc.criteria[0].id, "tibia_index_upper");
     EXPECT_EQ(tc.criteria[1].id, "tibia_index_lower");
 }
+
+namespace {
+
+MeasuredChannel measured(const std::string& code, const std::vector<double>& t, const std::vector<double>& x) {
+    MeasuredChannel c;
+    c.measured_code = code;
+    c.channel.iso_code = code;
+    c.channel.values = x;
+    c.time = t;
+    c.file = "lab/" + code + ".001";
+    return c;
+}
+
+}  // namespace
+
+// The measurement's own Tibia Index: on CFC 60 data as they are (code D, the
+// formula sample by sample), Mx and My interpolated onto Fz's clock; unfiltered
+// data filtered at CFC 600 (code B); a cell whose inputs disagree in filter class
+// left out.
+TEST(MeasuredTibiaIndex, IsTheFormulaOnTheLabsOwnCurves) {
+    const int n = 400;
+    std::vector<double> t(n), th(n), fz(n), mx(n), my(n);
+    for (int i = 0; i < n; ++i) {
+        t[i] = -0.01 + i * 1e-4;
+        th[i] = t[i] - 0.5e-4;  // the moments half a sample earlier: interpolated onto Fz's times
+        fz[i] = -7180 * std::exp(-std::pow((t[i] - 0.01) / 0.004, 2));
+        mx[i] = 30 + 1000 * th[i];  // linear in time: interpolation is exact
+        my[i] = 40;
+    }
+    MeasurementSet m;
+    m.test_name = "lab1";
+    m.channels = {measured("11TIBILELOTHFOZD", t, fz), measured("11TIBILELOTHMOXD", th, mx),
+                  measured("11TIBILELOTHMOYD", th, my)};
+    // The moments must cover Fz's span: drop Fz's last sample.
+    m.channels[0].time.pop_back();
+    m.channels[0].channel.values.pop_back();
+    const ChannelSet ti = measuredTibiaIndexChannels(m);
+    ASSERT_EQ(ti.channels.size(), 1u);
+    const Channel& c = ti.channels[0];
+    EXPECT_EQ(c.iso_code, "11TIINLELOTH000D");
+    EXPECT_EQ(c.cfc, 60);
+    EXPECT_EQ(c.unit, "1");
+    EXPECT_DOUBLE_EQ(ti.t0, -0.01);
+    EXPECT_NEAR(ti.dt, 1e-4, 1e-15);
+    ASSERT_EQ(c.values.size(), std::size_t(n - 1));
+    for (int i = 0; i < n - 1; ++i) {
+        const double mx_at = 30 + 1000 * t[i];
+        EXPECT_NEAR(c.values[i], std::hypot(mx_at, 40.0) / 225 + std::abs(fz[i]) / 35900, 1e-9) << i;
+    }
+    // Unfiltered inputs: filtered here at CFC 600, coded B.
+    MeasurementSet raw = m;
+    for (auto& ch : raw.channels) ch.measured_code.back() = '0';
+    const ChannelSet ti_raw = measuredTibiaIndexChannels(raw);
+    ASSERT_EQ(ti_raw.channels.size(), 1u);
+    EXPECT_EQ(ti_raw.channels[0].iso_code, "11TIINLELOTH000B");
+    EXPECT_EQ(ti_raw.channels[0].cfc, 600);
+    // Inputs at different classes: no Tibia Index from them.
+    MeasurementSet mixed = m;
+    mixed.channels[1].measured_code.back() = 'A';
+    EXPECT_TRUE(measuredTibiaIndexChannels(mixed).channels.empty());
+}

@@ -2,10 +2,11 @@
 /// The self-contained HTML comparison report (see html_report.h).
 ///
 /// The tables and scores are written here as HTML (readable even if scripts
-/// fail); the curves go into one inline JSON block (in display units, each
-/// curve rounded to 5 significant digits of its peak) that a small inline
-/// script hands to plotly.js, inlined gzipped and base64-encoded (unpacked by
-/// the browser's DecompressionStream) from the file plotlySource() finds. Every string from the
+/// fail); the curves go into one JSON block (in display units, each curve
+/// rounded to 5 significant digits of its peak) that a small inline script
+/// hands to plotly.js, read from the file plotlySource() finds. Both are
+/// inlined gzipped and base64-encoded (io/gzip_base64.h; the browser unpacks
+/// them with DecompressionStream): a ten-test report is 3 MB, not 14. Every string from the
 /// Comparison is escaped for where it goes: HTML text and attributes
 /// (htmlEscape), the JSON block (jsonString: also <, >, & and U+2028/2029 as
 /// \u escapes, so nothing can end the script element), and plotly's own
@@ -755,27 +756,26 @@ const char* kErrorScript = R"JS(
 const char* kDrawScript = R"JS(
 (function () {
   'use strict';
-  function loadPlotly() {
-    var el = document.getElementById('plotly-js');
+  // The text of a gzip+base64 script element.
+  function unpack(id) {
     if (typeof DecompressionStream === 'undefined')
-      return Promise.reject(new Error('this browser cannot unpack the inlined plotly.js (it needs DecompressionStream: ' +
-                                      'Chromium 80, Firefox 113, Safari 16.4 or later)'));
-    var bin = atob(el.textContent), bytes = new Uint8Array(bin.length);
+      return Promise.reject(new Error('this browser cannot unpack the inlined plotly.js and data (it needs ' +
+                                      'DecompressionStream: Chromium 80, Firefox 113, Safari 16.4 or later)'));
+    var bin = atob(document.getElementById(id).textContent), bytes = new Uint8Array(bin.length);
     for (var i = 0; i < bin.length; i++) bytes[i] = bin.charCodeAt(i);
-    var text = new Blob([bytes]).stream().pipeThrough(new DecompressionStream('gzip'));
-    return new Response(text).text().then(function (js) {
-      var s = document.createElement('script');
-      s.textContent = js;
-      document.head.appendChild(s);
-    });
+    return new Response(new Blob([bytes]).stream().pipeThrough(new DecompressionStream('gzip'))).text();
   }
-  loadPlotly().then(drawAll, function (e) {
-    window.thorlxReportError('plotly.js did not load (' + e.message + '); no plots drawn');
+  Promise.all([unpack('plotly-js'), unpack('report-data')]).then(function (parts) {
+    var s = document.createElement('script');
+    s.textContent = parts[0];
+    document.head.appendChild(s);
+    drawAll(JSON.parse(parts[1]));
+  }).catch(function (e) {
+    window.thorlxReportError('the plots could not be drawn (' + e.message + ')');
     document.body.setAttribute('data-plots-drawn', '0');
   });
-function drawAll() {
+function drawAll(D) {
   if (typeof Plotly === 'undefined') { window.thorlxReportError('plotly.js did not load; no plots drawn'); return; }
-  var D = JSON.parse(document.getElementById('report-data').textContent);
   var PHASES = ['pre-impact', 'loading', 'peak', 'unloading', 'rebound'];
   var PHASE_COLORS = ['#9aa0a6', '#1f77b4', '#d62728', '#2ca02c', '#9467bd'];
   // Reference simulations: dashed, none of them black (measurement) or blue (simulation).
@@ -1164,7 +1164,8 @@ std::string buildPage(const Comparison& c, const HtmlReportOptions& o, const std
          " (MIT licence), inlined; the page needs no network.</footer>\n</main>\n";
     h += "<script type=\"application/octet-stream\" id=\"plotly-js\" data-encoding=\"gzip+base64\">" +
          plotly_packed + "</script>\n";
-    h += "<script type=\"application/json\" id=\"report-data\">" + data + "</script>\n";
+    h += "<script type=\"application/octet-stream\" id=\"report-data\" data-encoding=\"gzip+base64\">" +
+         io::gzipBase64(data) + "</script>\n";
     h += "<script>" + std::string(kDrawScript) + "</script>\n</body>\n</html>\n";
     return h;
 }

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstddef>
 
+#include "thorlx/compare/processing.h"
 #include "thorlx/error.h"
 #include "thorlx/signal/cfc_filter.h"
 
@@ -48,6 +49,61 @@ ChannelSet tibiaIndexChannels(const ChannelSet& run, double cfc, const TibiaInde
             Channel ti{tibiaIndexCode(side, cell, signal::cfcClassLetter(cfc)), "Tibia Index, " + label + " tibia", "1",
                        label + " load cell", int(cfc), tibiaIndex(filtered(fz), filtered(mx), filtered(my), limits)};
             out.channels.push_back(std::move(ti));
+        }
+    return out;
+}
+
+namespace {
+
+/// @p c's values at times @p t (linear; @p t within c's span).
+std::vector<double> interpolated(const Curve& c, const std::vector<double>& t) {
+    std::vector<double> out(t.size());
+    std::size_t j = 0;
+    for (std::size_t i = 0; i < t.size(); ++i) {
+        while (j + 2 < c.t.size() && c.t[j + 1] < t[i]) ++j;
+        const double w = (t[i] - c.t[j]) / (c.t[j + 1] - c.t[j]);
+        out[i] = c.x[j] + w * (c.x[j + 1] - c.x[j]);
+    }
+    return out;
+}
+
+}  // namespace
+
+ChannelSet measuredTibiaIndexChannels(const MeasurementSet& m, const TibiaIndexLimits& limits) {
+    ChannelSet out;
+    out.test_name = m.test_name;
+    std::vector<double> base;  // the set's time base, once the first cell is in
+    auto findKey = [&](const std::string& key) -> const MeasuredChannel* {
+        for (const MeasuredChannel& c : m.channels)
+            if (c.measured_code.size() == 16 && c.measured_code.compare(0, 15, key) == 0) return &c;
+        return nullptr;
+    };
+    for (const std::string side : {"LE", "RI"})
+        for (const auto& [cell, label] : {std::pair<std::string, std::string>{"UP", "upper"}, {"LO", "lower"}}) {
+            const std::string k = "11TIBI" + side + cell + "TH";
+            const MeasuredChannel* in[3] = {findKey(k + "FOZ"), findKey(k + "MOX"), findKey(k + "MOY")};
+            if (!in[0] || !in[1] || !in[2]) continue;
+            int had[3];
+            for (int i = 0; i < 3; ++i) had[i] = filterClassFromCode(in[i]->measured_code, in[i]->file);
+            if (had[1] != had[0] || had[2] != had[0]) continue;
+            // Filter here unless the data are at CFC 600 or coarser already.
+            const int cfc = had[0] > 0 && had[0] <= 600 ? had[0] : 600, here = had[0] == cfc ? 0 : cfc;
+            Curve c[3];
+            for (int i = 0; i < 3; ++i)
+                c[i] = filterOnOwnBase({in[i]->time, in[i]->channel.values}, here, in[i]->file + " " + in[i]->measured_code);
+            if (base.empty()) {
+                double dt = 0;
+                if (!isUniform(c[0].t, &dt)) continue;
+                base = c[0].t;
+                out.t0 = base.front();
+                out.dt = dt;
+            }
+            bool covered = true;
+            for (const Curve& x : c) covered = covered && x.t.front() <= base.front() + 1e-12 && x.t.back() >= base.back() - 1e-12;
+            if (!covered) continue;
+            out.channels.push_back({tibiaIndexCode(side, cell, signal::cfcClassLetter(cfc)), "Tibia Index, " + label + " tibia",
+                                    "1", label + " load cell", cfc,
+                                    tibiaIndex(interpolated(c[0], base), interpolated(c[1], base), interpolated(c[2], base), limits)});
         }
     return out;
 }

@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "thorlx/channel_set.h"
+#include "thorlx/compare/measurement_set.h"
 
 namespace thorlx::compare {
 
@@ -76,6 +77,20 @@ struct CriterionCurves {
 /// filter class), TI(t) from the three filtered at CFC `cfc` (600, the Euro NCAP
 /// protocol's class for tibia loads), coded tibiaIndexCode. Same time base as `run`.
 ChannelSet tibiaIndexChannels(const ChannelSet& run, double cfc = 600, const TibiaIndexLimits& limits = {});
+
+/// The Tibia Index channels of a measurement (the lab's side of thorlx-sim's
+/// criteria/): for each load cell whose Fz, Mx and My the set has (measured codes
+/// 11TIBI{S}{UP|LO}THFOZ/MOX/MOY), TI(t) at CFC 600 as tibiaIndexChannels does.
+/// Inputs the code says are already filtered at CFC 600 or coarser (C, D: 180,
+/// 60) are used as they are, and the channel's code carries their class: a
+/// measurement filtered at CFC 60 gives a CFC 60 Tibia Index, not one that
+/// pretends to be 600. Each cell's Mx and My are put on its Fz's time base by
+/// linear interpolation (a data acquisition system records them on one clock),
+/// never extrapolated; the set's base is the first cell's (upper, then lower, as in tibiaIndexChannels), and a
+/// cell whose span does not cover it is left out, as is one whose three inputs
+/// disagree in filter class. Empty when no cell is complete.
+/// @throws thorlx::Error for a code whose filter character is not a class (processing.h).
+ChannelSet measuredTibiaIndexChannels(const MeasurementSet& m, const TibiaIndexLimits& limits = {});
 
 /// The criteria for one test with side `side` ("LE" or "RI"), in the order an engineer
 /// reads them: the Tibia Index (upper, lower), tibia Fz (upper, lower), Achilles force,
