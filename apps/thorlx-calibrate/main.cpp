@@ -143,8 +143,8 @@ int main(int argc, char** argv) {
     std::map<std::string, std::pair<double, double>> bounds;
     calibrate::TestResidualOptions tro;
     calibrate::CalibrationOptions co;
-    bool inputs_read = false;  // after: a failure is the fit's (exit 1), before: the input's (2)
-    try {
+    // A failure once the inputs are read is the run's (exit 1), before it the input's (2).
+    return cli::runTool("thorlx-calibrate", [&](bool& inputs_read) -> int {
         cli::CommandLine cl("thorlx-calibrate",
                             "Fits model parameters to measured tests with Ceres (Levenberg-Marquardt, simulations in the "
                             "loop) and reports each fitted value with its standard error and identifiability. Ctrl-C stops "
@@ -342,8 +342,5 @@ int main(int argc, char** argv) {
                     r.stopped ? ", stopped by the user" : "");
         std::printf("fitted model: %s\n", fitted_model.c_str());
         return 0;
-    } catch (const std::exception& e) {
-        std::cerr << "thorlx-calibrate: " << e.what() << "\n";
-        return inputs_read ? 1 : 2;
-    }
+    });
 }

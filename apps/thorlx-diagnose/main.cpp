@@ -59,8 +59,8 @@ int main(int argc, char** argv) {
     bool families = true, lcm = false;
     std::vector<std::string> dirs;
     diagnose::DiagnosisOptions o;
-    bool inputs_read = false;  // after: a failure is the diagnosis's (exit 1), before: the input's (2)
-    try {
+    // A failure once the inputs are read is the run's (exit 1), before it the input's (2).
+    return cli::runTool("thorlx-diagnose", [&](bool& inputs_read) -> int {
         cli::CommandLine cl("thorlx-diagnose",
                             "Finds which physical effect the model is missing: fits the base model, screens every "
                             "catalogue effect and discrepancy family, refits the most promising, accepts what passes, "
@@ -215,8 +215,5 @@ int main(int argc, char** argv) {
         }
         std::printf("model with the accepted effects: %s   (%ld simulations, %.1f s)\n", model_out.c_str(), d.simulations, d.wall_s);
         return 0;
-    } catch (const std::exception& e) {
-        std::cerr << "thorlx-diagnose: " << e.what() << "\n";
-        return inputs_read ? 1 : 2;
-    }
+    });
 }
