@@ -39,6 +39,18 @@ if(at EQUAL -1)
   message(FATAL_ERROR "the moved install's thorlx-sim loads ${libline}, not the prefix's libthorlx")
 endif()
 message(STATUS "moved install: thorlx-sim ball1 read ${scenario_file} and loads ${libline}")
+# An installed thorlx-compare on the bundled Ball 1 measurement: its report inlines
+# the plotly.js minified at build time and installed beside the data.
+execute_process(COMMAND env -i "${prefix}/bin/thorlx-compare" --scenarios ball1
+                        --measurements "${prefix}/share/thorlx/data/measurements" --out compare --quiet
+                WORKING_DIRECTORY "${WORK_DIR}/elsewhere" RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
+if(rc)
+  message(FATAL_ERROR "the moved install's thorlx-compare ball1 failed (${rc}): ${err}")
+endif()
+file(READ "${WORK_DIR}/elsewhere/compare/report.html" report)
+if(EXPECT_MINIFIED_PLOTLY AND NOT report MATCHES "plotly\\.min\\.js, minified at build time")
+  message(FATAL_ERROR "the moved install's report does not inline the installed plotly.min.js")
+endif()
 execute_process(COMMAND ${CMAKE_COMMAND} -S "${SOURCE_DIR}/tests/consumer" -B "${WORK_DIR}/build" -G Ninja
                         -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix
                         -DTHORLX_EXAMPLE_PLUGIN_SOURCE=${SOURCE_DIR}/libthorlx/plugins/bushing_damper/bushing_damper.cpp

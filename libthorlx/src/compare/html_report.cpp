@@ -66,7 +66,12 @@ PlotlySource plotlySource() {
     return {THORLX_PLOTLY_JS_DEFAULT, "build setting THORLX_PLOTLY_JS"};
 }
 
-std::string readPlotly() {
+struct Plotly {
+    std::string js;
+    PlotlySource source;
+};
+
+Plotly readPlotly() {
     const PlotlySource src = plotlySource();
     const std::string hint =
         "; install Debian's package python3-plotly (apt-get install python3-plotly, or "
@@ -84,7 +89,7 @@ std::string readPlotly() {
                     hint);
     // Inlined as base64 and run from the unpacked text (kDrawScript), so no
     // sequence in it can end the script element it travels in.
-    return js;
+    return {std::move(js), src};
 }
 
 std::string plotlyVersion(const std::string& js) {
@@ -1007,7 +1012,7 @@ std::string channelProvenance(const ChannelComparison& ch) {
 
 /// @p plotly_packed: plotly.js gzipped and base64-encoded (io/gzip_base64.h).
 std::string buildPage(const Comparison& c, const HtmlReportOptions& o, const std::string& plotly_packed,
-                      const std::string& plotly_version) {
+                      const std::string& plotly_credit) {
     const auto ranking = rankingOf(c);
     std::size_t n_channels = 0, n_inner = 0, n_outer = 0;
     for (const auto& t : c.tests)
@@ -1159,9 +1164,8 @@ std::string buildPage(const Comparison& c, const HtmlReportOptions& o, const std
     data += "],\"states\":" + states.json() + ",\"energy\":" + energy + "],\"progress\":" +
             progressJson(c.progress) + "}";
 
-    h += "<footer>Written by libthorlx. Plots: plotly.js" +
-         (plotly_version.empty() ? std::string() : " " + htmlEscape(plotly_version)) +
-         " (MIT licence), inlined; the page needs no network.</footer>\n</main>\n";
+    h += "<footer>Written by libthorlx. Plots: " + htmlEscape(plotly_credit) +
+         ", inlined; the page needs no network.</footer>\n</main>\n";
     h += "<script type=\"application/octet-stream\" id=\"plotly-js\" data-encoding=\"gzip+base64\">" +
          plotly_packed + "</script>\n";
     h += "<script type=\"application/octet-stream\" id=\"report-data\" data-encoding=\"gzip+base64\">" +
@@ -1176,8 +1180,12 @@ void writeHtmlReport(const Comparison& c, const std::string& path, const HtmlRep
     if (path.empty()) throw Error("writeHtmlReport: empty output path");
     checkComparison(c);
     checkSections(o.sections);
-    const std::string plotly = readPlotly();
-    io::writeFileAtomically(path, buildPage(c, o, io::gzipBase64(plotly), plotlyVersion(plotly)), "HTML report");
+    const Plotly plotly = readPlotly();
+    const std::string version = plotlyVersion(plotly.js);
+    const std::string credit = "plotly.js" + (version.empty() ? "" : " " + version) + " (MIT licence; " +
+                               std::filesystem::path(plotly.source.path).filename().string() + ", " +
+                               plotly.source.origin + ")";
+    io::writeFileAtomically(path, buildPage(c, o, io::gzipBase64(plotly.js), credit), "HTML report");
 }
 
 }  // namespace thorlx::compare
