@@ -82,6 +82,17 @@ endif()
 if(THORLX_FUZZ)
   add_subdirectory(fuzz)
 endif()
+# The Python package (python/): pybind11 from Debian; not in sanitizer or fuzzing
+# builds (an instrumented module would need its runtime preloaded into Python).
+if(THORLX_SANITIZE OR THORLX_FUZZ)
+  set(thorlx_python_default OFF)
+else()
+  set(thorlx_python_default ON)
+endif()
+option(THORLX_BUILD_PYTHON "Build the Python package thorlx (python/, needs pybind11-dev)" ${thorlx_python_default})
+if(THORLX_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 # --- install: CMake package + pkg-config -----------------------------------
 include(CMakePackageConfigHelpers)

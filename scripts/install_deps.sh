@@ -19,6 +19,7 @@ PACKAGES=(
   python3-plotly       # plotly.js, inlined into the HTML comparison report (/usr/share/python3-plotly/plotly.js)
   esbuild              # minifies that plotly.js at build time (8.7 MB -> 3.8 MB; the report gzips it further)
   zlib1g-dev           # gzip for the report's inlined plotly.js
+  pybind11-dev         # the Python package's binding (python/, ctest python_package)
   chromium             # headless browser that tests the HTML comparison report
   clang libclang-rt-14-dev   # libFuzzer, AddressSanitizer and UBSan runtimes: ctest embed_sanitizers, fuzz_smoke
 )

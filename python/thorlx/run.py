@@ -1,0 +1,100 @@
+"""Running a RunRequest in this process: the channels as NumPy arrays."""
+from __future__ import annotations
+
+import contextlib
+import json
+import os
+import tempfile
+from typing import Iterator
+
+import numpy as np
+
+from . import _core
+from .descriptions import Model, RunRequest
+
+
+class Result:
+    """One run's channels and figures.
+
+    ``values`` is a C-contiguous (channels x samples) float64 array in SI units and
+    SAE J211 signs; ``codes``, ``names``, ``units`` and ``quantities`` name its rows;
+    ``time`` (s) its columns. ``criteria()`` gives the figures a sweep tabulates.
+    """
+
+    def __init__(self, raw: dict):
+        self.name: str = raw["name"]
+        self.completed: bool = raw["completed"]
+        self.failure: str = raw["failure"]
+        self.warnings: list[str] = list(raw["warnings"])
+        self.codes: list[str] = list(raw["codes"])
+        self.names: list[str] = list(raw["names"])
+        self.units: list[str] = list(raw["units"])
+        self.quantities: list[str] = list(raw["quantities"])
+        self.values: np.ndarray = raw["values"]
+        self.t0: float = raw["t0"]
+        self.dt: float = raw["dt"]
+        self.time: np.ndarray = self.t0 + self.dt * np.arange(self.values.shape[1] if self.values.ndim == 2 else 0)
+        self.energy_error: float = raw["energy_error"]
+        self.steps: int = raw["steps"]
+        self.wall_s: float = raw["wall_s"]
+        self.tibia_index: dict[str, float] = dict(raw["tibia_index"])  # code -> max TI (CFC 600)
+
+    def channel(self, code: str) -> np.ndarray:
+        """The channel with ISO code ``code`` (any filter character if the exact code is absent)."""
+        if code in self.codes:
+            return self.values[self.codes.index(code)]
+        for i, c in enumerate(self.codes):
+            if c[:15] == code[:15]:
+                return self.values[i]
+        raise KeyError(f"{self.name}: no channel {code}; the run has {', '.join(self.codes)}")
+
+    def by_quantity(self, quantity: str) -> np.ndarray:
+        if quantity not in self.quantities:
+            raise KeyError(f"{self.name}: no channel of quantity {quantity}")
+        return self.values[self.quantities.index(quantity)]
+
+    def criteria(self) -> dict[str, float]:
+        """Peaks (J211 signs: compression negative), the Tibia Index and the energy error."""
+        out: dict[str, float] = {"energy_error": self.energy_error}
+        for key, q, pick in (("lower_tibia_fz_min_N", "lower_load_cell.Fz", np.min),
+                             ("upper_tibia_fz_min_N", "upper_load_cell.Fz", np.min),
+                             ("achilles_force_max_N", "achilles_cable.tension", np.max),
+                             ("impactor_acceleration_min_m_s2", "impactor.acceleration", np.min)):
+            out[key] = float(pick(self.by_quantity(q))) if q in self.quantities else float("nan")
+        for code, ti in self.tibia_index.items():
+            out["tibia_index_" + ("upper" if code[8:10] == "UP" else "lower")] = ti
+        return out
+
+
+@contextlib.contextmanager
+def materialized(request: RunRequest) -> Iterator[tuple[str, str]]:
+    """The request as files the library reads: the model file itself when it is
+    there unchanged (its relative references then resolve as written), else its
+    text in a temporary folder; the scenario always there, naming that model."""
+    model = request.model if request.model is not None else Model.from_file(request.scenario.model_path())
+    with tempfile.TemporaryDirectory(prefix="thorlx-run-") as tmp:
+        model_path = model.path
+        same = False
+        if model_path and os.path.isfile(model_path):
+            with open(model_path, encoding="utf-8") as f:
+                same = f.read() == model.text
+        if not same:
+            model_path = os.path.join(tmp, os.path.basename(model.path) or "model.urdf")
+            with open(model_path, "w", encoding="utf-8") as f:
+                f.write(model.text)
+        data = request.scenario.data
+        data["model"] = model_path
+        scenario_path = os.path.join(tmp, (request.scenario.name or "scenario") + ".json")
+        with open(scenario_path, "w", encoding="utf-8") as f:
+            json.dump(data, f)
+        yield scenario_path, model_path
+
+
+def run(request: RunRequest | str) -> Result:
+    """Runs the request (or a bundled scenario by name) here; the GIL is released while it runs.
+    Raises thorlx.Error for bad input (the library's message); a run that fails is a Result
+    with ``completed`` False and ``failure`` saying why."""
+    if isinstance(request, str):
+        request = RunRequest.of(request)
+    with materialized(request) as (scenario_path, model_path):
+        return Result(_core.run_scenario(scenario_path, model_path, request.all_parameters()))
