@@ -22,6 +22,7 @@ include(embed/tests.cmake OPTIONAL)
 include(diagnose/tests.cmake OPTIONAL)
 include(stream/tests.cmake OPTIONAL)
 include(cli/tests.cmake OPTIONAL)
+include(python/tests.cmake OPTIONAL)
 
 # The installed package, as another project sees it (find_package + pkg-config).
 add_test(NAME install_and_consume

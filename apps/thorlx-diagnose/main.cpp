@@ -41,9 +41,11 @@ using nlohmann::json;
 using namespace thorlx;
 
 namespace {
-const char* kDefaultBase =
-    "tibia_compliance_spring.K0,heel_pad.stiffness,ball_of_foot_skin.stiffness,ankle_dorsi_soft_stop.moment_scale,"
-    "achilles_cable.force_scale,achilles_cable.damping";
+std::string defaultBase() {
+    std::string s;
+    for (const std::string& p : diagnose::defaultBaseParameters()) s += (s.empty() ? "" : ",") + p;
+    return s;
+}
 json num(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
 json excited(const std::vector<diagnose::Excitation>& ex) {
@@ -54,7 +56,7 @@ json excited(const std::vector<diagnose::Excitation>& ex) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    std::string model_path, out, base = kDefaultBase, scenario_dir = dataRoot() + "/data/scenarios", lcm_url;
+    std::string model_path, out, base = defaultBase(), scenario_dir = dataRoot() + "/data/scenarios", lcm_url;
     std::string excite_dir = dataRoot() + "/data/scenarios";  // scenarios to name for what the tests cannot see
     bool families = true, lcm = false;
     std::vector<std::string> dirs;
@@ -71,8 +73,7 @@ int main(int argc, char** argv) {
                   [&](const std::string& v) { dirs.push_back(v); })
             .option("--out", "OUTDIR", "output folder (diagnosis.json, the diagnosed model, report.html); required",
                     [&](const std::string& v) { out = v; })
-            .option("--base", "NAME[,NAME...]", std::string("base parameters refitted with every candidate (default: ") +
-                                                    kDefaultBase + ")",
+            .option("--base", "NAME[,NAME...]", "base parameters refitted with every candidate (default: " + defaultBase() + ")",
                     [&](const std::string& v) { base = v; })
             .option("--scenarios", "DIR", "where the tests' scenarios are (default: the bundled data/scenarios)",
                     [&](const std::string& v) { scenario_dir = v; })

@@ -12,8 +12,19 @@
 #include <map>
 #include <string>
 
+#include "thorlx/calibrate/calibration_parameter.h"
+#include "thorlx/calibrate/calibrator.h"
+#include "thorlx/calibrate/measured_test.h"
+#include "thorlx/calibrate/test_residual.h"
 #include "thorlx/channel_table.h"
+#include "thorlx/compare/html_report.h"
 #include "thorlx/compare/injury_criteria.h"
+#include "thorlx/compare/measurement_set.h"
+#include "thorlx/compare/simulation_data.h"
+#include "thorlx/compare/test_comparison.h"
+#include "thorlx/compare/totals.h"
+#include "thorlx/diagnose/candidate_effect.h"
+#include "thorlx/diagnose/diagnosis.h"
 #include "thorlx/error.h"
 #include "thorlx/model_description.h"
 #include "thorlx/scenario.h"
@@ -22,6 +33,11 @@
 namespace py = pybind11;
 
 namespace {
+
+const thorlx::ChannelTable& channelTable() {
+    static const thorlx::ChannelTable table = thorlx::readChannelTable(thorlx::defaultChannelTablePath());
+    return table;
+}
 
 // The scenario at @p scenario_path with @p model_path (if not empty) as its model
 // and @p parameters as overrides, each checked against the model before anything runs.
@@ -52,8 +68,7 @@ py::dict runScenario(const std::string& scenario_path, const std::string& model_
         py::gil_scoped_release release;  // nothing below touches Python
         const thorlx::Scenario sc = prepared(scenario_path, model_path, parameters);
         name = sc.name;
-        static const thorlx::ChannelTable table = thorlx::readChannelTable(thorlx::defaultChannelTablePath());
-        r = thorlx::runScenario(sc, table);
+        r = thorlx::runScenario(sc, channelTable());
         if (r.completed) ti = thorlx::compare::tibiaIndexChannels(r.channels);
     }
     const std::size_t n_ch = r.channels.channels.size(), n = r.channels.sampleCount();
@@ -92,6 +107,109 @@ py::dict runScenario(const std::string& scenario_path, const std::string& model_
     return d;
 }
 
+// Plain values of the comparison (what Python tabulates); the report, if asked, written as the tools write it.
+py::dict compareWithMeasurement(const std::string& scenario_path, const std::string& model_path,
+                                const std::map<std::string, double>& parameters, const std::string& measurement_dir,
+                                const std::string& report_path) {
+    thorlx::compare::Comparison c;
+    {
+        py::gil_scoped_release release;
+        const thorlx::Scenario sc = prepared(scenario_path, model_path, parameters);
+        const thorlx::RunResult r = thorlx::runScenario(sc, channelTable());
+        if (!r.completed) throw thorlx::Error("scenario '" + sc.name + "': the run failed: " + r.failure);
+        const thorlx::compare::MeasurementSet m = thorlx::compare::readMeasurementSet(measurement_dir);
+        c.tests.push_back(thorlx::compare::compareTest(m, thorlx::compare::simulationFromRun(sc.name, sc.file, r)));
+        thorlx::compare::computeTotals(c);
+        if (!report_path.empty()) thorlx::compare::writeHtmlReport(c, report_path);
+    }
+    const thorlx::compare::TestComparison& t = c.tests.front();
+    py::list channels, criteria;
+    for (const auto& ch : t.channels)
+        channels.append(py::dict(py::arg("code") = ch.iso_code, py::arg("name") = ch.name, py::arg("unit") = ch.unit,
+                                 py::arg("iso18571") = ch.iso.overall, py::arg("cora") = ch.cora.overall,
+                                 py::arg("cfc") = ch.cfc, py::arg("test") = py::array_t<double>(ch.test.size(), ch.test.data()),
+                                 py::arg("sim") = py::array_t<double>(ch.sim.size(), ch.sim.data()), py::arg("t0") = ch.t0,
+                                 py::arg("dt") = ch.dt));
+    for (const auto& k : t.criteria)
+        criteria.append(py::dict(py::arg("id") = k.id, py::arg("name") = k.name, py::arg("unit") = k.unit,
+                                 py::arg("available") = k.available, py::arg("measured") = k.test, py::arg("model") = k.model,
+                                 py::arg("error_percent") = k.error_percent, py::arg("cfc") = k.cfc, py::arg("note") = k.note));
+    return py::dict(py::arg("test") = t.test, py::arg("iso18571") = t.iso_total, py::arg("cora") = t.cora_total,
+                    py::arg("channels") = channels, py::arg("criteria") = criteria,
+                    py::arg("missing_channels") = t.missing_channels, py::arg("unrated_channels") = t.unrated_channels);
+}
+
+py::list parameterResults(const std::vector<thorlx::calibrate::ParameterResult>& params) {
+    py::list out;
+    for (const auto& p : params)
+        out.append(py::dict(py::arg("path") = p.parameter.path, py::arg("start") = p.parameter.start,
+                            py::arg("value") = p.value, py::arg("stderr") = p.stderr_si, py::arg("unit") = p.parameter.unit,
+                            py::arg("identifiable") = p.identifiable, py::arg("verdict") = p.verdict));
+    return out;
+}
+
+// The fit thorlx-calibrate makes (defaults: its own), without files: the fitted values as data.
+py::dict calibrateModel(const std::string& model_path, const std::vector<std::string>& measurement_dirs,
+                        const std::vector<std::string>& paths, const std::string& scenario_dir, int max_iterations) {
+    thorlx::calibrate::CalibrationResult r;
+    {
+        py::gil_scoped_release release;
+        const thorlx::ModelDescription model = thorlx::readModelFile(model_path);
+        const auto params = thorlx::calibrate::makeParameters(model, paths, {});
+        std::vector<std::unique_ptr<thorlx::calibrate::TestResidual>> tests;
+        for (auto& t : thorlx::calibrate::readMeasuredTests(
+                 measurement_dirs, scenario_dir.empty() ? thorlx::dataRoot() + "/data/scenarios" : scenario_dir, model_path))
+            tests.push_back(std::make_unique<thorlx::calibrate::TestResidual>(model, t.scenario, std::move(t.measurement),
+                                                                              params, channelTable()));
+        std::vector<const thorlx::calibrate::ResidualBlock*> blocks;
+        for (const auto& t : tests) blocks.push_back(t.get());
+        thorlx::calibrate::CalibrationOptions o;
+        if (max_iterations > 0) o.max_iterations = max_iterations;
+        r = thorlx::calibrate::fitParameters(params, blocks, o);
+    }
+    return py::dict(py::arg("parameters") = parameterResults(r.params), py::arg("cost_before") = r.cost_before,
+                    py::arg("cost_after") = r.cost_after, py::arg("converged") = r.converged,
+                    py::arg("failure") = r.failure, py::arg("termination") = r.termination,
+                    py::arg("iterations") = r.iterations, py::arg("simulations") = r.evaluations,
+                    py::arg("wall_s") = r.wall_s);
+}
+
+// The diagnosis thorlx-diagnose makes (its defaults), as data.
+py::dict diagnoseModel(const std::string& model_path, const std::vector<std::string>& measurement_dirs,
+                       std::vector<std::string> base, const std::string& scenario_dir, int max_effects, bool families) {
+    thorlx::diagnose::Diagnosis d;
+    {
+        py::gil_scoped_release release;
+        const thorlx::ModelDescription model = thorlx::readModelFile(model_path);
+        const auto tests = thorlx::calibrate::readMeasuredTests(
+            measurement_dirs, scenario_dir.empty() ? thorlx::dataRoot() + "/data/scenarios" : scenario_dir, model_path);
+        thorlx::diagnose::DiagnosisOptions o;
+        o.base_parameters = base.empty() ? thorlx::diagnose::defaultBaseParameters() : std::move(base);
+        o.max_effects = max_effects;
+        o.families = families;
+        o.fit.max_iterations = 15;  // as thorlx-diagnose
+        d = thorlx::diagnose::diagnose(model, tests, thorlx::diagnose::catalogueFor(model), channelTable(), o);
+    }
+    py::list steps, rounds;
+    for (const auto& s : d.steps)
+        steps.append(py::dict(py::arg("label") = s.label, py::arg("cost") = s.cost, py::arg("iso18571") = s.iso_total,
+                              py::arg("floor_multiple") = s.floor_multiple, py::arg("elapsed_s") = s.elapsed_s));
+    for (const auto& r : d.rounds) {
+        py::list cands;
+        for (const auto& c : r.screened)
+            cands.append(py::dict(py::arg("effect") = c.effect.name, py::arg("kind") = c.effect.kind,
+                                  py::arg("explained_share") = c.explained_share, py::arg("refitted") = c.refitted,
+                                  py::arg("delta_ic") = c.delta_ic, py::arg("strength") = c.strength,
+                                  py::arg("strength_stderr") = c.strength_stderr, py::arg("accepted") = c.accepted,
+                                  py::arg("lookalikes") = c.lookalikes, py::arg("verdict") = c.verdict));
+        rounds.append(py::dict(py::arg("round") = r.round, py::arg("accepted") = r.accepted, py::arg("candidates") = cands));
+    }
+    return py::dict(py::arg("accepted") = d.accepted, py::arg("steps") = steps, py::arg("rounds") = rounds,
+                    py::arg("remains") = d.residual_kind.kind, py::arg("where") = d.residual_kind.where,
+                    py::arg("noise_floor") = d.noise_floor, py::arg("parameters") = parameterResults(d.final_parameters),
+                    py::arg("simulations") = d.simulations, py::arg("wall_s") = d.wall_s);
+}
+
 }  // namespace
 
 PYBIND11_MODULE(_core, m) {
@@ -102,6 +220,15 @@ PYBIND11_MODULE(_core, m) {
           py::arg("parameters") = std::map<std::string, double>{},
           "Runs the scenario file (with model_path as its model if given, and the parameter overrides, "
           "model-file paths to SI values); returns the channels and figures as a dict.");
+    m.def("compare", &compareWithMeasurement, py::arg("scenario_path"), py::arg("model_path"), py::arg("parameters"),
+          py::arg("measurement_dir"), py::arg("report_path") = "",
+          "Runs the scenario and compares it with the measurement set (ISO/TS 18571, CORA, injury criteria).");
+    m.def("calibrate", &calibrateModel, py::arg("model_path"), py::arg("measurement_dirs"), py::arg("parameters"),
+          py::arg("scenario_dir") = "", py::arg("max_iterations") = 0,
+          "Fits the parameters (model-file paths) to the measured tests, as thorlx-calibrate does.");
+    m.def("diagnose", &diagnoseModel, py::arg("model_path"), py::arg("measurement_dirs"),
+          py::arg("base") = std::vector<std::string>{}, py::arg("scenario_dir") = "", py::arg("max_effects") = 3,
+          py::arg("families") = true, "Which physical effect the model is missing, as thorlx-diagnose finds it.");
     m.def("find_scenario_file", &thorlx::findScenarioFile, py::arg("name_or_path"),
           "The scenario file a path or a bundled scenario name (\"ball1\") stands for.");
     m.def("parameter_paths", [](const std::string& model_path) {

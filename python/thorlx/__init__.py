@@ -13,5 +13,7 @@ sends to its workers. Errors are thorlx.Error with the library's message.
 from ._core import Error, version as __version__
 from .descriptions import Model, RunRequest, Scenario
 from .run import Result, run
+from .analysis import calibrate, compare, diagnose
 
-__all__ = ["Error", "Model", "Scenario", "RunRequest", "Result", "run", "__version__"]
+__all__ = ["Error", "Model", "Scenario", "RunRequest", "Result", "run", "compare", "calibrate", "diagnose",
+           "__version__"]

@@ -402,6 +402,11 @@ std::string fixed(double x, int digits) {
 
 }  // namespace
 
+std::vector<std::string> defaultBaseParameters() {
+    return {"tibia_compliance_spring.K0",          "heel_pad.stiffness",       "ball_of_foot_skin.stiffness",
+            "ankle_dorsi_soft_stop.moment_scale", "achilles_cable.force_scale", "achilles_cable.damping"};
+}
+
 Diagnosis diagnose(const ModelDescription& model, const std::vector<DiagnosisTest>& tests,
                    const std::vector<CandidateEffect>& catalogue, const ChannelTable& table, const DiagnosisOptions& o) {
     const auto t0 = std::chrono::steady_clock::now();

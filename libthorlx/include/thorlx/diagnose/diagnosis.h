@@ -39,6 +39,12 @@
 
 namespace thorlx::diagnose {
 
+/// The base parameters a diagnosis refits with every candidate unless told
+/// otherwise: the bundled model's stiffnesses and scales the tests identify
+/// (tibia K0, heel pad and ball-of-foot stiffness, dorsi moment scale, Achilles
+/// force scale and damping).
+std::vector<std::string> defaultBaseParameters();
+
 struct DiagnosisOptions {
     std::vector<std::string> base_parameters;  ///< paths fitted as the base model
     int refit_count = 3;                 ///< candidates refitted in full per round

@@ -1,0 +1,173 @@
+"""The thorlx Python package against the library's own tools.
+
+Run by ctest (python_package) with PYTHONPATH=<build>/python and THORLX_SIM the
+build's thorlx-sim: the package's channels equal thorlx-sim's bit for bit; a
+pickled request rebuilds the same channels in another process; the GIL is free
+while the leg runs; bad input is thorlx.Error with the library's message.
+"""
+import csv
+import multiprocessing
+import os
+import pickle
+import subprocess
+import threading
+
+import numpy as np
+import pytest
+
+import thorlx
+
+BUNDLED = ["ball1", "ball2", "ball3", "heel1", "heel2", "achilles1", "achilles2", "achilles3", "skin1", "skin2"]
+
+
+def sim_channels(tmp_path, name, *extra):
+    """thorlx-sim's channels.csv for a bundled scenario: codes, units, time, values (exact: shortest round trip)."""
+    out = tmp_path / name
+    subprocess.run([os.environ["THORLX_SIM"], name, "--out", str(out), "--quiet", *extra], check=True,
+                   stdout=subprocess.DEVNULL)
+    with open(out / "channels.csv", newline="") as f:
+        rows = list(csv.reader(f))
+    header, units, data = rows[0], rows[1], np.array([[float(x) for x in r] for r in rows[2:]])
+    return header[1:], units[1:], data[:, 0], data[:, 1:].T
+
+
+@pytest.mark.parametrize("name", BUNDLED)
+def test_bundled_scenario_equals_thorlx_sim_bit_for_bit(tmp_path, name):
+    r = thorlx.run(name)
+    assert r.completed, r.failure
+    codes, units, time, values = sim_channels(tmp_path, name)
+    assert r.codes == codes
+    assert r.units == units
+    assert r.values.flags["C_CONTIGUOUS"] and r.values.dtype == np.float64
+    assert r.values.shape == values.shape
+    assert np.array_equal(r.values, values), f"{name}: channels differ from thorlx-sim's"
+    assert np.allclose(r.time, time, rtol=0, atol=1e-12)
+
+
+def test_parameter_overrides_equal_thorlx_sim_set(tmp_path):
+    req = thorlx.RunRequest.of("heel1", parameters={"tibia_compliance_spring.K0": 3.0e6})
+    r = thorlx.run(req)
+    _, _, _, values = sim_channels(tmp_path, "heel1", "--set", "tibia_compliance_spring.K0=3e6")
+    assert np.array_equal(r.values, values)
+    assert not np.array_equal(r.values, thorlx.run("heel1").values)  # the override did something
+
+
+def _run_pickled(blob, queue):
+    import pickle as p
+    import thorlx as t
+    queue.put(p.dumps(t.run(p.loads(blob)).values))
+
+
+def test_a_pickled_request_rebuilds_the_same_channels_in_another_process():
+    model = thorlx.Model.from_file(thorlx.Scenario.from_file("ball1").model_path()).with_parameters(
+        {"tibia_compliance_spring.K0": 2.5e6})
+    req = thorlx.RunRequest.of("ball1", model=model).with_fields({"impactor.speed_m_s": 6.5})
+    blob = pickle.dumps(req)
+    assert pickle.loads(blob) == req and pickle.loads(blob).key() == req.key()
+    ctx = multiprocessing.get_context("spawn")  # a fresh interpreter, as a Dask worker has
+    q = ctx.Queue()
+    p = ctx.Process(target=_run_pickled, args=(blob, q))
+    p.start()
+    there = pickle.loads(q.get(timeout=120))
+    p.join(60)
+    assert p.exitcode == 0
+    here = thorlx.run(req).values
+    assert np.array_equal(here, there)
+    assert not np.array_equal(here, thorlx.run("ball1").values)
+
+
+def test_a_model_given_as_text_alone_runs_the_same(tmp_path):
+    m = thorlx.Model.from_file(thorlx.Scenario.from_file("skin1").model_path())
+    detached = thorlx.Model(text=m.text, path="")  # no file behind it: materialized from the text
+    assert np.array_equal(thorlx.run(thorlx.RunRequest.of("skin1", model=detached)).values,
+                          thorlx.run("skin1").values)
+
+
+def test_the_gil_is_released_while_the_leg_runs():
+    ticks = 0
+    stop = threading.Event()
+
+    def count():
+        nonlocal ticks
+        while not stop.is_set():
+            ticks += 1
+
+    t = threading.Thread(target=count)
+    t.start()
+    try:
+        before = ticks
+        for _ in range(3):
+            thorlx.run("heel1")
+        during = ticks - before
+    finally:
+        stop.set()
+        t.join()
+    # With the GIL held for the ~50 ms of three runs the counter could not move.
+    assert during > 10000, during
+
+
+def test_channels_carry_codes_units_and_time():
+    r = thorlx.run("ball1")
+    fz = r.channel("11TIBILELOTHFOZ0")
+    assert fz.shape == r.time.shape
+    assert r.units[r.codes.index("11TIBILELOTHFOZ0")] == "N"
+    assert fz.min() < -3000  # compression, J211 negative
+    assert r.time[0] == pytest.approx(r.t0) and r.time[1] - r.time[0] == pytest.approx(1e-4)
+    c = r.criteria()
+    assert 0.5 < c["tibia_index_lower"] < 0.8
+    assert c["energy_error"] < 1e-3
+
+
+def test_bad_input_is_a_thorlx_error_with_the_librarys_message():
+    with pytest.raises(thorlx.Error, match="no parameter 'nope.k'"):
+        thorlx.run(thorlx.RunRequest.of("ball1", parameters={"nope.k": 1.0}))
+    with pytest.raises(thorlx.Error, match="no-such-scenario"):
+        thorlx.run("no-such-scenario")
+    with pytest.raises(thorlx.Error, match="no field 'speed'.*speed_m_s"):
+        thorlx.RunRequest.of("ball1").with_fields({"impactor.speed": 6.0})
+    with pytest.raises(thorlx.Error, match="speed_m_s"):  # the reader's own range check
+        thorlx.run(thorlx.RunRequest.of("ball1").with_fields({"impactor.speed_m_s": -1e9}))
+    assert issubclass(thorlx.Error, RuntimeError)
+
+
+SOURCE = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+MEAS = os.path.join(SOURCE, "data", "measurements")
+
+
+def test_compare_equals_thorlx_compare(tmp_path):
+    tool = os.path.join(os.path.dirname(os.environ["THORLX_SIM"]), "thorlx-compare")
+    subprocess.run([tool, "--scenarios", "ball3", "--measurements", MEAS, "--out", str(tmp_path / "c"), "--quiet"],
+                   check=True, stdout=subprocess.DEVNULL)
+    with open(tmp_path / "c" / "comparison.json") as f:
+        j = __import__("json").load(f)
+    c = thorlx.compare("ball3", os.path.join(MEAS, "ball3"), report=str(tmp_path / "report.html"))
+    assert c["iso18571"] == j["tests"][0]["iso_total"]
+    assert [ch["code"] for ch in c["channels"]] == [ch["iso_code"] for ch in j["tests"][0]["channels"]]
+    lower = next(k for k in c["criteria"] if k["id"] == "tibia_index_lower")
+    assert lower["available"] and lower["measured"] > 0 and lower["model"] > 0
+    assert (tmp_path / "report.html").stat().st_size > 100000
+
+
+def test_calibrate_returns_the_fit_as_data():
+    f = thorlx.calibrate(os.path.join(SOURCE, "models", "thorlx_left.urdf"),
+                         [os.path.join(MEAS, "ball1"), os.path.join(MEAS, "heel1")], ["heel_pad.stiffness"],
+                         max_iterations=5)
+    assert f["failure"] == ""
+    (p,) = f["parameters"]
+    assert p["path"] == "heel_pad.stiffness" and p["identifiable"]
+    assert p["stderr"] > 0 and abs(p["value"] - p["start"]) < 0.1 * p["start"]
+    assert f["cost_after"] <= f["cost_before"]
+    with pytest.raises(thorlx.Error, match="nope"):
+        thorlx.calibrate(os.path.join(SOURCE, "models", "thorlx_left.urdf"), [os.path.join(MEAS, "ball1")], ["nope.k"])
+
+
+def test_diagnose_finds_the_hysteresis_the_bundled_data_hide():
+    # The bundled measurements hide 150 N of Achilles hysteresis (data/measurements/README.md).
+    d = thorlx.diagnose(os.path.join(SOURCE, "models", "thorlx_left.urdf"),
+                        [os.path.join(MEAS, "achilles1"), os.path.join(MEAS, "ball3")],
+                        base=["achilles_cable.force_scale"], max_effects=1, families=False)
+    assert d["accepted"] == ["achilles_hysteresis"]
+    assert d["steps"][-1]["iso18571"] > d["steps"][0]["iso18571"]
+    assert d["steps"][-1]["elapsed_s"] > d["steps"][0]["elapsed_s"] > 0
+    strength = next(c for c in d["rounds"][0]["candidates"] if c["accepted"])["strength"]
+    assert 120 < strength < 180
