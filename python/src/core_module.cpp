@@ -1,10 +1,10 @@
 // thorlx._core: the C++ side of the Python package (python/thorlx). Thin on
 // purpose: it reads a scenario and a model file, runs, and hands back the
-// channels as one NumPy array; descriptions, sweeps and sensitivity are Python
+// channels as one block of doubles (NumPy wraps it in Python, so the module does
+// not depend on NumPy's C ABI, which NumPy 2 changed); descriptions, sweeps and sensitivity are Python
 // (python/thorlx/*.py). The GIL is released while the leg runs, so threads (and
 // a Dask worker's other tasks) go on; thorlx::Error becomes thorlx.Error with
 // the library's message.
-#include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
@@ -33,6 +33,13 @@
 namespace py = pybind11;
 
 namespace {
+
+/// @p n doubles as a bytearray (mutable: np.frombuffer on it gives a writable array).
+py::object doubles(const double* v, std::size_t n) {
+    PyObject* b = PyByteArray_FromStringAndSize(reinterpret_cast<const char*>(v), Py_ssize_t(n * sizeof(double)));
+    if (!b) throw py::error_already_set();
+    return py::reinterpret_steal<py::object>(b);
+}
 
 const thorlx::ChannelTable& channelTable() {
     static const thorlx::ChannelTable table = thorlx::readChannelTable(thorlx::defaultChannelTablePath());
@@ -72,12 +79,11 @@ py::dict runScenario(const std::string& scenario_path, const std::string& model_
         if (r.completed) ti = thorlx::compare::tibiaIndexChannels(r.channels);
     }
     const std::size_t n_ch = r.channels.channels.size(), n = r.channels.sampleCount();
-    py::array_t<double> values({n_ch, n});  // C order: one row a channel
-    double* out = values.mutable_data();
+    std::vector<double> block(n_ch * n);  // C order: one row a channel
     py::list codes, names, units;
     for (std::size_t c = 0; c < n_ch; ++c) {
         const thorlx::Channel& ch = r.channels.channels[c];
-        std::memcpy(out + c * n, ch.values.data(), n * sizeof(double));
+        std::memcpy(block.data() + c * n, ch.values.data(), n * sizeof(double));
         codes.append(ch.iso_code);
         names.append(ch.name);
         units.append(ch.unit);
@@ -97,7 +103,8 @@ py::dict runScenario(const std::string& scenario_path, const std::string& model_
     d["names"] = names;
     d["units"] = units;
     d["quantities"] = r.channel_quantities;
-    d["values"] = values;
+    d["values"] = doubles(block.data(), block.size());
+    d["shape"] = py::make_tuple(n_ch, n);
     d["t0"] = r.channels.t0;
     d["dt"] = r.channels.dt;
     d["energy_error"] = r.energy_error;
@@ -127,8 +134,8 @@ py::dict compareWithMeasurement(const std::string& scenario_path, const std::str
     for (const auto& ch : t.channels)
         channels.append(py::dict(py::arg("code") = ch.iso_code, py::arg("name") = ch.name, py::arg("unit") = ch.unit,
                                  py::arg("iso18571") = ch.iso.overall, py::arg("cora") = ch.cora.overall,
-                                 py::arg("cfc") = ch.cfc, py::arg("test") = py::array_t<double>(ch.test.size(), ch.test.data()),
-                                 py::arg("sim") = py::array_t<double>(ch.sim.size(), ch.sim.data()), py::arg("t0") = ch.t0,
+                                 py::arg("cfc") = ch.cfc, py::arg("test") = doubles(ch.test.data(), ch.test.size()),
+                                 py::arg("sim") = doubles(ch.sim.data(), ch.sim.size()), py::arg("t0") = ch.t0,
                                  py::arg("dt") = ch.dt));
     for (const auto& k : t.criteria)
         criteria.append(py::dict(py::arg("id") = k.id, py::arg("name") = k.name, py::arg("unit") = k.unit,

@@ -10,6 +10,8 @@ from __future__ import annotations
 import os
 from typing import Sequence
 
+import numpy as np
+
 from . import _core
 from .descriptions import RunRequest
 from .run import materialized
@@ -22,8 +24,12 @@ def compare(request: RunRequest | str, measurement_dir: str, report: str = "") -
     if isinstance(request, str):
         request = RunRequest.of(request)
     with materialized(request) as (scenario_path, model_path):
-        return _core.compare(scenario_path, model_path, request.all_parameters(), os.path.abspath(measurement_dir),
-                             os.path.abspath(report) if report else "")
+        c = _core.compare(scenario_path, model_path, request.all_parameters(), os.path.abspath(measurement_dir),
+                          os.path.abspath(report) if report else "")
+    for ch in c["channels"]:
+        for k in ("test", "sim"):
+            ch[k] = np.frombuffer(ch[k], dtype=np.float64)
+    return c
 
 
 def _model_path(model) -> str:

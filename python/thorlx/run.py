@@ -30,7 +30,7 @@ class Result:
         self.names: list[str] = list(raw["names"])
         self.units: list[str] = list(raw["units"])
         self.quantities: list[str] = list(raw["quantities"])
-        self.values: np.ndarray = raw["values"]
+        self.values: np.ndarray = np.frombuffer(raw["values"], dtype=np.float64).reshape(raw["shape"])
         self.t0: float = raw["t0"]
         self.dt: float = raw["dt"]
         self.time: np.ndarray = self.t0 + self.dt * np.arange(self.values.shape[1] if self.values.ndim == 2 else 0)
