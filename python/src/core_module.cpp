@@ -238,11 +238,15 @@ PYBIND11_MODULE(_core, m) {
           py::arg("families") = true, "Which physical effect the model is missing, as thorlx-diagnose finds it.");
     m.def("find_scenario_file", &thorlx::findScenarioFile, py::arg("name_or_path"),
           "The scenario file a path or a bundled scenario name (\"ball1\") stands for.");
-    m.def("parameter_paths", [](const std::string& model_path) {
+    m.def("model_parameters", [](const std::string& model_path) {
         const thorlx::ModelDescription model = thorlx::readModelFile(model_path);
-        std::vector<std::string> out;
-        for (const auto& p : model.parameterPaths()) out.push_back(p);
+        py::dict out;
+        for (const std::string& path : model.parameterPaths()) {
+            const thorlx::Parameter& p = model.parameterByPath(path);
+            out[py::str(path)] = py::dict(py::arg("value") = p.value, py::arg("unit") = p.dimension,
+                                          py::arg("source") = p.source, py::arg("line") = p.line);
+        }
         return out;
-    }, py::arg("model_path"), "Every parameter path of a model file (what parameters= may set).");
+    }, py::arg("model_path"), "Every parameter of a model file by path: SI value, SI unit, provenance, line.");
     m.attr("version") = THORLX_VERSION;
 }

@@ -52,6 +52,19 @@ class Model:
             raise _core.Error(f"model file {path}: {e.strerror}") from None
         return cls(text=text, path=path)
 
+    def parameters_in_file(self) -> dict[str, dict]:
+        """Every parameter the model file has, by path: SI ``value``, SI ``unit``, ``source``, ``line``."""
+        import tempfile
+        if self.path and os.path.isfile(self.path):
+            with open(self.path, encoding="utf-8") as f:
+                if f.read() == self.text:  # the file itself: its relative references resolve
+                    return _core.model_parameters(self.path)
+        with tempfile.TemporaryDirectory(prefix="thorlx-model-") as tmp:
+            p = os.path.join(tmp, "model.urdf")
+            with open(p, "w", encoding="utf-8") as f:
+                f.write(self.text)
+            return _core.model_parameters(p)
+
     def with_parameters(self, parameters: Mapping[str, float]) -> "Model":
         merged = dict(self.parameters)
         merged.update(parameters)
