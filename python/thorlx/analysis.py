@@ -14,7 +14,7 @@ import numpy as np
 
 from . import _core
 from .descriptions import RunRequest
-from .run import materialized
+from .run import materialized, named_as_given
 
 
 def compare(request: RunRequest | str, measurement_dir: str, report: str = "") -> dict:
@@ -23,7 +23,7 @@ def compare(request: RunRequest | str, measurement_dir: str, report: str = "") -
     injury ``criteria`` (measured, model, error in %). ``report``: also write the HTML report there."""
     if isinstance(request, str):
         request = RunRequest.of(request)
-    with materialized(request) as (scenario_path, model_path):
+    with materialized(request) as (scenario_path, model_path), named_as_given(request, scenario_path):
         c = _core.compare(scenario_path, model_path, request.all_parameters(), os.path.abspath(measurement_dir),
                           os.path.abspath(report) if report else "")
     for ch in c["channels"]:

@@ -96,5 +96,15 @@ def run(request: RunRequest | str) -> Result:
     with ``completed`` False and ``failure`` saying why."""
     if isinstance(request, str):
         request = RunRequest.of(request)
-    with materialized(request) as (scenario_path, model_path):
+    with materialized(request) as (scenario_path, model_path), named_as_given(request, scenario_path):
         return Result(_core.run_scenario(scenario_path, model_path, request.all_parameters()))
+
+
+@contextlib.contextmanager
+def named_as_given(request: RunRequest, scenario_path: str) -> Iterator[None]:
+    """Errors name the scenario the user gave, not the temporary copy the library read."""
+    try:
+        yield
+    except _core.Error as e:
+        given = (request.scenario.path or request.scenario.name) + " (as the request changed it)"
+        raise _core.Error(str(e).replace(scenario_path, given)) from None
