@@ -10,6 +10,8 @@ if(NOT DEFINED Python_EXECUTABLE AND NOT DEFINED Python3_EXECUTABLE AND EXISTS /
 endif()
 find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
 find_package(pybind11 2.10 CONFIG REQUIRED)
+# The interpreter the module is built for; the test python_package (tests/python) makes its venv from it.
+set(THORLX_PYTHON_EXECUTABLE "${Python_EXECUTABLE}" CACHE INTERNAL "Python the thorlx module is built for")
 
 set(THORLX_PYTHON_PACKAGE_DIR "${PROJECT_BINARY_DIR}/python/thorlx")
 pybind11_add_module(thorlx_python_core MODULE src/core_module.cpp)

@@ -1,7 +1,7 @@
 # The Python package (python/), by pytest in a venv of the build tree (PyPI, pinned).
 if(THORLX_BUILD_PYTHON AND THORLX_BUILD_APPS)
   add_test(NAME python_package
-           COMMAND ${CMAKE_COMMAND} -DPYTHON=${Python_EXECUTABLE} -DVENV=${PROJECT_BINARY_DIR}/python-venv
+           COMMAND ${CMAKE_COMMAND} -DPYTHON=${THORLX_PYTHON_EXECUTABLE} -DVENV=${PROJECT_BINARY_DIR}/python-venv
                    -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DPACKAGE_DIR=${PROJECT_BINARY_DIR}/python
                    -DSIM=$<TARGET_FILE:thorlx-sim> -P ${CMAKE_CURRENT_SOURCE_DIR}/python/run_pytest.cmake)
   set_tests_properties(python_package PROPERTIES TIMEOUT 1200)
