@@ -2,13 +2,8 @@
 # packages of python/requirements.txt (again only when that file changes), then
 # runs pytest on tests/python against the build tree's package.
 # Variables: PYTHON, VENV, SOURCE_DIR, PACKAGE_DIR (<build>/python), SIM (thorlx-sim).
-set(py ${VENV}/bin/python)
-if(NOT EXISTS ${py})
-  execute_process(COMMAND ${PYTHON} -m venv ${VENV} RESULT_VARIABLE rc)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "'${PYTHON} -m venv ${VENV}' failed (${rc}): is python3-venv installed (scripts/install_deps.sh)?")
-  endif()
-endif()
+include(${SOURCE_DIR}/cmake/ThorlxVenv.cmake)
+thorlx_venv(${PYTHON} ${VENV} py)
 file(SHA256 ${SOURCE_DIR}/python/requirements.txt wanted)
 set(stamp ${VENV}/thorlx-requirements.sha256)
 set(have "")

@@ -1,12 +1,7 @@
 # ctest fmu_fmpy: makes a venv with FMPy (pinned) if missing, then runs fmu_fmpy_test.py on
 # the packaged FMU. Variables: PYTHON, VENV, FMPY_VERSION, FMU, REFERENCE, SOURCE_DIR, WORK_DIR.
-set(py ${VENV}/bin/python)
-if(NOT EXISTS ${py})
-  execute_process(COMMAND ${PYTHON} -m venv ${VENV} RESULT_VARIABLE rc)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "'${PYTHON} -m venv ${VENV}' failed (${rc}): is python3-venv installed (scripts/install_deps.sh)?")
-  endif()
-endif()
+include(${SOURCE_DIR}/cmake/ThorlxVenv.cmake)
+thorlx_venv(${PYTHON} ${VENV} py)
 execute_process(COMMAND ${py} -c "import fmpy, sys; sys.exit(0 if fmpy.__version__ == '${FMPY_VERSION}' else 1)"
                 RESULT_VARIABLE have OUTPUT_QUIET ERROR_QUIET)
 if(NOT have EQUAL 0)
