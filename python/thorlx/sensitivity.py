@@ -35,10 +35,7 @@ from typing import Mapping, Sequence
 import numpy as np
 import pandas as pd
 
-try:
-    from . import sweep as _sweep
-except ImportError:  # loaded as a lone module (the tests do: the package needs the C++ module)
-    import sweep as _sweep  # type: ignore[no-redef]
+from . import sweep as _sweep
 
 INDICES_CSV = "sobol_indices.csv"
 CONVERGENCE_CSV = "convergence.csv"

@@ -1,18 +1,13 @@
-"""Tests of thorlx.sweep (and a smoke test of thorlx.sensitivity) that need no C++.
+"""Tests of thorlx.sweep (and a smoke test of thorlx.sensitivity) with a fake runner: no leg runs.
 
 They run the sweep machinery for real (Dask LocalClusters of worker processes on the
 loopback interface) with a fake, deterministic runner and fake requests defined here.
 
-Run:  PYTHONPATH=/work/main/python python -m pytest -q tests/python/test_sweep.py
+Run:  PYTHONPATH=build/release/python python -m pytest -q tests/python/test_sweep.py (ctest python_package)
 
-How the modules are imported, and why: the package's ``__init__`` imports the C++ module,
-which these tests must not need; and Dask's worker processes unpickle the worker function
-and the runner *by module name*, so the module must be importable there under the name it
-was pickled with (loading a file with importlib in this process alone is not enough). So the
-package folder itself goes on sys.path and sweep.py is imported as the top-level module
-``sweep``; the worker processes are spawned from this process and inherit its sys.path, as
-they inherit this file's folder (pytest puts it there), which makes ``test_sweep`` importable
-for the fake runner too.
+The fake runner and requests are module-level functions and classes of this file: Dask's
+worker processes unpickle them by module name, and they inherit this process's sys.path
+(pytest puts this file's folder there), so ``test_sweep`` imports there too.
 """
 from __future__ import annotations
 
@@ -32,11 +27,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-PACKAGE_DIR = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python", "thorlx"))
-if PACKAGE_DIR not in sys.path:
-    sys.path.insert(0, PACKAGE_DIR)
-
-import sweep as sw  # noqa: E402  (python/thorlx/sweep.py, see above)
+from thorlx import sweep as sw  # noqa: E402
 
 distributed = pytest.importorskip("distributed")
 
@@ -409,7 +400,7 @@ def test_cli_help_exits_0(capsys):
 # --------------------------------------------------------------------------- sensitivity (smoke)
 
 def test_sobol_indices_and_convergence(base, tmp_path, cluster):
-    import sensitivity as sa
+    from thorlx import sensitivity as sa
 
     # peak = x^2 + 2y + s over x in [-1, 1], y in [0, 1], s fixed: additive, so S1 = ST;
     # Var(x^2) = 4/45, Var(2y) = 1/3: S1_x = 0.21, S1_y = 0.79.
