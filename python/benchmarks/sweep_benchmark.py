@@ -8,7 +8,6 @@ worker processes. The engine's overhead per run is the sweep's wall time per run
 times its workers, less the serial time per run (cluster start-up excluded: it
 is timed on its own).
 """
-import os
 import sys
 import tempfile
 import time
