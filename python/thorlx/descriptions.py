@@ -52,18 +52,23 @@ class Model:
             raise _core.Error(f"model file {path}: {e.strerror}") from None
         return cls(text=text, path=path)
 
+    def file_in(self, folder: str) -> str:
+        """The model as a file the library reads: the file itself when it is there unchanged
+        (its relative references then resolve as written), else its text written into ``folder``."""
+        if self.path and os.path.isfile(self.path):
+            with open(self.path, encoding="utf-8") as f:
+                if f.read() == self.text:
+                    return self.path
+        path = os.path.join(folder, os.path.basename(self.path) or "model.urdf")
+        with open(path, "w", encoding="utf-8") as f:
+            f.write(self.text)
+        return path
+
     def parameters_in_file(self) -> dict[str, dict]:
         """Every parameter the model file has, by path: SI ``value``, SI ``unit``, ``source``, ``line``."""
         import tempfile
-        if self.path and os.path.isfile(self.path):
-            with open(self.path, encoding="utf-8") as f:
-                if f.read() == self.text:  # the file itself: its relative references resolve
-                    return _core.model_parameters(self.path)
         with tempfile.TemporaryDirectory(prefix="thorlx-model-") as tmp:
-            p = os.path.join(tmp, "model.urdf")
-            with open(p, "w", encoding="utf-8") as f:
-                f.write(self.text)
-            return _core.model_parameters(p)
+            return _core.model_parameters(self.file_in(tmp))
 
     def with_parameters(self, parameters: Mapping[str, float]) -> "Model":
         merged = dict(self.parameters)

@@ -68,20 +68,11 @@ class Result:
 
 @contextlib.contextmanager
 def materialized(request: RunRequest) -> Iterator[tuple[str, str]]:
-    """The request as files the library reads: the model file itself when it is
-    there unchanged (its relative references then resolve as written), else its
-    text in a temporary folder; the scenario always there, naming that model."""
+    """The request as files the library reads: the model (Model.file_in) and the
+    scenario, always in a temporary folder, naming that model."""
     model = request.model if request.model is not None else Model.from_file(request.scenario.model_path())
     with tempfile.TemporaryDirectory(prefix="thorlx-run-") as tmp:
-        model_path = model.path
-        same = False
-        if model_path and os.path.isfile(model_path):
-            with open(model_path, encoding="utf-8") as f:
-                same = f.read() == model.text
-        if not same:
-            model_path = os.path.join(tmp, os.path.basename(model.path) or "model.urdf")
-            with open(model_path, "w", encoding="utf-8") as f:
-                f.write(model.text)
+        model_path = model.file_in(tmp)
         data = request.scenario.data
         data["model"] = model_path
         scenario_path = os.path.join(tmp, (request.scenario.name or "scenario") + ".json")
