@@ -30,26 +30,54 @@ std::string tibiaIndexCode(const std::string& side, const std::string& cell, cha
     return "11TIIN" + side + cell + "TH000" + std::string(1, filter_class);
 }
 
+namespace {
+
+/// A load cell a Tibia Index is made for, and the code keys (first 15 characters,
+/// any filter class) of its Fz, Mx and My.
+struct TibiaCell {
+    std::string side, cell, label;
+    std::string keys[3];
+};
+
+/// Every such cell, in channel order (left then right, upper then lower).
+const std::vector<TibiaCell>& tibiaCells() {
+    static const std::vector<TibiaCell> cells = [] {
+        std::vector<TibiaCell> v;
+        for (const std::string side : {"LE", "RI"})
+            for (const auto& [cell, label] : {std::pair<std::string, std::string>{"UP", "upper"}, {"LO", "lower"}}) {
+                const std::string k = "11TIBI" + side + cell + "TH";
+                v.push_back({side, cell, label, {k + "FOZ", k + "MOX", k + "MOY"}});
+            }
+        return v;
+    }();
+    return cells;
+}
+
+/// The first of @p channels whose 16-character code (@p code of it) starts with @p key.
+template <class C, class Code>
+const C* byKey(const std::vector<C>& channels, const std::string& key, Code code) {
+    for (const C& c : channels)
+        if (code(c).size() == 16 && code(c).compare(0, 15, key) == 0) return &c;
+    return nullptr;
+}
+
+}  // namespace
+
 ChannelSet tibiaIndexChannels(const ChannelSet& run, double cfc, const TibiaIndexLimits& limits) {
     ChannelSet out;
     out.test_name = run.test_name;
     out.t0 = run.t0;
     out.dt = run.dt;
-    auto findKey = [&](const std::string& key) -> const Channel* {
-        for (const Channel& c : run.channels)
-            if (c.iso_code.size() == 16 && c.iso_code.compare(0, 15, key) == 0) return &c;
-        return nullptr;
-    };
-    for (const std::string side : {"LE", "RI"})
-        for (const auto& [cell, label] : {std::pair<std::string, std::string>{"UP", "upper"}, {"LO", "lower"}}) {
-            const std::string k = "11TIBI" + side + cell + "TH";
-            const Channel *fz = findKey(k + "FOZ"), *mx = findKey(k + "MOX"), *my = findKey(k + "MOY");
-            if (!fz || !mx || !my) continue;
-            auto filtered = [&](const Channel* c) { return cfc > 0 ? signal::filterCfc(c->values, run.dt, cfc) : c->values; };
-            Channel ti{tibiaIndexCode(side, cell, signal::cfcClassLetter(cfc)), "Tibia Index, " + label + " tibia", "1",
-                       label + " load cell", int(cfc), tibiaIndex(filtered(fz), filtered(mx), filtered(my), limits)};
-            out.channels.push_back(std::move(ti));
-        }
+    auto code = [](const Channel& c) -> const std::string& { return c.iso_code; };
+    for (const TibiaCell& tc : tibiaCells()) {
+        const Channel *fz = byKey(run.channels, tc.keys[0], code), *mx = byKey(run.channels, tc.keys[1], code),
+                      *my = byKey(run.channels, tc.keys[2], code);
+        if (!fz || !mx || !my) continue;
+        auto filtered = [&](const Channel* c) { return cfc > 0 ? signal::filterCfc(c->values, run.dt, cfc) : c->values; };
+        out.channels.push_back({tibiaIndexCode(tc.side, tc.cell, signal::cfcClassLetter(cfc)),
+                                "Tibia Index, " + tc.label + " tibia", "1", tc.label + " load cell", int(cfc),
+                                tibiaIndex(filtered(fz), filtered(mx), filtered(my), limits)});
+    }
     return out;
 }
 
@@ -73,38 +101,34 @@ ChannelSet measuredTibiaIndexChannels(const MeasurementSet& m, const TibiaIndexL
     ChannelSet out;
     out.test_name = m.test_name;
     std::vector<double> base;  // the set's time base, once the first cell is in
-    auto findKey = [&](const std::string& key) -> const MeasuredChannel* {
-        for (const MeasuredChannel& c : m.channels)
-            if (c.measured_code.size() == 16 && c.measured_code.compare(0, 15, key) == 0) return &c;
-        return nullptr;
-    };
-    for (const std::string side : {"LE", "RI"})
-        for (const auto& [cell, label] : {std::pair<std::string, std::string>{"UP", "upper"}, {"LO", "lower"}}) {
-            const std::string k = "11TIBI" + side + cell + "TH";
-            const MeasuredChannel* in[3] = {findKey(k + "FOZ"), findKey(k + "MOX"), findKey(k + "MOY")};
-            if (!in[0] || !in[1] || !in[2]) continue;
-            int had[3];
-            for (int i = 0; i < 3; ++i) had[i] = filterClassFromCode(in[i]->measured_code, in[i]->file);
-            if (had[1] != had[0] || had[2] != had[0]) continue;
-            // Filter here unless the data are at CFC 600 or coarser already.
-            const int cfc = had[0] > 0 && had[0] <= 600 ? had[0] : 600, here = had[0] == cfc ? 0 : cfc;
-            Curve c[3];
-            for (int i = 0; i < 3; ++i)
-                c[i] = filterOnOwnBase({in[i]->time, in[i]->channel.values}, here, in[i]->file + " " + in[i]->measured_code);
-            if (base.empty()) {
-                double dt = 0;
-                if (!isUniform(c[0].t, &dt)) continue;
-                base = c[0].t;
-                out.t0 = base.front();
-                out.dt = dt;
-            }
-            bool covered = true;
-            for (const Curve& x : c) covered = covered && x.t.front() <= base.front() + 1e-12 && x.t.back() >= base.back() - 1e-12;
-            if (!covered) continue;
-            out.channels.push_back({tibiaIndexCode(side, cell, signal::cfcClassLetter(cfc)), "Tibia Index, " + label + " tibia",
-                                    "1", label + " load cell", cfc,
-                                    tibiaIndex(interpolated(c[0], base), interpolated(c[1], base), interpolated(c[2], base), limits)});
+    auto code = [](const MeasuredChannel& c) -> const std::string& { return c.measured_code; };
+    for (const TibiaCell& tc : tibiaCells()) {
+        const std::string &side = tc.side, &cell = tc.cell, &label = tc.label;
+        const MeasuredChannel* in[3] = {byKey(m.channels, tc.keys[0], code), byKey(m.channels, tc.keys[1], code),
+                                        byKey(m.channels, tc.keys[2], code)};
+        if (!in[0] || !in[1] || !in[2]) continue;
+        int had[3];
+        for (int i = 0; i < 3; ++i) had[i] = filterClassFromCode(in[i]->measured_code, in[i]->file);
+        if (had[1] != had[0] || had[2] != had[0]) continue;
+        // Filter here unless the data are at CFC 600 or coarser already.
+        const int cfc = had[0] > 0 && had[0] <= 600 ? had[0] : 600, here = had[0] == cfc ? 0 : cfc;
+        Curve c[3];
+        for (int i = 0; i < 3; ++i)
+            c[i] = filterOnOwnBase({in[i]->time, in[i]->channel.values}, here, in[i]->file + " " + in[i]->measured_code);
+        if (base.empty()) {
+            double dt = 0;
+            if (!isUniform(c[0].t, &dt)) continue;
+            base = c[0].t;
+            out.t0 = base.front();
+            out.dt = dt;
         }
+        bool covered = true;
+        for (const Curve& x : c) covered = covered && x.t.front() <= base.front() + 1e-12 && x.t.back() >= base.back() - 1e-12;
+        if (!covered) continue;
+        out.channels.push_back({tibiaIndexCode(side, cell, signal::cfcClassLetter(cfc)), "Tibia Index, " + label + " tibia",
+                                "1", label + " load cell", cfc,
+                                tibiaIndex(interpolated(c[0], base), interpolated(c[1], base), interpolated(c[2], base), limits)});
+    }
     return out;
 }
 
