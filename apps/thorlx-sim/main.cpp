@@ -26,86 +26,19 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 #include "common/command_line.h"
 #include "common/scenario_overrides.h"
 #include "thorlx/channel_table.h"
-#include "thorlx/compare/injury_criteria.h"
 #include "thorlx/error.h"
-#include "thorlx/io/channel_csv.h"
-#include "thorlx/io/iso_mme.h"
 #include "thorlx/io/output_folder.h"
+#include "thorlx/run_outputs.h"
 #include "thorlx/scenario.h"
 #include "thorlx/simulation.h"
 #include "thorlx/stream/lcm_channel_publisher.h"
 
 namespace fs = std::filesystem;
-using nlohmann::json;
 
 namespace {
-
-struct Peak { double min = INFINITY, max = -INFINITY, t_min = 0, t_max = 0; };
-
-Peak peakOf(const thorlx::ChannelSet& set, const thorlx::Channel& c) {
-    Peak p;
-    for (std::size_t i = 0; i < c.values.size(); ++i) {
-        if (c.values[i] < p.min) { p.min = c.values[i]; p.t_min = set.timeAt(i); }
-        if (c.values[i] > p.max) { p.max = c.values[i]; p.t_max = set.timeAt(i); }
-    }
-    return p;
-}
-
-json summaryOf(const thorlx::Scenario& sc, const thorlx::RunResult& r, const thorlx::ChannelSet& tibia_index) {
-    json criteria = json::object();
-    for (const thorlx::Channel& c : tibia_index.channels) {
-        const Peak p = peakOf(tibia_index, c);
-        criteria[c.iso_code] = {{"name", c.name}, {"max", p.max}, {"t_max_s", p.t_max}, {"cfc", c.cfc},
-                                {"critical_values", thorlx::compare::TibiaIndexLimits{}.source}};
-    }
-    json ch = json::object();
-    for (std::size_t k = 0; k < r.channels.channels.size(); ++k) {
-        const thorlx::Channel& c = r.channels.channels[k];
-        const Peak p = peakOf(r.channels, c);
-        ch[c.iso_code] = {{"name", c.name}, {"unit", c.unit}, {"quantity", r.channel_quantities[k]},
-                          {"min", p.min}, {"max", p.max}, {"t_min_s", p.t_min}, {"t_max_s", p.t_max}};
-    }
-    return {{"scenario", sc.name},
-            {"scenario_file", sc.file},
-            {"model", sc.model_file},
-            {"completed", r.completed},
-            {"duration_s", sc.duration},
-            {"output_rate_hz", sc.output_rate},
-            {"solver", {{"integrator", sc.solver.integrator}, {"accuracy", sc.solver.accuracy},
-                        {"fixed_step_s", sc.solver.fixed_step}}},
-            {"wall_s", r.wall_s},
-            {"real_time_factor", r.wall_s / sc.duration},
-            {"steps", r.steps},
-            {"realizations", r.realizations},
-            {"energy_reference_J", r.energy_reference},
-            {"energy_error", r.energy_error},
-            {"warnings", r.warnings},
-            {"tibia_index", criteria},
-            {"channels", ch}};
-}
-
-// Stages every output of one run under `prefix` ("" or "<scenario>/") of the tool's output folder.
-void writeRun(const thorlx::Scenario& sc, const thorlx::RunResult& r, thorlx::io::OutputFolder& out,
-              const std::string& prefix) {
-    thorlx::io::IsoMmeHeader h;
-    h.test_number = sc.name;
-    h.title = sc.description;
-    h.data_source = "simulation";
-    h.fields.push_back({"Comments", "libthorlx thorlx-sim, scenario " + sc.file + ", model " + sc.model_file});
-    thorlx::io::writeIsoMme(r.channels, out.stage(prefix + "iso-mme"), h);
-    thorlx::io::writeChannelCsv(r.channels, out.stage(prefix + "channels.csv"));
-    const thorlx::ChannelSet ti = thorlx::compare::tibiaIndexChannels(r.channels);
-    if (!ti.channels.empty()) {
-        h.fields.push_back({"Comments", "Tibia Index from the load cells' Fz, Mx, My at CFC 600 (Euro NCAP protocol)"});
-        thorlx::io::writeIsoMme(ti, out.stage(prefix + "criteria"), h);
-    }
-    out.write(prefix + "summary.json", summaryOf(sc, r, ti).dump(2) + "\n");
-}
 
 struct TableColumn { const char* header; const char* quantity; double scale; bool use_min; };
 
@@ -134,7 +67,7 @@ void printPeaks(const std::vector<std::pair<thorlx::Scenario, thorlx::RunResult>
             std::size_t k = 0;
             while (k < r.channel_quantities.size() && r.channel_quantities[k] != c.quantity) ++k;
             if (k == r.channel_quantities.size()) { std::printf(" %11s", "-"); continue; }
-            const Peak p = peakOf(r.channels, r.channels.channels[k]);
+            const thorlx::ChannelExtremes p = thorlx::extremesOf(r.channels, r.channels.channels[k]);
             std::printf(" %11.1f", (c.use_min ? p.min : p.max) * c.scale);
         }
         std::printf("\n");
@@ -238,7 +171,7 @@ int main(int argc, char** argv) {
             }
             for (const std::string& w : r.warnings) std::fprintf(stderr, "thorlx-sim: warning: %s: %s\n", sc.name.c_str(), w.c_str());
             const std::string prefix = scenarios.size() == 1 ? "" : sc.name + "/";
-            writeRun(sc, r, folder, prefix);
+            thorlx::stageRunOutputs(sc, r, folder, prefix, {"thorlx-sim", "", ""});
             if (!quiet)
                 std::fprintf(stderr, "%s: %zu channels, %ld steps, %.1f ms wall (%.3g x real time), energy error %.2e -> %s\n",
                              sc.name.c_str(), r.channels.channels.size(), r.steps, r.wall_s * 1e3, r.wall_s / sc.duration,

@@ -30,6 +30,7 @@
 #include "thorlx/diagnose/diagnosis.h"
 #include "thorlx/error.h"
 #include "thorlx/model_description.h"
+#include "thorlx/run_outputs.h"
 #include "thorlx/scenario.h"
 #include "thorlx/simulation.h"
 
@@ -69,8 +70,11 @@ thorlx::Scenario prepared(const std::string& scenario_path, const std::string& m
     return sc;
 }
 
+// With @p out given, a completed run's files are written there as thorlx-sim writes
+// them (run_outputs.h), naming @p origin's scenario and model rather than the temporary copies.
 py::dict runScenario(const std::string& scenario_path, const std::string& model_path,
-                     const std::map<std::string, double>& parameters) {
+                     const std::map<std::string, double>& parameters, const std::string& out,
+                     const std::string& scenario_origin, const std::string& model_origin) {
     thorlx::RunResult r;
     thorlx::ChannelSet ti;
     std::string name;
@@ -80,6 +84,8 @@ py::dict runScenario(const std::string& scenario_path, const std::string& model_
         name = sc.name;
         r = thorlx::runScenario(sc, channelTable());
         if (r.completed) ti = thorlx::compare::tibiaIndexChannels(r.channels);
+        if (r.completed && !out.empty())
+            thorlx::writeRunOutputs(sc, r, out, {"thorlx.run (Python)", scenario_origin, model_origin});
     }
     const std::size_t n_ch = r.channels.channels.size(), n = r.channels.sampleCount();
     std::vector<double> block(n_ch * n);  // C order: one row a channel
@@ -227,9 +233,11 @@ PYBIND11_MODULE(_core, m) {
     // thorlx.Error, a RuntimeError: the library's bad-input and failure messages.
     py::register_exception<thorlx::Error>(m, "Error", PyExc_RuntimeError);
     m.def("run_scenario", &runScenario, py::arg("scenario_path"), py::arg("model_path") = "",
-          py::arg("parameters") = std::map<std::string, double>{},
+          py::arg("parameters") = std::map<std::string, double>{}, py::arg("out") = "",
+          py::arg("scenario_origin") = "", py::arg("model_origin") = "",
           "Runs the scenario file (with model_path as its model if given, and the parameter overrides, "
-          "model-file paths to SI values); returns the channels and figures as a dict.");
+          "model-file paths to SI values); returns the channels and figures as a dict. With out, a "
+          "completed run's files go there as thorlx-sim writes them, naming the origins given.");
     m.def("compare", &compareWithMeasurement, py::arg("scenario_path"), py::arg("model_path"), py::arg("parameters"),
           py::arg("measurement_dir"), py::arg("report_path") = "",
           "Runs the scenario and compares it with the measurement set (ISO/TS 18571, CORA, injury criteria).");

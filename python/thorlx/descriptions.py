@@ -34,6 +34,14 @@ def _frozen_items(d: Mapping[str, float]) -> tuple[tuple[str, float], ...]:
     return tuple(out)
 
 
+def _file_holds(path: str, text: str) -> bool:
+    """Whether ``path`` is a file whose text is ``text``."""
+    if not path or not os.path.isfile(path):
+        return False
+    with open(path, encoding="utf-8") as f:
+        return f.read() == text
+
+
 @dataclasses.dataclass(frozen=True)
 class Model:
     """A model file's text, its origin and parameter overrides (path -> SI value)."""
@@ -55,14 +63,18 @@ class Model:
     def file_in(self, folder: str) -> str:
         """The model as a file the library reads: the file itself when it is there unchanged
         (its relative references then resolve as written), else its text written into ``folder``."""
-        if self.path and os.path.isfile(self.path):
-            with open(self.path, encoding="utf-8") as f:
-                if f.read() == self.text:
-                    return self.path
+        if _file_holds(self.path, self.text):
+            return self.path
         path = os.path.join(folder, os.path.basename(self.path) or "model.urdf")
         with open(path, "w", encoding="utf-8") as f:
             f.write(self.text)
         return path
+
+    def origin(self) -> str:
+        """What outputs name as the model: its file, said to be changed when the text is not the file's."""
+        if _file_holds(self.path, self.text):
+            return self.path
+        return f"{self.path} (text changed in Python)" if self.path else "a model text given in Python"
 
     def parameters_in_file(self) -> dict[str, dict]:
         """Every parameter the model file has, by path: SI ``value``, SI ``unit``, ``source``, ``line``."""
@@ -99,6 +111,12 @@ class Scenario:
     @property
     def name(self) -> str:
         return str(self.data.get("name", os.path.splitext(os.path.basename(self.path))[0]))
+
+    def origin(self) -> str:
+        """What outputs and errors name as the scenario: its file, or the file with changed fields."""
+        if _file_holds(self.path, self.json_text):
+            return self.path
+        return f"{self.path or self.name} (as the request changed it)"
 
     def model_path(self) -> str:
         """The model file the scenario names, resolved against the scenario's folder."""

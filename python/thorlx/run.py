@@ -81,14 +81,21 @@ def materialized(request: RunRequest) -> Iterator[tuple[str, str]]:
         yield scenario_path, model_path
 
 
-def run(request: RunRequest | str) -> Result:
+def run(request: RunRequest | str, out: str | os.PathLike | None = None) -> Result:
     """Runs the request (or a bundled scenario by name) here; the GIL is released while it runs.
     Raises thorlx.Error for bad input (the library's message); a run that fails is a Result
-    with ``completed`` False and ``failure`` saying why."""
+    with ``completed`` False and ``failure`` saying why.
+
+    ``out``: a folder for a completed run's files as ``thorlx-sim`` writes them (``iso-mme/``,
+    ``channels.csv``, ``criteria/``, ``summary.json``; thorlx-compare reads it), all appearing
+    together or not at all; nothing is written for a run that fails."""
     if isinstance(request, str):
         request = RunRequest.of(request)
     with materialized(request) as (scenario_path, model_path), named_as_given(request, scenario_path):
-        return Result(_core.run_scenario(scenario_path, model_path, request.all_parameters()))
+        return Result(_core.run_scenario(
+            scenario_path, model_path, request.all_parameters(), out=os.fspath(out) if out is not None else "",
+            scenario_origin=request.scenario.origin(),
+            model_origin=request.model.origin() if request.model is not None else ""))
 
 
 @contextlib.contextmanager
@@ -97,5 +104,5 @@ def named_as_given(request: RunRequest, scenario_path: str) -> Iterator[None]:
     try:
         yield
     except _core.Error as e:
-        given = (request.scenario.path or request.scenario.name) + " (as the request changed it)"
+        given = request.scenario.origin()
         raise _core.Error(str(e).replace(scenario_path, given)) from None

@@ -25,7 +25,10 @@ What a sweep leaves in its folder ``out``:
   the criteria of ``Result.criteria()``, ``wall_s``. Rewritten atomically (temp
   file + rename) at the end, also after an interruption, so a reader never sees
   half a file. Runs of earlier designs stay in the journal, not in the table.
-- ``channels/<run_key>.csv`` with ``channels=True``: each ok run's channels.
+- ``runs/<run_key>/`` with ``channels=True``: each ok run's files as ``thorlx-sim`` writes
+  them (``iso-mme/`` channels, ``channels.csv``, ``criteria/`` Tibia Index channels,
+  ``summary.json``), written by the worker through the library's output protocol, so a
+  run's folder appears whole or not at all; ``thorlx-compare`` reads any of them.
 
 One sweep at a time per folder: two sweeps appending to one journal would interleave.
 
@@ -38,7 +41,7 @@ are numerical (step size, a contact that chatters) and may well be fixed by the
 time the sweep is resumed (a new build, a changed solver setting in the
 library); rerunning a handful of failed runs costs little, and a deterministic
 failure simply fails again with the same message. With ``channels=True`` an ok
-run whose channel file is missing is run again as well.
+run whose folder in ``runs/`` is missing is run again as well.
 
 Failures: a run that raises, or whose ``Result.completed`` is False, is a row
 with status "failed" and the message, never a dead sweep. The worker function
@@ -54,7 +57,8 @@ deaths per task (default 3); a task past that becomes a failed row
 Clusters: by default ``sweep`` starts a LocalCluster of worker *processes* on the
 loopback interface (the simulation releases the GIL, but one process per core
 keeps one crash in the library from taking the others down) and closes it at
-the end. ``scheduler="tcp://host:8786"`` connects to any running scheduler, e.g.
+the end; ``dashboard=True`` gives it Dask's dashboard (per-task progress bars, the task
+stream, each worker's load) on the loopback address it prints. ``scheduler="tcp://host:8786"`` connects to any running scheduler, e.g.
 one of dask-jobqueue's ``SLURMCluster``/``PBSCluster`` (``cluster.scheduler_address``).
 On such a cluster: every worker must import the same thorlx (same Python, the
 package and its C++ module installed or on PYTHONPATH), and with
@@ -73,7 +77,6 @@ from __future__ import annotations
 
 import argparse
 import contextlib
-import csv
 import difflib
 import importlib.util
 import itertools
@@ -96,7 +99,7 @@ SCENARIO = "scenario:"
 JOURNAL = "journal.jsonl"
 RESULTS_CSV = "results.csv"
 RESULTS_PARQUET = "results.parquet"
-CHANNELS = "channels"
+RUNS = "runs"  # channels=True: a folder per ok run
 
 # The table's fixed columns; every other column is a factor (it has a prefix) or a criterion.
 _FIXED = ("run_key", "status", "error", "wall_s")
@@ -218,7 +221,7 @@ def _identity(x):
     return x
 
 
-def _run_point(base, point: dict, run_key: str, runner: Callable | None, channels_dir: str | None) -> dict:
+def _run_point(base, point: dict, run_key: str, runner: Callable | None, runs_dir: str | None) -> dict:
     """One design point, on a worker. Returns the journal row; never raises for a failed run
     (see the module notes: Dask's retries are for worker trouble, not for input errors)."""
     t = time.perf_counter()
@@ -226,14 +229,13 @@ def _run_point(base, point: dict, run_key: str, runner: Callable | None, channel
     try:
         if runner is None:
             from thorlx.run import run as runner  # imported here: only workers need the C++ module
-        result = runner(apply(base, point))
+        request = apply(base, point)
+        result = runner(request, out=run_folder(runs_dir, run_key)) if runs_dir else runner(request)
         if not result.completed:
             row["status"] = "failed"
             row["error"] = str(result.failure or "the run did not complete (no reason given)")
         else:
             row["criteria"] = {str(k): float(v) for k, v in result.criteria().items()}
-            if channels_dir:
-                write_channels(os.path.join(channels_dir, run_key + ".csv"), result)
     except Exception as e:  # noqa: BLE001 - every failure of a run is a row, whatever its kind
         row["status"] = "failed"
         row["error"] = f"{type(e).__name__}: {e}"
@@ -245,29 +247,14 @@ def _run_point(base, point: dict, run_key: str, runner: Callable | None, channel
     return row
 
 
-def write_channels(path: str, result) -> None:
-    """A run's channels as CSV: a header row (``time`` and the channel codes), a units row,
-    then one row per sample. Written to a temporary name and renamed, so a worker killed
-    half-way leaves no half file that a resume would take for a finished one."""
-    values = np.atleast_2d(np.asarray(result.values, dtype=float))
-    time_s = np.asarray(result.time, dtype=float)
-    if values.shape[0] != len(result.codes) or values.shape[1] != time_s.size:
-        raise ValueError(f"channels: values are {values.shape}, for {len(result.codes)} codes "
-                         f"and {time_s.size} samples")
-    folder = os.path.dirname(path) or "."
-    os.makedirs(folder, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=folder, prefix=".tmp-", suffix=".csv")
-    try:
-        with os.fdopen(fd, "w", newline="", encoding="utf-8") as f:
-            w = csv.writer(f)
-            w.writerow(["time"] + list(result.codes))
-            w.writerow(["s"] + list(result.units))
-            np.savetxt(f, np.column_stack([time_s, values.T]), delimiter=",", fmt="%.10g")
-        os.replace(tmp, path)
-    except BaseException:
-        with contextlib.suppress(OSError):
-            os.unlink(tmp)
-        raise
+def run_folder(runs_dir: str, run_key: str) -> str:
+    return os.path.join(runs_dir, run_key)
+
+
+def has_run_folder(runs_dir: str, run_key: str) -> bool:
+    """Whether a run's folder is complete: the output protocol writes its list of files
+    (``.thorlx-outputs``) into the staging folder before the one rename that makes it appear."""
+    return os.path.isfile(os.path.join(run_folder(runs_dir, run_key), ".thorlx-outputs"))
 
 
 # --------------------------------------------------------------------------- journal and table
@@ -383,14 +370,18 @@ def write_table(df: pd.DataFrame, out: str) -> None:
 
 # --------------------------------------------------------------------------- the sweep
 
+DASHBOARD_PORT = 8787  # Dask's usual one; a busy port makes Dask take a free one (and say so)
+
+
 @contextlib.contextmanager
-def _client(scheduler, n_workers: int, threads_per_worker: int) -> Iterator[Any]:
+def _client(scheduler, n_workers: int, threads_per_worker: int, dashboard: bool) -> Iterator[Any]:
     import distributed
 
     if scheduler is None:
-        # Loopback only: nothing of a sweep is reachable from the network, and no dashboard.
+        # Loopback only: nothing of a sweep is reachable from the network, the dashboard neither.
         with distributed.LocalCluster(n_workers=n_workers, threads_per_worker=threads_per_worker,
-                                      processes=True, host="127.0.0.1", dashboard_address=None) as cluster, \
+                                      processes=True, host="127.0.0.1",
+                                      dashboard_address=f"127.0.0.1:{DASHBOARD_PORT}" if dashboard else None) as cluster, \
                 distributed.Client(cluster) as client:
             yield client
     elif isinstance(scheduler, distributed.Client):
@@ -409,7 +400,7 @@ def _failed_row(run_key: str, point: dict, error: str) -> dict:
 
 def sweep(base, design: Iterable[Mapping[str, float]], out, *, scheduler=None, n_workers: int = 2,
           threads_per_worker: int = 1, retries: int = 2, progress_every: int = 10, channels: bool = False,
-          runner: Callable | None = None, reuse_from: Sequence[str] = ()) -> pd.DataFrame:
+          dashboard: bool = False, runner: Callable | None = None, reuse_from: Sequence[str] = ()) -> pd.DataFrame:
     """Runs ``base`` at every point of ``design`` on Dask and returns the results table
     (old and new rows, in design order); see the module notes for the files and the rules.
 
@@ -418,20 +409,28 @@ def sweep(base, design: Iterable[Mapping[str, float]], out, *, scheduler=None, n
         ``distributed.Client``) uses that cluster.
     retries: Dask retries of a task whose function raised outside the run (see the notes).
     progress_every: a progress line on stderr every that many finished runs (0: only the last).
-    channels: also write each ok run's channels to ``out/channels/<run_key>.csv``.
-    runner: callable(request) -> Result-like; default ``thorlx.run.run`` (imported on the
-        worker). It is pickled to the workers, so it must be a module-level function.
+    dashboard: start the local cluster with Dask's dashboard (progress bars, task stream,
+        workers' load) on http://127.0.0.1:8787/status, and print its address; with a
+        ``scheduler``, print that scheduler's dashboard address. Needs bokeh.
+    channels: also write each ok run's files (ISO-MME channels and the rest, as thorlx-sim
+        writes them) to ``out/runs/<run_key>/``.
+    runner: callable(request, out=None) -> Result-like; default ``thorlx.run.run``
+        (imported on the worker); ``out`` is passed only with ``channels``. It is pickled
+        to the workers, so it must be a module-level function.
     reuse_from: other sweep folders whose ok runs count as done here (copied into this
         folder's journal, so the folder stays complete on its own).
     """
+    if dashboard and importlib.util.find_spec("bokeh") is None:
+        raise ValueError("dashboard: Dask's dashboard needs bokeh (pip install bokeh==3.9.2, "
+                         "as pinned in python/requirements.txt)")
     if hasattr(design, "to_dict"):  # a DataFrame of design points
         design = design.to_dict("records")
     design = [dict(p) for p in design]
     out = os.path.abspath(os.fspath(out))
     os.makedirs(out, exist_ok=True)
-    channels_dir = os.path.join(out, CHANNELS) if channels else None
-    if channels_dir:
-        os.makedirs(channels_dir, exist_ok=True)
+    runs_dir = os.path.join(out, RUNS) if channels else None
+    if runs_dir:
+        os.makedirs(runs_dir, exist_ok=True)
 
     # Every request is built here first: a misspelt factor or a scenario field that does not
     # exist stops the sweep now, with its message, before a cluster starts or a run is spent.
@@ -450,8 +449,8 @@ def sweep(base, design: Iterable[Mapping[str, float]], out, *, scheduler=None, n
             if k in first_index and k not in rows and row.get("status") == "ok":
                 rows[k] = row
                 adopted.append(row)
-    if channels_dir:  # asked for channels: a run without its channel file is not done
-        for k in [k for k in rows if not os.path.exists(os.path.join(channels_dir, k + ".csv"))]:
+    if runs_dir:  # asked for channels: a run without its folder is not done
+        for k in [k for k in rows if not has_run_folder(runs_dir, k)]:
             del rows[k]
             adopted = [r for r in adopted if r["run_key"] != k]
     todo = [k for k in first_index if k not in rows]
@@ -474,8 +473,8 @@ def sweep(base, design: Iterable[Mapping[str, float]], out, *, scheduler=None, n
                       f"{len(todo)} runs to do on {where}", file=sys.stderr, flush=True)
                 _submit_and_collect(base, design, todo, first_index, rows, record, scheduler=scheduler,
                                     n_workers=n_workers, threads_per_worker=threads_per_worker,
-                                    retries=retries, progress_every=progress_every,
-                                    channels_dir=channels_dir, runner=runner)
+                                    retries=retries, progress_every=progress_every, dashboard=dashboard,
+                                    runs_dir=runs_dir, runner=runner)
     finally:
         # Also after Ctrl-C or an error: the table then holds what finished.
         df = table(design, keys, rows)
@@ -484,19 +483,22 @@ def sweep(base, design: Iterable[Mapping[str, float]], out, *, scheduler=None, n
 
 
 def _submit_and_collect(base, design, todo, first_index, rows, record, *, scheduler, n_workers,
-                        threads_per_worker, retries, progress_every, channels_dir, runner) -> None:
+                        threads_per_worker, retries, progress_every, dashboard, runs_dir, runner) -> None:
     import distributed
 
     # A fresh suffix per sweep: Dask shares a result between tasks of the same key, so a failed
     # run that a resumed sweep retries on a long-lived cluster must not get the old result back.
     token = uuid.uuid4().hex[:8]
     t0 = time.perf_counter()
-    with _client(scheduler, n_workers, threads_per_worker) as client:
+    with _client(scheduler, n_workers, threads_per_worker, dashboard) as client:
+        if dashboard:
+            print(f"sweep: Dask's dashboard (progress, task stream, workers): {client.dashboard_link}",
+                  file=sys.stderr, flush=True)
         base_future = client.submit(_identity, base, key=f"thorlx-base-{token}", pure=False)
         futures = {}
         for k in todo:
             point = design[first_index[k]]
-            fut = client.submit(_run_point, base_future, point, k, runner, channels_dir,
+            fut = client.submit(_run_point, base_future, point, k, runner, runs_dir,
                                 key=f"thorlx-run-{k}-{token}", pure=False, retries=retries)
             futures[fut] = k
         done = failed = 0
@@ -585,17 +587,9 @@ def _design_from_args(args) -> tuple[list[dict[str, float]], str]:
 
 def _check_parameter_paths(base, checks: Sequence[tuple[str, Mapping[str, float]]]) -> None:
     """A misspelt parameter path would fail every run with the same message; find it before any
-    run, with the model file's own list (thorlx._core.model_parameters, when the binding has it)."""
+    run, with the model file's own list of parameters."""
     try:
-        from thorlx import _core
-    except ImportError:
-        return
-    listing = getattr(_core, "model_parameters", None)
-    path = getattr(getattr(base, "model", None), "path", "")
-    if listing is None or not path or not os.path.isfile(path):
-        return
-    try:
-        known = set(listing(path))
+        known = set(base.model.parameters_in_file())
     except RuntimeError as e:
         raise UsageError("--model", str(e)) from None
     for option, factors in checks:
@@ -604,7 +598,7 @@ def _check_parameter_paths(base, checks: Sequence[tuple[str, Mapping[str, float]
             if kind == "param" and param not in known:
                 near = difflib.get_close_matches(param, sorted(known), n=3)
                 hint = f"; did you mean {', '.join(near)}?" if near else "; see the model file's parameters"
-                raise UsageError(option, f"no parameter {param!r} in the model file {path}{hint}")
+                raise UsageError(option, f"no parameter {param!r} in the model file {base.model.origin()}{hint}")
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -632,7 +626,10 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--seed", metavar="S", type=int, default=0, help="seed of --lhs/--sobol (0)")
     p.add_argument("--retries", metavar="N", type=int, default=2, help="Dask retries per task (2)")
     p.add_argument("--progress-every", metavar="N", type=int, default=10, help="progress line every N runs (10)")
-    p.add_argument("--channels", action="store_true", help="also write each run's channels to DIR/channels/")
+    p.add_argument("--dashboard", action="store_true",
+                   help="Dask's dashboard for the sweep: on http://127.0.0.1:8787/status for the local cluster "
+                        "(its address is printed); needs bokeh")
+    p.add_argument("--channels", action="store_true", help="also write each ok run's channels (ISO-MME), Tibia Index and summary to DIR/runs/<run_key>/")
     return p
 
 
@@ -646,6 +643,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         if args.workers < 1:
             raise UsageError("--workers", f"{args.workers}; at least 1")
+        if args.dashboard and importlib.util.find_spec("bokeh") is None:
+            raise UsageError("--dashboard", "Dask's dashboard needs bokeh (pip install bokeh==3.9.2)")
         design, design_option = _design_from_args(args)
         fixed = {}  # a bare path is a model parameter, as in RunRequest.with_parameters
         for name, value in _pairs("--set", args.set, "PATH=VALUE"):
@@ -679,7 +678,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 2
 
     df = sweep(base, design, args.out, scheduler=args.scheduler, n_workers=args.workers,
-               retries=args.retries, progress_every=args.progress_every, channels=args.channels)
+               retries=args.retries, progress_every=args.progress_every, channels=args.channels,
+               dashboard=args.dashboard)
     n_failed = int((df["status"] != "ok").sum())
     print(f"{len(df)} runs: {len(df) - n_failed} ok, {n_failed} failed; table: "
           f"{os.path.join(os.path.abspath(args.out), RESULTS_CSV)}")

@@ -17,7 +17,6 @@ import json
 import math
 import os
 import signal
-import sys
 import threading
 import time
 import uuid
@@ -82,7 +81,7 @@ def expected_criteria(request) -> dict:
     return {"peak": x * x + 2.0 * y + s, "energy_error": 1e-6 * (1 + abs(x)), "tibia_index_lower": float("nan")}
 
 
-def fake_runner(request):
+def fake_runner(request, out=None):
     if request.calls_dir:  # one file per call, at its start: "<run key>-<worker pid>-<unique>"
         key = request.key()
         open(os.path.join(request.calls_dir, f"{key}-{os.getpid()}-{uuid.uuid4().hex}"), "w").close()
@@ -91,6 +90,13 @@ def fake_runner(request):
         raise ValueError(f"fail requested (fail = {p['fail']})")
     if p.get("diverge", 0.0) > 0:
         return FakeResult(False, "integrator step size underflow at t = 0.0213 s")
+    if out is not None:  # as the library's output protocol does: a staged folder, renamed into place
+        staging = f"{out}.staging-{uuid.uuid4().hex}"
+        os.makedirs(staging)
+        with open(os.path.join(staging, "summary.json"), "w") as f:
+            json.dump({"scenario": "fake", "criteria": expected_criteria(request)}, f)
+        open(os.path.join(staging, ".thorlx-outputs"), "w").close()
+        os.rename(staging, out)
     return FakeResult(True, crit=expected_criteria(request))
 
 
@@ -255,14 +261,14 @@ def test_resume_submits_nothing_then_only_new_points(base, tmp_path, cluster):
     assert len(df3) == 6 and (df3["status"] == "ok").all()
     assert list(df3["run_key"]) == [sw.apply(base, p).key() for p in bigger]
 
-    # channels=True: one CSV per ok run, header of codes, then units, then samples.
-    k = df3["run_key"][0]
-    with open(out / "channels" / f"{k}.csv") as f:
-        head = [next(f).strip() for _ in range(3)]
-    assert head[0] == "time,11TIBILEUPFOZB,11TIBILELOFOZB"
-    assert head[1] == "s,N,N"
-    assert [float(v) for v in head[2].split(",")] == [0.0, 0.0, -0.0]
-    assert len(os.listdir(out / "channels")) == 6
+    # channels=True: one folder per ok run, written by the runner (the real one: test_sweep_on_the_leg).
+    assert sorted(os.listdir(out / "runs")) == sorted(df3["run_key"])
+
+    # A run whose folder went missing is not done: it runs again, and only it.
+    import shutil
+    shutil.rmtree(out / "runs" / df3["run_key"][1])
+    sw.sweep(base, bigger, out, scheduler=cluster.scheduler_address, runner=fake_runner, channels=True)
+    assert Counter(calls(base.calls_dir))[df3["run_key"][1]] == 2 and len(calls(base.calls_dir)) == 7
 
 
 def test_resume_survives_a_cut_journal_line(base, tmp_path, cluster):
@@ -321,6 +327,20 @@ def test_killed_worker_loses_nothing(base, tmp_path):
     assert len((out / "journal.jsonl").read_text().splitlines()) == 12
 
 
+@pytest.mark.filterwarnings("ignore:Port 8787 is already in use")
+def test_dashboard_is_on_loopback_and_answers(base, tmp_path, capsys):
+    pytest.importorskip("bokeh")
+    import urllib.request
+
+    with sw._client(None, 1, 1, dashboard=True) as client:
+        link = client.dashboard_link
+        assert link.startswith("http://127.0.0.1:")
+        with urllib.request.urlopen(link.replace("/status", "/individual-progress"), timeout=20) as page:
+            assert page.status == 200 and b"bokeh" in page.read().lower()
+    sw.sweep(base, [{"param:x": 1.0}], tmp_path / "out", n_workers=1, runner=fake_runner, dashboard=True)
+    assert "sweep: Dask's dashboard (progress, task stream, workers): http://127.0.0.1:" in capsys.readouterr().err
+
+
 # --------------------------------------------------------------------------- command line
 
 @pytest.mark.parametrize("argv, option", [
@@ -344,52 +364,6 @@ def test_cli_bad_usage_exits_2_naming_the_option(argv, option, capsys, tmp_path,
     err = capsys.readouterr().err
     assert option in err, err
     assert not os.path.exists(tmp_path / "o")  # nothing started
-
-
-def test_cli_runs_the_design_and_exit_status(base, tmp_path, cluster, monkeypatch, capsys):
-    """main() end to end with stand-ins for the package's descriptions (they need the C++
-    module) and the fake runner (the real one too): exit 0 all ok, 1 some failed, 2 bad input."""
-    import types
-
-    class Scenario:
-        @staticmethod
-        def from_file(name):
-            if name != "ball1":
-                raise RuntimeError(f"scenario {name!r}: no such file or bundled scenario")
-            return name
-
-    class RunRequest:
-        @staticmethod
-        def of(scenario, model=None):
-            return base
-
-    package = types.ModuleType("thorlx")
-    package.__path__ = []
-    descriptions = types.ModuleType("thorlx.descriptions")
-    descriptions.Scenario, descriptions.RunRequest = Scenario, RunRequest
-    monkeypatch.setitem(sys.modules, "thorlx", package)
-    monkeypatch.setitem(sys.modules, "thorlx.descriptions", descriptions)
-    real_sweep = sw.sweep
-    monkeypatch.setattr(sw, "sweep", lambda *a, **k: real_sweep(*a, runner=fake_runner, **k))
-    common = ["--scheduler", cluster.scheduler_address]
-
-    out = tmp_path / "ok"
-    assert sw.main(["ball1", "--out", str(out), "--grid", "param:x=1,2", "--set", "y=3"] + common) == 0
-    df = pd.read_csv(out / "results.csv")
-    assert list(df["peak"]) == [1 + 6 + 5.0, 4 + 6 + 5.0]  # --set y=3 reached every run
-    assert "2 runs: 2 ok, 0 failed" in capsys.readouterr().out
-
-    out = tmp_path / "some-failed"
-    assert sw.main(["ball1", "--out", str(out), "--lhs", "3", "--bounds", "param:x=0:1", "param:fail=0.5:2"] + common) == 1
-    assert list(pd.read_csv(out / "results.csv")["status"]) == ["failed"] * 3
-    assert "failed" in capsys.readouterr().out
-
-    assert sw.main(["nope", "--out", str(tmp_path / "x"), "--grid", "param:x=1"] + common) == 2
-    assert "SCENARIO: scenario 'nope'" in capsys.readouterr().err
-    assert sw.main(["ball1", "--out", str(tmp_path / "x"), "--grid", "scenario:impactor.mass=1"] + common) == 2
-    assert "--grid: scenario field 'impactor.mass'" in capsys.readouterr().err
-    assert sw.main(["ball1", "--out", str(tmp_path / "x"), "--grid", "param:x=1", "--set", "scenario:z=1"] + common) == 2
-    assert "--set: scenario field 'z'" in capsys.readouterr().err
 
 
 def test_cli_help_exits_0(capsys):

@@ -12,6 +12,7 @@ list(APPEND THORLX_SOURCES
   src/sim/scenario_file.cpp
   src/sim/channel_table.cpp
   src/sim/simulation.cpp
+  src/sim/run_outputs.cpp
   src/sim/dense_output.cpp
   src/sim/sensor_dynamics.cpp
   src/sim/synthetic_measurement.cpp

@@ -1,0 +1,94 @@
+#include "thorlx/run_outputs.h"
+
+#include <nlohmann/json.hpp>
+
+#include "thorlx/compare/injury_criteria.h"
+#include "thorlx/error.h"
+#include "thorlx/io/channel_csv.h"
+#include "thorlx/io/iso_mme.h"
+
+namespace thorlx {
+
+using nlohmann::json;
+
+ChannelExtremes extremesOf(const ChannelSet& set, const Channel& c) {
+    ChannelExtremes e;
+    if (c.values.empty()) return e;
+    e.min = e.max = c.values[0];
+    e.t_min = e.t_max = set.timeAt(0);
+    for (std::size_t i = 1; i < c.values.size(); ++i) {
+        if (c.values[i] < e.min) e.min = c.values[i], e.t_min = set.timeAt(i);
+        if (c.values[i] > e.max) e.max = c.values[i], e.t_max = set.timeAt(i);
+    }
+    return e;
+}
+
+namespace {
+
+json summaryOf(const Scenario& sc, const RunResult& r, const ChannelSet& tibia_index, const RunOrigin& origin) {
+    json criteria = json::object();
+    for (const Channel& c : tibia_index.channels) {
+        const ChannelExtremes e = extremesOf(tibia_index, c);
+        criteria[c.iso_code] = {{"name", c.name}, {"max", e.max}, {"t_max_s", e.t_max}, {"cfc", c.cfc},
+                                {"critical_values", compare::TibiaIndexLimits{}.source}};
+    }
+    json ch = json::object();
+    for (std::size_t k = 0; k < r.channels.channels.size(); ++k) {
+        const Channel& c = r.channels.channels[k];
+        const ChannelExtremes e = extremesOf(r.channels, c);
+        ch[c.iso_code] = {{"name", c.name}, {"unit", c.unit}, {"quantity", r.channel_quantities[k]},
+                          {"min", e.min}, {"max", e.max}, {"t_min_s", e.t_min}, {"t_max_s", e.t_max}};
+    }
+    json overrides = json::object();
+    for (const auto& [path, value] : sc.leg.parameters) overrides[path] = value;
+    return {{"scenario", sc.name},
+            {"scenario_file", origin.scenario_file.empty() ? sc.file : origin.scenario_file},
+            {"model", origin.model_file.empty() ? sc.model_file : origin.model_file},
+            {"parameter_overrides", overrides},
+            {"writer", origin.writer},
+            {"completed", r.completed},
+            {"duration_s", sc.duration},
+            {"output_rate_hz", sc.output_rate},
+            {"solver", {{"integrator", sc.solver.integrator}, {"accuracy", sc.solver.accuracy},
+                        {"fixed_step_s", sc.solver.fixed_step}}},
+            {"wall_s", r.wall_s},
+            {"real_time_factor", r.wall_s / sc.duration},
+            {"steps", r.steps},
+            {"realizations", r.realizations},
+            {"energy_reference_J", r.energy_reference},
+            {"energy_error", r.energy_error},
+            {"warnings", r.warnings},
+            {"tibia_index", criteria},
+            {"channels", ch}};
+}
+
+}  // namespace
+
+void stageRunOutputs(const Scenario& sc, const RunResult& r, io::OutputFolder& out, const std::string& prefix,
+                     const RunOrigin& origin) {
+    if (!r.completed)
+        throw Error("scenario " + sc.name + ": the run did not complete (" + r.failure + "); it has no outputs to write");
+    const std::string scenario_file = origin.scenario_file.empty() ? sc.file : origin.scenario_file;
+    const std::string model_file = origin.model_file.empty() ? sc.model_file : origin.model_file;
+    io::IsoMmeHeader h;
+    h.test_number = sc.name;
+    h.title = sc.description;
+    h.data_source = "simulation";
+    h.fields.push_back({"Comments", "libthorlx " + origin.writer + ", scenario " + scenario_file + ", model " + model_file});
+    io::writeIsoMme(r.channels, out.stage(prefix + "iso-mme"), h);
+    io::writeChannelCsv(r.channels, out.stage(prefix + "channels.csv"));
+    const ChannelSet ti = compare::tibiaIndexChannels(r.channels);
+    if (!ti.channels.empty()) {
+        h.fields.push_back({"Comments", "Tibia Index from the load cells' Fz, Mx, My at CFC 600 (Euro NCAP protocol)"});
+        io::writeIsoMme(ti, out.stage(prefix + "criteria"), h);
+    }
+    out.write(prefix + "summary.json", summaryOf(sc, r, ti, origin).dump(2) + "\n");
+}
+
+void writeRunOutputs(const Scenario& sc, const RunResult& r, const std::string& dir, const RunOrigin& origin) {
+    io::OutputFolder folder(dir, origin.writer);
+    stageRunOutputs(sc, r, folder, "", origin);
+    folder.commit();
+}
+
+}  // namespace thorlx
