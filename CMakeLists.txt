@@ -30,6 +30,21 @@ if(THORLX_SIMBODY STREQUAL "release")
   # Installed libraries and tools find the cached Simbody, not Debian's binary of the same soname.
   set(CMAKE_INSTALL_RPATH_USE_LINK_PATH ON)
 endif()
+# A wheel (pyproject.toml) carries what Python needs at run time and nothing of the
+# build machine: the Release Simbody's libraries beside libthorlx, found by $ORIGIN
+# alone (no RUNPATH into ~/.cache), and no headers, CMake or pkg-config files.
+option(THORLX_BUNDLE_SIMBODY "Install the Release Simbody's libraries beside libthorlx (for a wheel)" OFF)
+option(THORLX_INSTALL_DEVELOPMENT "Install the headers and the CMake and pkg-config package files" ON)
+if(THORLX_BUNDLE_SIMBODY)
+  if(NOT THORLX_SIMBODY STREQUAL "release")
+    message(FATAL_ERROR "THORLX_BUNDLE_SIMBODY=ON bundles the Release Simbody; THORLX_SIMBODY is '${THORLX_SIMBODY}'")
+  endif()
+  set(CMAKE_INSTALL_RPATH_USE_LINK_PATH OFF)
+endif()
+set(THORLX_NAMELINK "")  # the unversioned libNAME.so link is for linkers: a development file
+if(NOT THORLX_INSTALL_DEVELOPMENT)
+  set(THORLX_NAMELINK NAMELINK_SKIP)
+endif()
 
 include(GNUInstallDirs)
 # Relocatable install: installed tools and libraries find libthorlx beside them
@@ -37,6 +52,11 @@ include(GNUInstallDirs)
 file(RELATIVE_PATH THORLX_BIN_TO_LIB "${CMAKE_INSTALL_FULL_BINDIR}" "${CMAKE_INSTALL_FULL_LIBDIR}")
 set(CMAKE_INSTALL_RPATH "$ORIGIN/${THORLX_BIN_TO_LIB};$ORIGIN")
 include(cmake/ThorlxDependencies.cmake)
+if(THORLX_BUNDLE_SIMBODY)
+  foreach(lib SimTKcommon SimTKmath SimTKsimbody)
+    install(FILES "$<TARGET_SONAME_FILE:${lib}>" DESTINATION ${CMAKE_INSTALL_LIBDIR})  # the file its soname names
+  endforeach()
+endif()
 
 option(THORLX_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(THORLX_BUILD_APPS "Build the command-line tools" ON)
@@ -95,23 +115,25 @@ if(THORLX_FUZZ)
 endif()
 
 # --- install: CMake package + pkg-config -----------------------------------
-include(CMakePackageConfigHelpers)
-configure_package_config_file(cmake/thorlxConfig.cmake.in
-  "${PROJECT_BINARY_DIR}/thorlxConfig.cmake"
-  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/thorlx
-  PATH_VARS CMAKE_INSTALL_DATADIR)
-write_basic_package_version_file("${PROJECT_BINARY_DIR}/thorlxConfigVersion.cmake"
-  COMPATIBILITY SameMinorVersion)
-install(FILES "${PROJECT_BINARY_DIR}/thorlxConfig.cmake" "${PROJECT_BINARY_DIR}/thorlxConfigVersion.cmake"
-  cmake/thorlxEffectPlugin.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/thorlx)
-install(EXPORT thorlxTargets NAMESPACE thorlx:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/thorlx)
-# pkg-config users get the same Simbody and NDEBUG setting as the library.
-if(THORLX_SIMBODY STREQUAL "release")
-  set(THORLX_PC_NDEBUG "-DNDEBUG")
-  set(THORLX_PC_SIMBODY_LIBS "-L${THORLX_SIMBODY_PREFIX}/lib -Wl,-rpath,${THORLX_SIMBODY_PREFIX}/lib")
+if(THORLX_INSTALL_DEVELOPMENT)
+  include(CMakePackageConfigHelpers)
+  configure_package_config_file(cmake/thorlxConfig.cmake.in
+    "${PROJECT_BINARY_DIR}/thorlxConfig.cmake"
+    INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/thorlx
+    PATH_VARS CMAKE_INSTALL_DATADIR)
+  write_basic_package_version_file("${PROJECT_BINARY_DIR}/thorlxConfigVersion.cmake"
+    COMPATIBILITY SameMinorVersion)
+  install(FILES "${PROJECT_BINARY_DIR}/thorlxConfig.cmake" "${PROJECT_BINARY_DIR}/thorlxConfigVersion.cmake"
+    cmake/thorlxEffectPlugin.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/thorlx)
+  install(EXPORT thorlxTargets NAMESPACE thorlx:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/thorlx)
+  # pkg-config users get the same Simbody and NDEBUG setting as the library.
+  if(THORLX_SIMBODY STREQUAL "release")
+    set(THORLX_PC_NDEBUG "-DNDEBUG")
+    set(THORLX_PC_SIMBODY_LIBS "-L${THORLX_SIMBODY_PREFIX}/lib -Wl,-rpath,${THORLX_SIMBODY_PREFIX}/lib")
+  endif()
+  # prefix relative to the .pc file (${pcfiledir}): the package works wherever it is moved.
+  file(RELATIVE_PATH THORLX_PC_TO_PREFIX "${CMAKE_INSTALL_FULL_LIBDIR}/pkgconfig" "${CMAKE_INSTALL_PREFIX}")
+  configure_file(cmake/thorlx.pc.in "${PROJECT_BINARY_DIR}/thorlx.pc" @ONLY)
+  install(FILES "${PROJECT_BINARY_DIR}/thorlx.pc" DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 endif()
-# prefix relative to the .pc file (${pcfiledir}): the package works wherever it is moved.
-file(RELATIVE_PATH THORLX_PC_TO_PREFIX "${CMAKE_INSTALL_FULL_LIBDIR}/pkgconfig" "${CMAKE_INSTALL_PREFIX}")
-configure_file(cmake/thorlx.pc.in "${PROJECT_BINARY_DIR}/thorlx.pc" @ONLY)
-install(FILES "${PROJECT_BINARY_DIR}/thorlx.pc" DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 install(DIRECTORY models data DESTINATION ${CMAKE_INSTALL_DATADIR}/thorlx)

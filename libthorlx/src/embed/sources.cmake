@@ -21,7 +21,7 @@ set_target_properties(thorlx_plugin PROPERTIES
   INSTALL_RPATH "$ORIGIN" LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/embed/thorlx_plugin.map)
 target_link_options(thorlx_plugin PRIVATE -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/src/embed/thorlx_plugin.map)
 install(TARGETS thorlx_plugin EXPORT thorlxTargets
-  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ${THORLX_NAMELINK}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
