@@ -141,3 +141,51 @@ def test_cli_unknown_scenario_exits_2_listing_the_bundled_ones(tmp_path):
     p = sweep_cli("bal1", "--out", tmp_path / "o", "--grid", "scenario:impactor.speed_m_s=4")
     assert p.returncode == 2
     assert "thorlx-sweep: SCENARIO" in p.stderr and "ball1" in p.stderr
+
+
+def test_cli_sweep_on_a_scheduler_and_workers_started_apart(tmp_path):
+    """A cluster as a batch system makes one (dask-jobqueue starts the same commands on
+    nodes): a scheduler process and a worker process of its own, found through a scheduler
+    file, the sweep a client of it. Loopback only."""
+    import time
+
+    sched_file = tmp_path / "scheduler.json"
+    env = dict(os.environ)
+    common = ["--no-dashboard", "--host", "127.0.0.1"]
+    scheduler = subprocess.Popen([sys.executable, "-m", "distributed.cli.dask_scheduler", "--port", "0",
+                                  "--scheduler-file", str(sched_file), *common],
+                                 stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=env)
+    workers = None
+    try:
+        deadline = time.monotonic() + 60
+        while not sched_file.exists() and time.monotonic() < deadline:
+            time.sleep(0.1)
+        address = json.loads(sched_file.read_text())["address"]
+        workers = subprocess.Popen([sys.executable, "-m", "distributed.cli.dask_worker", "--scheduler-file",
+                                    str(sched_file), "--nworkers", "2", "--nthreads", "1", *common],
+                                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=env)
+        import distributed
+        with distributed.Client(address, timeout=60) as client:
+            client.wait_for_workers(2, timeout=60)
+            worker_pids = set(client.run(os.getpid).values())
+
+        out = tmp_path / "sweep"
+        p = sweep_cli("ball1", "--out", out, "--scheduler", address, "--channels", "--grid",
+                      "scenario:impactor.speed_m_s=4.5,5.5", "scenario:impactor.direction[0]=0,0.0875")
+        assert p.returncode == 0, p.stderr
+        assert f"runs to do on {address}" in p.stderr
+        journal = [json.loads(line) for line in (out / "journal.jsonl").read_text().splitlines()]
+        assert len(journal) == 4 and {row["pid"] for row in journal} <= worker_pids  # the workers ran them
+        df = pd.read_csv(out / "results.csv")
+        for key, speed, tilt in zip(df["run_key"], df["scenario:impactor.speed_m_s"],
+                                    df["scenario:impactor.direction[0]"]):
+            local = thorlx.run(thorlx.RunRequest.of("ball1").with_fields(
+                {"impactor.speed_m_s": speed, "impactor.direction[0]": tilt}))
+            summary = json.loads((out / "runs" / key / "summary.json").read_text())
+            assert summary["tibia_index"] and \
+                {c: v["max"] for c, v in summary["tibia_index"].items()} == local.tibia_index
+    finally:
+        for proc in (workers, scheduler):
+            if proc is not None:
+                proc.terminate()
+                proc.wait(30)
