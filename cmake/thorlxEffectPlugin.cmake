@@ -4,7 +4,7 @@
 #   thorlx_add_effect_plugin(my_effects my_effects.cpp)
 # gives libmy_effects.so, which a model file names with
 #   <thorlx:plugin name="my_effects" library="my_effects" .../>
-# (found through $THORLX_PLUGIN_PATH, the model file's directory, or a path).
+# (found through $THORLX_EFFECT_PLUGIN_PATH, the model file's directory, or a path).
 # Only the two entry points THORLX_EFFECT_PLUGIN defines are exported.
 function(thorlx_add_effect_plugin name)
   add_library(${name} MODULE ${ARGN})

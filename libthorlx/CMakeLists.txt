@@ -39,7 +39,7 @@ file(RELATIVE_PATH THORLX_LIB_TO_DATA "${CMAKE_INSTALL_FULL_LIBDIR}" "${CMAKE_IN
 target_compile_definitions(thorlx PRIVATE THORLX_DATA_DIR="${THORLX_SOURCE_DATA_DIR}"
                                          THORLX_BUILD_LIBRARY_DIR="${CMAKE_CURRENT_BINARY_DIR}"
                                          THORLX_LIB_TO_DATA="${THORLX_LIB_TO_DATA}"
-                                         THORLX_PLUGIN_BUILD_DIR="${PROJECT_BINARY_DIR}/plugins")
+                                         THORLX_EFFECT_PLUGIN_BUILD_DIR="${PROJECT_BINARY_DIR}/effect_plugins")
 target_link_libraries(thorlx PRIVATE ${CMAKE_DL_LIBS})
 
 install(TARGETS thorlx EXPORT thorlxTargets
@@ -50,4 +50,4 @@ if(THORLX_INSTALL_DEVELOPMENT)
   install(DIRECTORY include/thorlx DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endif()
 
-add_subdirectory(plugins)
+add_subdirectory(effect_plugins)

@@ -35,9 +35,9 @@
 
 #include "common/command_line.h"
 #include "thorlx/calibrate/calibrator.h"
-#include "thorlx/calibrate/measured_test.h"
+#include "thorlx/calibrate/crash_test_residual.h"
+#include "thorlx/calibrate/measured_crash_test.h"
 #include "thorlx/calibrate/model_file_writer.h"
-#include "thorlx/calibrate/test_residual.h"
 #include "thorlx/channel_table.h"
 #include "thorlx/compare/channel_matching.h"
 #include "thorlx/compare/comparison_json.h"
@@ -58,10 +58,10 @@ namespace {
 std::atomic<bool> g_stop{false};
 void onSigint(int) { g_stop = true; }
 
-compare::Comparison compareAll(const std::vector<std::unique_ptr<calibrate::TestResidual>>& tests,
+compare::Comparison compareAll(const std::vector<std::unique_ptr<calibrate::CrashTestResidual>>& tests,
                                const std::vector<std::vector<double>>& values_per_test) {
     compare::Comparison c;
-    std::vector<std::future<compare::TestComparison>> jobs;
+    std::vector<std::future<compare::CrashTestComparison>> jobs;
     for (std::size_t k = 0; k < tests.size(); ++k)
         jobs.push_back(std::async(std::launch::async, [&, k] { return tests[k]->compareAt(values_per_test[k]); }));
     for (auto& j : jobs) c.tests.push_back(j.get());
@@ -83,8 +83,8 @@ void writeReports(const compare::Comparison& c, io::OutputFolder& folder, const 
 compare::Comparison combinedReport(const compare::Comparison& before, const compare::Comparison& after,
                                    std::vector<compare::Comparison::ProgressPoint> progress) {
     compare::Comparison c = after;
-    for (compare::TestComparison& t : c.tests) {
-        const compare::TestComparison* bt = nullptr;
+    for (compare::CrashTestComparison& t : c.tests) {
+        const compare::CrashTestComparison* bt = nullptr;
         for (const auto& x : before.tests)
             if (x.test == t.test) bt = &x;
         for (compare::ChannelComparison& ch : t.channels) {
@@ -141,7 +141,7 @@ int main(int argc, char** argv) {
     bool lcm = false;
     std::vector<std::string> measurement_dirs, param_paths;
     std::map<std::string, std::pair<double, double>> bounds;
-    calibrate::TestResidualOptions tro;
+    calibrate::CrashTestResidualOptions tro;
     calibrate::CalibrationOptions co;
     // A failure once the inputs are read is the run's (exit 1), before it the input's (2).
     return cli::runTool("thorlx-calibrate", [&](bool& inputs_read) -> int {
@@ -219,10 +219,10 @@ int main(int argc, char** argv) {
         const std::vector<calibrate::CalibrationParameter> params = calibrate::makeParameters(model, param_paths, bounds);
         const ChannelTable table = readChannelTable(defaultChannelTablePath());
 
-        std::vector<std::unique_ptr<calibrate::TestResidual>> tests;
-        for (calibrate::MeasuredTest& t : calibrate::readMeasuredTests(measurement_dirs, scenario_dir, model_path)) {
+        std::vector<std::unique_ptr<calibrate::CrashTestResidual>> tests;
+        for (calibrate::MeasuredCrashTest& t : calibrate::readMeasuredCrashTests(measurement_dirs, scenario_dir, model_path)) {
             std::fprintf(stderr, "baseline %s ...\n", t.scenario.name.c_str());
-            tests.push_back(std::make_unique<calibrate::TestResidual>(model, t.scenario, std::move(t.measurement), params,
+            tests.push_back(std::make_unique<calibrate::CrashTestResidual>(model, t.scenario, std::move(t.measurement), params,
                                                                       table, tro));
         }
         // A weight on a code no test measures is a typo, not a channel to ignore.

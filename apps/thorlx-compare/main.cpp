@@ -35,13 +35,13 @@
 #include "thorlx/compare/channel_map.h"
 #include "thorlx/compare/comparison.h"
 #include "thorlx/compare/comparison_json.h"
+#include "thorlx/compare/crash_test_comparison.h"
 #include "thorlx/compare/html_report.h"
 #include "thorlx/compare/injury_criteria.h"
 #include "thorlx/compare/measurement_set.h"
 #include "thorlx/compare/plain_csv.h"
 #include "thorlx/compare/processed_curves.h"
 #include "thorlx/compare/simulation_data.h"
-#include "thorlx/compare/test_comparison.h"
 #include "thorlx/compare/totals.h"
 #include "thorlx/error.h"
 #include "thorlx/io/iso_mme.h"
@@ -317,7 +317,7 @@ int runComparison(const Args& a) {
     auto compareOne = [&](const cmp::SimulationData& sim) {
         const fs::path mdir = fs::path(a.measurements) / sim.name;
         const cmp::MeasurementSet m = cmp::readMeasurementSet(mdir.string(), map ? &*map : nullptr);
-        cmp::TestComparison t = cmp::compareTest(m, sim, opt);
+        cmp::CrashTestComparison t = cmp::compareCrashTest(m, sim, opt);
         // The Tibia Index of both sides, each on its own clock (the measurement's, the run's),
         // the model's at the measurement's filter class (CFC 600 unless its data are coarser).
         thorlx::ChannelSet measured_ti = cmp::measuredTibiaIndexChannels(m);

@@ -23,14 +23,14 @@
 
 #include "common/command_line.h"
 #include "thorlx/calibrate/calibration_parameter.h"
-#include "thorlx/calibrate/measured_test.h"
+#include "thorlx/calibrate/measured_crash_test.h"
 #include "thorlx/calibrate/model_file_writer.h"
 #include "thorlx/channel_table.h"
 #include "thorlx/compare/comparison_json.h"
 #include "thorlx/compare/html_report.h"
-#include "thorlx/diagnose/diagnosis_report.h"
 #include "thorlx/compare/measurement_set.h"
 #include "thorlx/diagnose/diagnosis.h"
+#include "thorlx/diagnose/diagnosis_report.h"
 #include "thorlx/error.h"
 #include "thorlx/io/output_folder.h"
 #include "thorlx/scenario.h"
@@ -89,7 +89,7 @@ int main(int argc, char** argv) {
         if (model_path.empty() || out.empty() || dirs.empty()) throw Error("need --model, --measurements and --out (see --help)");
         const ModelDescription model = readModelFile(model_path);
         const ChannelTable table = readChannelTable(defaultChannelTablePath());
-        const std::vector<diagnose::DiagnosisTest> tests = calibrate::readMeasuredTests(dirs, scenario_dir, model_path);
+        const std::vector<calibrate::MeasuredCrashTest> tests = calibrate::readMeasuredCrashTests(dirs, scenario_dir, model_path);
         std::stringstream ss(base);
         for (std::string n; std::getline(ss, n, ',');) o.base_parameters.push_back(n);
         (void)calibrate::makeParameters(model, o.base_parameters, {}, "--base");  // a typo is bad input (exit 2)

@@ -24,6 +24,6 @@ bool runningFromBuildTree() {
 
 fs::path installedDataDirectory() { return (libraryDirectory() / THORLX_LIB_TO_DATA).lexically_normal(); }
 
-fs::path installedPluginDirectory() { return libraryDirectory() / "thorlx" / "plugins"; }
+fs::path installedEffectPluginDirectory() { return libraryDirectory() / "thorlx" / "effect_plugins"; }
 
 }  // namespace thorlx::install

@@ -17,14 +17,14 @@
 
 #include "thorlx/calibrate/calibration_parameter.h"
 #include "thorlx/calibrate/calibrator.h"
-#include "thorlx/calibrate/measured_test.h"
-#include "thorlx/calibrate/test_residual.h"
+#include "thorlx/calibrate/crash_test_residual.h"
+#include "thorlx/calibrate/measured_crash_test.h"
 #include "thorlx/channel_table.h"
+#include "thorlx/compare/crash_test_comparison.h"
 #include "thorlx/compare/html_report.h"
 #include "thorlx/compare/injury_criteria.h"
 #include "thorlx/compare/measurement_set.h"
 #include "thorlx/compare/simulation_data.h"
-#include "thorlx/compare/test_comparison.h"
 #include "thorlx/compare/totals.h"
 #include "thorlx/diagnose/candidate_effect.h"
 #include "thorlx/diagnose/diagnosis.h"
@@ -134,11 +134,11 @@ py::dict compareWithMeasurement(const std::string& scenario_path, const std::str
         const thorlx::RunResult r = thorlx::runScenario(sc, channelTable());
         if (!r.completed) throw thorlx::Error("scenario '" + sc.name + "': the run failed: " + r.failure);
         const thorlx::compare::MeasurementSet m = thorlx::compare::readMeasurementSet(measurement_dir);
-        c.tests.push_back(thorlx::compare::compareTest(m, thorlx::compare::simulationFromRun(sc.name, sc.file, r)));
+        c.tests.push_back(thorlx::compare::compareCrashTest(m, thorlx::compare::simulationFromRun(sc.name, sc.file, r)));
         thorlx::compare::computeTotals(c);
         if (!report_path.empty()) thorlx::compare::writeHtmlReport(c, report_path);
     }
-    const thorlx::compare::TestComparison& t = c.tests.front();
+    const thorlx::compare::CrashTestComparison& t = c.tests.front();
     py::list channels, criteria;
     for (const auto& ch : t.channels)
         channels.append(py::dict(py::arg("code") = ch.iso_code, py::arg("name") = ch.name, py::arg("unit") = ch.unit,
@@ -172,10 +172,10 @@ py::dict calibrateModel(const std::string& model_path, const std::vector<std::st
         py::gil_scoped_release release;
         const thorlx::ModelDescription model = thorlx::readModelFile(model_path);
         const auto params = thorlx::calibrate::makeParameters(model, paths, {});
-        std::vector<std::unique_ptr<thorlx::calibrate::TestResidual>> tests;
-        for (auto& t : thorlx::calibrate::readMeasuredTests(
+        std::vector<std::unique_ptr<thorlx::calibrate::CrashTestResidual>> tests;
+        for (auto& t : thorlx::calibrate::readMeasuredCrashTests(
                  measurement_dirs, scenario_dir.empty() ? thorlx::dataRoot() + "/data/scenarios" : scenario_dir, model_path))
-            tests.push_back(std::make_unique<thorlx::calibrate::TestResidual>(model, t.scenario, std::move(t.measurement),
+            tests.push_back(std::make_unique<thorlx::calibrate::CrashTestResidual>(model, t.scenario, std::move(t.measurement),
                                                                               params, channelTable()));
         std::vector<const thorlx::calibrate::ResidualBlock*> blocks;
         for (const auto& t : tests) blocks.push_back(t.get());
@@ -197,7 +197,7 @@ py::dict diagnoseModel(const std::string& model_path, const std::vector<std::str
     {
         py::gil_scoped_release release;
         const thorlx::ModelDescription model = thorlx::readModelFile(model_path);
-        const auto tests = thorlx::calibrate::readMeasuredTests(
+        const auto tests = thorlx::calibrate::readMeasuredCrashTests(
             measurement_dirs, scenario_dir.empty() ? thorlx::dataRoot() + "/data/scenarios" : scenario_dir, model_path);
         thorlx::diagnose::DiagnosisOptions o;
         o.base_parameters = base.empty() ? thorlx::diagnose::defaultBaseParameters() : std::move(base);

@@ -11,8 +11,8 @@
 #include <gtest/gtest.h>
 
 #include "thorlx/calibrate/calibrator.h"
+#include "thorlx/calibrate/crash_test_residual.h"
 #include "thorlx/calibrate/model_file_writer.h"
-#include "thorlx/calibrate/test_residual.h"
 #include "thorlx/compare/measurement_set.h"
 #include "thorlx/error.h"
 #include "thorlx/io/iso_mme.h"
@@ -105,10 +105,10 @@ TEST(Calibrator, FitsTheHiddenAchillesHysteresisFromZero) {
     const ChannelTable table = readChannelTable(src + "/data/channels/thorlx_channels.csv");
     const auto params = makeParameters(m, {"achilles_cable.hysteresis_force"}, {{"achilles_cable.hysteresis_force", {0, 1000}}});
     EXPECT_EQ(params[0].scale, 1000);
-    std::vector<std::unique_ptr<TestResidual>> tests;
+    std::vector<std::unique_ptr<CrashTestResidual>> tests;
     std::vector<const ResidualBlock*> blocks;
     for (const char* t : {"achilles1", "achilles2"}) {
-        tests.push_back(std::make_unique<TestResidual>(m, readScenarioFile(src + "/data/scenarios/" + std::string(t) + ".json"),
+        tests.push_back(std::make_unique<CrashTestResidual>(m, readScenarioFile(src + "/data/scenarios/" + std::string(t) + ".json"),
                                                        compare::readMeasurementSet(src + "/data/measurements/" + t), params,
                                                        table));
         blocks.push_back(tests.back().get());
@@ -221,7 +221,7 @@ TEST(ModelFileWriter, AppendsAddedElementsAtTheirFittedValues) {
     EXPECT_THROW(writeModelFileWithUpdates(in, {}, out, {fe}), Error);
 }
 
-TEST(TestResidual, ATestWithNoChannelInCommonIsAClearError) {
+TEST(CrashTestResidual, ATestWithNoChannelInCommonIsAClearError) {
     const std::string src = THORLX_SOURCE_DIR;
     const ModelDescription m = readModelFile(src + "/models/thorlx_left.urdf");
     const ChannelTable table = readChannelTable(src + "/data/channels/thorlx_channels.csv");
@@ -235,7 +235,7 @@ TEST(TestResidual, ATestWithNoChannelInCommonIsAClearError) {
     std::filesystem::remove_all(dir.parent_path());
     io::writeIsoMme(foreign, dir.string(), {});
     try {
-        calibrate::TestResidual tr(m, readScenarioFile(src + "/data/scenarios/heel1.json"),
+        calibrate::CrashTestResidual tr(m, readScenarioFile(src + "/data/scenarios/heel1.json"),
                                    compare::readMeasurementSet(dir.string()), makeParameters(m, {"tibia_compliance_spring.K0"}),
                                    table);
         FAIL() << "expected an error";
@@ -250,12 +250,12 @@ TEST(TestResidual, ATestWithNoChannelInCommonIsAClearError) {
 // Prepared once, evaluated many: the residual from the kept measured side equals, bit for
 // bit, the one a full comparison of both sides gives, at other parameter values and with
 // another configuration of the same test (a candidate effect switched on).
-TEST(TestResidual, ThePreparedResidualIsExactlyThatOfAFullComparison) {
+TEST(CrashTestResidual, ThePreparedResidualIsExactlyThatOfAFullComparison) {
     const std::string src = THORLX_SOURCE_DIR;
     const ModelDescription m = readModelFile(src + "/models/thorlx_left.urdf");
     const ChannelTable table = readChannelTable(src + "/data/channels/thorlx_channels.csv");
     for (const char* test : {"heel1", "ball3"}) {
-        const calibrate::TestResidual tr(m, readScenarioFile(src + "/data/scenarios/" + std::string(test) + ".json"),
+        const calibrate::CrashTestResidual tr(m, readScenarioFile(src + "/data/scenarios/" + std::string(test) + ".json"),
                                          compare::readMeasurementSet(src + "/data/measurements/" + test),
                                          makeParameters(m, {"heel_pad.stiffness", "ankle_dorsi_soft_stop.moment_scale"}), table);
         ASSERT_GT(tr.size(), 1000);

@@ -12,7 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "thorlx/calibrate/calibrator.h"
-#include "thorlx/calibrate/test_residual.h"
+#include "thorlx/calibrate/crash_test_residual.h"
 #include "thorlx/compare/measurement_set.h"
 #include "thorlx/io/iso_mme.h"
 #include "thorlx/simulation.h"
@@ -41,8 +41,8 @@ TEST(CalibrationRecovery, NinePerturbedParametersComeBack) {
         if (std::abs(f) < 0.1) f = f < 0 ? -0.1 : 0.1;  // a real perturbation, not a rounding
         truth.push_back(p.start * (1 + f));
     }
-    const calibrate::TestResidualOptions tro;  // the loop's fixed-step solver
-    std::vector<std::unique_ptr<calibrate::TestResidual>> tests;
+    const calibrate::CrashTestResidualOptions tro;  // the loop's fixed-step solver
+    std::vector<std::unique_ptr<calibrate::CrashTestResidual>> tests;
     const auto dir = std::filesystem::temp_directory_path() / "thorlx_recovery_test";
     std::filesystem::remove_all(dir);
     int k = 0;
@@ -59,7 +59,7 @@ TEST(CalibrationRecovery, NinePerturbedParametersComeBack) {
         h.test_number = name;
         io::writeIsoMme(synthesizeMeasurement(r.channels, so), (dir / name).string(), h);
         sc.leg.parameters.clear();
-        tests.push_back(std::make_unique<calibrate::TestResidual>(
+        tests.push_back(std::make_unique<calibrate::CrashTestResidual>(
             model, sc, compare::readMeasurementSet((dir / name).string()), params, table, tro));
     }
     std::vector<const calibrate::ResidualBlock*> blocks;

@@ -190,7 +190,7 @@ EnergyCurves makeEnergy(std::size_t n) {
 /// the second with one good channel, no residuals and no energy ledger.
 Comparison makeComparison() {
     Comparison c;
-    TestComparison a;
+    CrashTestComparison a;
     a.test = kTestName;
     a.measurement = "data/measurements/heel1/heel1.mme";
     a.simulation = "data/scenarios/heel1.json";
@@ -209,7 +209,7 @@ Comparison makeComparison() {
     a.energy = makeEnergy(f.test.size());
     a.iso_total = (f.iso.overall + m.iso.overall) / 2;
     a.cora_total = (f.cora.overall + m.cora.overall) / 2;
-    TestComparison b;
+    CrashTestComparison b;
     b.test = "ball1";
     ChannelComparison g = makeChannel("Impactor acceleration", "S0SLED000000ACXD", "m/s²", -700, 1.02, 0.0, 0.0);
     b.channels = {g};

@@ -10,10 +10,10 @@
 
 #include "thorlx/channel_table.h"
 #include "thorlx/compare/channel_matching.h"
+#include "thorlx/compare/crash_test_comparison.h"
 #include "thorlx/compare/injury_criteria.h"
 #include "thorlx/compare/measurement_set.h"
 #include "thorlx/compare/simulation_data.h"
-#include "thorlx/compare/test_comparison.h"
 #include "thorlx/error.h"
 #include "thorlx/scenario.h"
 #include "thorlx/simulation.h"
@@ -114,7 +114,7 @@ TEST(InjuryCriteria, OnBall1MatchTheMeasurementSet) {
     const Scenario sc = readScenarioFile(src + "/data/scenarios/ball1.json");
     const RunResult run = runScenario(sc, table);
     const MeasurementSet m = readMeasurementSet(src + "/data/measurements/ball1");
-    const TestComparison tc = compareTest(m, simulationFromRun("ball1", sc.file, run));
+    const CrashTestComparison tc = compareCrashTest(m, simulationFromRun("ball1", sc.file, run));
     const CriterionComparison& ti = byId(tc.criteria, "tibia_index_lower");
     ASSERT_TRUE(ti.available) << ti.note;
     EXPECT_EQ(ti.cfc, 60);

@@ -7,8 +7,8 @@
 #include <cmath>
 
 #include "compare_test_support.h"
+#include "thorlx/compare/crash_test_comparison.h"
 #include "thorlx/compare/processing.h"
-#include "thorlx/compare/test_comparison.h"
 #include "thorlx/compare/time_zero.h"
 #include "thorlx/signal/cfc_filter.h"
 
@@ -119,7 +119,7 @@ TEST(Processing, AMeasurementAlreadyAtCfc60IsNotFilteredTwice) {
     Channel s = channel("11TIBILELOTHFOZ0", "N", n, 0, 1e-4, raw, 600);
     CompareOptions o;
     o.t0 = 0;
-    const TestComparison tc = compareTest(set({m}), simulation({s}, {"lower_load_cell.Fz"}), o);
+    const CrashTestComparison tc = compareCrashTest(set({m}), simulation({s}, {"lower_load_cell.Fz"}), o);
     ASSERT_EQ(tc.channels.size(), 1u);
     const ChannelComparison& c = tc.channels[0];
     EXPECT_EQ(c.cfc, 60);
@@ -145,7 +145,7 @@ TEST(Processing, AnUnfilteredMeasurementIsFilteredWithTheTableClass) {
     Channel s = channel("11TIBILELOTHFOZ0", "N", n, 0, 1e-4, [](double t) { return pulse(t); }, 60);
     CompareOptions o;
     o.t0 = 0;
-    const TestComparison tc = compareTest(set({m}), simulation({s}, {"lower_load_cell.Fz"}), o);
+    const CrashTestComparison tc = compareCrashTest(set({m}), simulation({s}, {"lower_load_cell.Fz"}), o);
     const ChannelComparison& c = tc.channels.at(0);
     EXPECT_EQ(c.cfc, 60);
     EXPECT_TRUE(c.test_filtered);
@@ -160,7 +160,7 @@ TEST(Processing, ResamplesA20kHzMeasurementOntoThe10kHzBase) {
     CompareOptions o;
     o.t0 = 0;
     o.cfc = 0;
-    const ChannelComparison c = compareTest(set({m}), simulation({s}, {"q"}), o).channels.at(0);
+    const ChannelComparison c = compareCrashTest(set({m}), simulation({s}, {"q"}), o).channels.at(0);
     EXPECT_DOUBLE_EQ(c.dt, 1e-4);
     EXPECT_EQ(c.t0, 0.0);
     ASSERT_EQ(c.test.size(), 601u);  // the overlap: 0 .. 60 ms
@@ -173,7 +173,7 @@ TEST(Processing, A20kHzMeasurementIsFilteredAtItsOwnRateBeforeResampling) {
     Channel s = channel("11TIBILELOTHFOZ0", "N", 1200, 0, 1e-4, [](double t) { return pulse(t); }, 180);
     CompareOptions o;
     o.t0 = 0;
-    const ChannelComparison c = compareTest(set({m}), simulation({s}, {"q"}), o).channels.at(0);
+    const ChannelComparison c = compareCrashTest(set({m}), simulation({s}, {"q"}), o).channels.at(0);
     EXPECT_EQ(c.cfc, 180);
     const std::vector<double> at20 = signal::filterCfc(sampled(0, 5e-5, 2400, raw), 5e-5, 180);
     ASSERT_EQ(c.test.size(), 1200u);
@@ -188,7 +188,7 @@ TEST(Processing, ResamplesFromAShiftedBaseOverTheOverlap) {
     CompareOptions o;
     o.t0 = 0;
     o.cfc = 0;
-    const ChannelComparison c = compareTest(set({m}), simulation({s}, {"q"}), o).channels.at(0);
+    const ChannelComparison c = compareCrashTest(set({m}), simulation({s}, {"q"}), o).channels.at(0);
     // The common base: grid times k*0.1 ms inside [0, t0 + 849*0.1 ms = 79.93 ms].
     EXPECT_EQ(c.t0, 0.0);
     EXPECT_EQ(c.test.size(), 800u);  // 0 .. 79.9 ms
@@ -202,7 +202,7 @@ TEST(Processing, CurvesThatDoNotOverlapAreAnErrorNamingTheChannelAndT0) {
     Channel s = channel("11TIBILELOTHFOZ0", "N", 100, 0, 1e-4, [](double t) { return pulse(t); }, 0);
     CompareOptions o;
     o.t0 = 1.0;  // the measurement is compared at t - 1 s: no overlap
-    const std::string e = errorOf([&] { compareTest(set({m}), simulation({s}, {"q"}), o); });
+    const std::string e = errorOf([&] { compareCrashTest(set({m}), simulation({s}, {"q"}), o); });
     EXPECT_HAS(e, "mem/11TIBILELOTHFOZ0");
     EXPECT_HAS(e, "--t0");
 }
@@ -227,8 +227,8 @@ TEST(TimeZero, MeasurementIsShiftedSoThatTheImpactorOnsetsCoincide) {
     Channel sf = channel("11TIBILELOTHFOZ0", "N", 1200, 0, 1e-4, force, 0);
     CompareOptions o;
     o.cfc = 0;
-    const TestComparison tc =
-        compareTest(set({mf, mi}), simulation({sf, si}, {"lower_load_cell.Fz", "impactor.acceleration"}), o);
+    const CrashTestComparison tc =
+        compareCrashTest(set({mf, mi}), simulation({sf, si}, {"lower_load_cell.Fz", "impactor.acceleration"}), o);
     EXPECT_EQ(tc.time_zero_method, "onset");
     EXPECT_EQ(tc.onset_channel, "D0IMPA000000ACX0");  // the impactor, although the force is larger
     EXPECT_NEAR(tc.time_shift, lead, 2e-6);
@@ -245,7 +245,7 @@ TEST(TimeZero, WithoutAnImpactorTheLargestForceChannelIsUsed) {
     Channel sm = channel("11TIBILELOTHMOY0", "Nm", 1200, 0, 1e-4, [](double t) { return 50 * pulse(t); }, 0);
     CompareOptions o;
     o.cfc = 0;
-    const TestComparison tc = compareTest(set({small, big, moment}), simulation({sx, sz, sm}, {"a", "b", "c"}), o);
+    const CrashTestComparison tc = compareCrashTest(set({small, big, moment}), simulation({sx, sz, sm}, {"a", "b", "c"}), o);
     EXPECT_EQ(tc.onset_channel, "11TIBILELOTHFOZ0");
     EXPECT_NEAR(tc.time_shift, 0.001, 2e-6);
 }
@@ -256,7 +256,7 @@ TEST(TimeZero, UserT0ShiftsTheMeasurement) {
     CompareOptions o;
     o.cfc = 0;
     o.t0 = 0.005;
-    const TestComparison tc = compareTest(set({m}), simulation({s}, {"q"}), o);
+    const CrashTestComparison tc = compareCrashTest(set({m}), simulation({s}, {"q"}), o);
     EXPECT_EQ(tc.time_zero_method, "user");
     EXPECT_EQ(tc.time_shift, 0.005);
     const ChannelComparison& c = tc.channels.at(0);
@@ -267,7 +267,7 @@ TEST(TimeZero, UserT0ShiftsTheMeasurement) {
 TEST(TimeZero, NoImpactorAndNoForceIsAnErrorAskingForT0) {
     MeasuredChannel m = measured("11ANKLLE00THANY0", "rad", 0, 1e-4, 100, [](double t) { return pulse(t); });
     Channel s = channel("11ANKLLE00THANY0", "rad", 100, 0, 1e-4, [](double t) { return pulse(t); }, 0);
-    const std::string e = errorOf([&] { compareTest(set({m}), simulation({s}, {"ankle_dorsi.angle"})); });
+    const std::string e = errorOf([&] { compareCrashTest(set({m}), simulation({s}, {"ankle_dorsi.angle"})); });
     EXPECT_HAS(e, "--t0");
     EXPECT_HAS(e, "mem");
 }
@@ -275,7 +275,7 @@ TEST(TimeZero, NoImpactorAndNoForceIsAnErrorAskingForT0) {
 TEST(TimeZero, NoMatchingChannelAtAllIsAnError) {
     MeasuredChannel m = measured("11ANKLRI00THANY0", "rad", 0, 1e-4, 100, [](double t) { return pulse(t); });
     Channel s = channel("11ANKLLE00THANY0", "rad", 100, 0, 1e-4, [](double t) { return pulse(t); }, 0);
-    const std::string e = errorOf([&] { compareTest(set({m}), simulation({s}, {"ankle_dorsi.angle"})); });
+    const std::string e = errorOf([&] { compareCrashTest(set({m}), simulation({s}, {"ankle_dorsi.angle"})); });
     EXPECT_HAS(e, "none of its 1 channels");
     EXPECT_HAS(e, "11ANKLRI00THANY0");
 }
@@ -287,7 +287,7 @@ TEST(Processing, AFlatMeasuredChannelIsListedAsUnratedNotDropped) {
     Channel s2 = channel("11TIBILELOTHFOY0", "N", 1200, 0, 1e-4, [](double) { return 1.0; }, 0);
     CompareOptions o;
     o.t0 = 0;
-    const TestComparison tc = compareTest(set({f, flat}), simulation({s1, s2}, {"a", "b"}), o);
+    const CrashTestComparison tc = compareCrashTest(set({f, flat}), simulation({s1, s2}, {"a", "b"}), o);
     EXPECT_EQ(tc.channels.size(), 1u);
     ASSERT_EQ(tc.unrated_channels.size(), 1u);
     EXPECT_HAS(tc.unrated_channels[0], "11TIBILELOTHFOY0");

@@ -28,10 +28,10 @@ ChannelComparison ch(const std::string& code, double iso, double cora) {
 
 Comparison twoTests() {
     Comparison c;
-    TestComparison a;
+    CrashTestComparison a;
     a.test = "ball1";
     a.channels = {ch("11TIBILELOTHFOZD", 0.9, 0.8), ch("11ACHILE00THFORD", 0.5, 0.6), ch("D0IMPA000000ACXD", 0.7, 0.7)};
-    TestComparison b;
+    CrashTestComparison b;
     b.test = "heel1";
     b.channels = {ch("11TIBILELOTHFOZD", 0.6, 0.9), ch("11ANKLLE00THANYD", 0.5, 0.4)};
     c.tests = {a, b};

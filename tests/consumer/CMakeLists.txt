@@ -8,7 +8,7 @@ target_link_libraries(consumer PRIVATE thorlx::thorlx)
 target_compile_definitions(consumer PRIVATE THORLX_INSTALLED_DATA="${thorlx_DATA_DIR}")
 
 # The plugin's C ABI, exported by the same package.
-add_executable(plugin_consumer plugin_main.c)
+add_executable(plugin_consumer c_abi_plugin_main.c)
 target_link_libraries(plugin_consumer PRIVATE thorlx::thorlx_plugin)
 target_compile_definitions(plugin_consumer PRIVATE THORLX_INSTALLED_DATA="${thorlx_DATA_DIR}")
 

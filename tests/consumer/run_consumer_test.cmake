@@ -53,7 +53,7 @@ if(EXPECT_MINIFIED_PLOTLY AND NOT report MATCHES "plotly\\.min\\.js, minified at
 endif()
 execute_process(COMMAND ${CMAKE_COMMAND} -S "${SOURCE_DIR}/tests/consumer" -B "${WORK_DIR}/build" -G Ninja
                         -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix
-                        -DTHORLX_EXAMPLE_PLUGIN_SOURCE=${SOURCE_DIR}/libthorlx/plugins/bushing_damper/bushing_damper.cpp
+                        -DTHORLX_EXAMPLE_PLUGIN_SOURCE=${SOURCE_DIR}/libthorlx/effect_plugins/bushing_damper/bushing_damper.cpp
                         RESULT_VARIABLE rc)
 if(rc)
   message(FATAL_ERROR "configuring the consumer with find_package(thorlx) failed (${rc})")

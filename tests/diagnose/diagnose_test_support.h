@@ -76,7 +76,7 @@ inline Scenario testScenario(const std::string& name) {
             throw Error("no test scenario " + name);
         }
     }
-    sc.solver = calibrate::TestResidualOptions().solver;
+    sc.solver = calibrate::CrashTestResidualOptions().solver;
     return sc;
 }
 
@@ -98,7 +98,7 @@ inline const std::vector<std::string>& baseParameters() {
 /// The noise floor: the cost the diagnosis's residual has at the truth itself
 /// (every hidden value and option as in the truth), i.e. what noise alone leaves.
 inline double noiseFloorCost(const HiddenCase& c, const ModelDescription& believed,
-                             const std::vector<diagnose::DiagnosisTest>& tests, const ChannelTable& table) {
+                             const std::vector<calibrate::MeasuredCrashTest>& tests, const ChannelTable& table) {
     std::vector<calibrate::CalibrationParameter> params = calibrate::makeParameters(believed, baseParameters());
     for (const auto& [path, value] : c.hidden) {  // the hidden strengths (zero in the file: no default scale)
         if (std::any_of(params.begin(), params.end(), [&](const auto& p) { return p.path == path; })) continue;
@@ -117,7 +117,7 @@ inline double noiseFloorCost(const HiddenCase& c, const ModelDescription& believ
         Scenario sc = t.scenario;
         for (const auto& kv : c.truth_options) sc.leg.options[kv.first] = kv.second;
         for (const auto& fe : c.truth_elements) sc.leg.extra_forces.push_back(fe);
-        const calibrate::TestResidual block(believed, sc, t.measurement, params, table);
+        const calibrate::CrashTestResidual block(believed, sc, t.measurement, params, table);
         std::vector<double> r(std::size_t(block.size()));
         if (!block.evaluate(values, r.data())) throw Error("noise floor: " + t.scenario.name + " does not run");
         for (double x : r) cost += 0.5 * x * x;
@@ -130,7 +130,7 @@ inline diagnose::Diagnosis runHiddenCase(const HiddenCase& c, const std::string&
     const ChannelTable table = readChannelTable(src("data/channels/thorlx_channels.csv"));
     const auto dir = std::filesystem::temp_directory_path() / ("thorlx_diagnose_" + tag);
     std::filesystem::remove_all(dir);
-    std::vector<diagnose::DiagnosisTest> tests;
+    std::vector<calibrate::MeasuredCrashTest> tests;
     std::uint64_t seed = c.seed;
     for (const auto& name : c.tests) {
         Scenario sc = testScenario(name);

@@ -1,7 +1,7 @@
 thorlx_add_test(test_diagnose_noise_floor diagnose/noise_floor_test.cpp)
 thorlx_add_test(test_diagnose_hidden_effects diagnose/diagnose_test.cpp)
 # A hidden effect written as a plugin (libthorlx_bushing_damper), outside the catalogue.
-thorlx_add_test(test_diagnose_plugin_effect diagnose/plugin_effect_test.cpp)
+thorlx_add_test(test_diagnose_plugin_effect diagnose/effect_plugin_diagnosis_test.cpp)
 add_dependencies(test_diagnose_plugin_effect thorlx_bushing_damper)
 # One hidden-effect case per catalogue effect; each writes its row of the confusion
 # matrix (scripts/confusion_matrix.py turns the rows into docs/diagnose_confusion.md).

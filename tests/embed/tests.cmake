@@ -1,7 +1,7 @@
 # Embedding: the C++ API (LegInstance) and the C plugin ABI (thorlx_plugin).
 thorlx_add_test(test_embed_leg_instance embed/leg_instance_test.cpp)
-thorlx_add_test(test_embed_plugin embed/plugin_equivalence_test.cpp embed/plugin_threads_test.cpp
-                embed/plugin_misuse_test.cpp)
+thorlx_add_test(test_embed_plugin embed/c_abi_plugin_equivalence_test.cpp embed/c_abi_plugin_threads_test.cpp
+                embed/c_abi_plugin_misuse_test.cpp)
 target_link_libraries(test_embed_plugin PRIVATE thorlx_plugin)
 # The C host example (apps/thorlx-host-example), run as a host would run it.
 if(TARGET thorlx-host-example)

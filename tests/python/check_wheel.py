@@ -28,8 +28,8 @@ for n in names:
         problems.append(f"the wheel holds a development file: {n}")
 if not any(n.startswith("thorlx/_core") and n.endswith(".so") for n in names):
     problems.append("the wheel lacks the module thorlx._core")
-if not any(n.startswith("thorlx/lib/thorlx/plugins/") for n in names):
-    problems.append("the wheel lacks the effect plugins (thorlx/lib/thorlx/plugins/)")
+if not any(n.startswith("thorlx/lib/thorlx/effect_plugins/") for n in names):
+    problems.append("the wheel lacks the effect plugins (thorlx/lib/thorlx/effect_plugins/)")
 
 import thorlx  # noqa: E402 - from the venv: the scratch folder is not the repository
 

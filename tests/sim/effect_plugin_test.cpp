@@ -132,7 +132,7 @@ TEST(EffectPlugin, AModelFileWrittenElsewhereStillFindsItsPlugin) {
     calibrate::writeModelFileWithUpdates(in, {{"tibia_bushing_damper.damping", {250, "fitted (test)"}}}, out);
     const ModelDescription m = readModelFile(out);
     EXPECT_NEAR(m.parameterByPath("tibia_bushing_damper.damping").value, 250, 1e-9);
-    EXPECT_EQ(m.plugins.at(0).library, "../../lib/libthorlx_bushing_damper.so");
+    EXPECT_EQ(m.effect_plugins.at(0).library, "../../lib/libthorlx_bushing_damper.so");
     EXPECT_NO_THROW(Leg(m, bundledScenario("ball3").leg));
 }
 

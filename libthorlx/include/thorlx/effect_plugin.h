@@ -15,10 +15,10 @@
 ///                     probe="200" lower="0" upper="5000" unit="N*s/m" kind="damping"
 ///                     where="tibia slider" description="..."/>
 /// `library` is a path (relative to the model file) or a bare name N, found as
-/// libN.so in: the directories of $THORLX_PLUGIN_PATH, the model file's
+/// libN.so in: the directories of $THORLX_EFFECT_PLUGIN_PATH, the model file's
 /// directory, libthorlx's own plugin directory (build tree, then install).
 ///
-/// In the plugin (see libthorlx/plugins/bushing_damper/bushing_damper.cpp for a complete one):
+/// In the plugin (see libthorlx/effect_plugins/bushing_damper/bushing_damper.cpp for a complete one):
 ///   THORLX_EFFECT_PLUGIN(registry) {
 ///       registry.add({"my_damper", "a viscous damper on a joint", {{"damping", "N*s/m"}}, {"joint"},
 ///                     [](const thorlx::ElementBuildContext& c) -> thorlx::ForceElement* { ... }});

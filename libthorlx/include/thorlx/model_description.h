@@ -113,7 +113,7 @@ struct ForceElementDescription {
 
 /// An effect plugin the model file names (thorlx/effect_plugin.h): a shared
 /// library adding force element types.
-struct PluginReference {
+struct EffectPluginReference {
     std::string name;
     std::string library;  ///< as written: a path (relative to the model file) or a bare name
     std::string source;
@@ -147,7 +147,7 @@ struct ModelDescription {
     std::vector<LoadCellDescription> load_cells;
     std::vector<ForceElementDescription> forces;
     std::vector<ModelOption> options;
-    std::vector<PluginReference> plugins;
+    std::vector<EffectPluginReference> effect_plugins;
     std::vector<CandidateDescription> candidates;
     std::map<std::string, Parameter> globals;  ///< model-wide parameters (e.g. ankle_joint_to_lower_cell)
 

@@ -93,7 +93,7 @@ void writeModelFileWithUpdates(const std::string& in_file, const std::map<std::s
     // written file (possibly elsewhere) at the same libraries.
     namespace fs = std::filesystem;
     const fs::path in_dir = fs::absolute(in_file).parent_path(), out_dir = fs::absolute(out_file).parent_path();
-    for (const PluginReference& pr : model.plugins) {
+    for (const EffectPluginReference& pr : model.effect_plugins) {
         fs::path lib;
         if (pr.library.find('/') != std::string::npos) {
             if (fs::path(pr.library).is_relative()) lib = in_dir / pr.library;

@@ -2,5 +2,5 @@ list(APPEND THORLX_SOURCES
   src/calibrate/calibration_parameter.cpp
   src/calibrate/model_file_writer.cpp
   src/calibrate/calibrator.cpp
-  src/calibrate/test_residual.cpp
-  src/calibrate/measured_test.cpp)
+  src/calibrate/crash_test_residual.cpp
+  src/calibrate/measured_crash_test.cpp)

@@ -5,8 +5,8 @@
 #include <nlohmann/json.hpp>
 
 #include "io/text.h"
-#include "thorlx/io/output_folder.h"
 #include "thorlx/compare/event_phases.h"
+#include "thorlx/io/output_folder.h"
 #include "thorlx/signal/iso18571.h"
 
 using nlohmann::json;
@@ -85,7 +85,7 @@ json channelJson(const ChannelComparison& c) {
 
 std::string comparisonJson(const Comparison& c, int indent) {
     json tests = json::array();
-    for (const TestComparison& t : c.tests) {
+    for (const CrashTestComparison& t : c.tests) {
         json channels = json::array();
         for (const ChannelComparison& ch : t.channels) channels.push_back(channelJson(ch));
         json criteria = json::array();
@@ -117,7 +117,7 @@ std::string comparisonJson(const Comparison& c, int indent) {
     json ranking = json::array();
     for (std::size_t r = 0; r < c.ranking.size(); ++r) {
         const auto [ti, ci] = c.ranking[r];
-        const TestComparison& t = c.tests.at(static_cast<std::size_t>(ti));
+        const CrashTestComparison& t = c.tests.at(static_cast<std::size_t>(ti));
         const ChannelComparison& ch = t.channels.at(static_cast<std::size_t>(ci));
         ranking.push_back({{"rank", r + 1},
                            {"test", t.test},

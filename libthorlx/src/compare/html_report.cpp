@@ -250,12 +250,12 @@ std::string scoreCells(double r) {
 
 // ---------------------------------------------------------------- checks
 
-std::string where(const TestComparison& t, const ChannelComparison& ch) {
+std::string where(const CrashTestComparison& t, const ChannelComparison& ch) {
     return "test '" + t.test + "', channel '" + (ch.iso_code.empty() ? ch.name : ch.iso_code) + "'";
 }
 
 void checkComparison(const Comparison& c) {
-    for (const TestComparison& t : c.tests) {
+    for (const CrashTestComparison& t : c.tests) {
         for (const ChannelComparison& ch : t.channels) {
             const std::size_t n = ch.test.size();
             if (ch.sim.size() != n)
@@ -335,7 +335,7 @@ std::string windowsList(const ChannelComparison& ch) {
     return o;
 }
 
-std::string worstChannelCell(const TestComparison& t, std::size_t ti) {
+std::string worstChannelCell(const CrashTestComparison& t, std::size_t ti) {
     if (t.channels.empty()) return "<td>&ndash;</td>";
     auto score = [&](std::size_t i) {
         const double v = t.channels[i].iso.overall;
@@ -428,7 +428,7 @@ private:
     std::vector<std::pair<std::size_t, const StateResidual*>> entries_;
 };
 
-std::string channelJson(const TestComparison& t, const ChannelComparison& ch, std::size_t ti, std::size_t ci,
+std::string channelJson(const CrashTestComparison& t, const ChannelComparison& ch, std::size_t ti, std::size_t ci,
                         StateTable& states) {
     const signal::Iso18571Options iso_defaults;
     const io::SiUnit shown = io::displayUnit(ch.unit);
@@ -529,7 +529,7 @@ std::string energySection(const EnergyCurves& e, std::size_t ti) {
 /// The progress points as JSON (cost null where it cannot go on a log axis).
 // The channels a test could not rate, one line: each reason once, with its channels
 // (unrated_channels holds "CODE: reason").
-std::string unratedSummary(const TestComparison& t) {
+std::string unratedSummary(const CrashTestComparison& t) {
     std::vector<std::pair<std::string, std::string>> groups;  // reason, codes
     for (const std::string& u : t.unrated_channels) {
         const auto colon = u.find(": ");
@@ -550,7 +550,7 @@ std::string unratedSummary(const TestComparison& t) {
 // One row a test, one column a criterion (criteria in injury_criteria.h's order).
 std::string criteriaSection(const Comparison& c) {
     std::vector<std::pair<std::string, std::string>> columns;  // id, header
-    for (const TestComparison& t : c.tests)
+    for (const CrashTestComparison& t : c.tests)
         for (const CriterionComparison& k : t.criteria)
             if (std::none_of(columns.begin(), columns.end(), [&](const auto& x) { return x.first == k.id; }))
                 columns.emplace_back(k.id, k.name + (k.unit == "1" ? "" : " [" + k.unit + "]"));
@@ -563,7 +563,7 @@ std::string criteriaSection(const Comparison& c) {
     h += "<div class=\"wide\"><table class=\"list criteria\"><tr><th>test</th>";
     for (const auto& col : columns) h += "<th class=\"num\">" + htmlEscape(col.second) + "</th>";
     h += "</tr>\n";
-    for (const TestComparison& t : c.tests) {
+    for (const CrashTestComparison& t : c.tests) {
         if (t.criteria.empty()) continue;
         h += "<tr><td>" + htmlEscape(t.test) + "</td>";
         for (const auto& col : columns) {
@@ -976,7 +976,7 @@ const char* kResidualNote =
 // ---------------------------------------------------------------- the page
 
 /// Where a test's curves came from and how time zero was set.
-std::string provenance(const TestComparison& t) {
+std::string provenance(const CrashTestComparison& t) {
     std::vector<std::string> parts;
     if (!t.measurement.empty()) parts.push_back("measurement <code>" + htmlEscape(t.measurement) + "</code>");
     if (!t.simulation.empty()) parts.push_back("simulation <code>" + htmlEscape(t.simulation) + "</code>");
@@ -1049,7 +1049,7 @@ std::string buildPage(const Comparison& c, const HtmlReportOptions& o, const std
          "<th class=\"num\">channels</th><th class=\"num\">ISO/TS 18571</th><th class=\"num\">CORA</th>"
          "<th>worst channel (ISO)</th><th>measured, not simulated</th><th>not rated</th></tr>\n";
     for (std::size_t ti = 0; ti < c.tests.size(); ++ti) {
-        const TestComparison& t = c.tests[ti];
+        const CrashTestComparison& t = c.tests[ti];
         std::string missing;
         for (std::size_t i = 0; i < t.missing_channels.size(); ++i)
             missing += (i ? ", " : "") + std::string("<code>") + htmlEscape(t.missing_channels[i]) + "</code>";
@@ -1080,7 +1080,7 @@ std::string buildPage(const Comparison& c, const HtmlReportOptions& o, const std
             h += "</table>\n<details><summary>the other " + std::to_string(ranking.size() - shown) +
                  " channels</summary>\n<table class=\"list\">\n";
         const auto ti = static_cast<std::size_t>(ranking[k].first), ci = static_cast<std::size_t>(ranking[k].second);
-        const TestComparison& t = c.tests[ti];
+        const CrashTestComparison& t = c.tests[ti];
         const ChannelComparison& ch = t.channels[ci];
         h += "<tr><td class=\"num\">" + std::to_string(k + 1) + "</td><td>" + htmlEscape(t.test) +
              "</td><td><a href=\"#" + channelId(ti, ci) + "\">" + htmlEscape(channelLabel(ch)) + "</a> <code>" +
@@ -1096,7 +1096,7 @@ std::string buildPage(const Comparison& c, const HtmlReportOptions& o, const std
     StateTable states;
     bool first = true;
     for (std::size_t ti = 0; ti < c.tests.size(); ++ti) {
-        const TestComparison& t = c.tests[ti];
+        const CrashTestComparison& t = c.tests[ti];
         h += "<section class=\"test\" id=\"test-" + std::to_string(ti) + "\">\n<h2>Test " + htmlEscape(t.test) +
              "</h2>\n<p class=\"test-summary\">ISO/TS 18571 <span class=\"num " + gradeClass(t.iso_total) + "\">" +
              fixed(t.iso_total, 3) + "</span> (" + htmlEscape(gradeWord(t.iso_total)) + "), CORA <span class=\"num " +

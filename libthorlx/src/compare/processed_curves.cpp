@@ -21,7 +21,7 @@ std::string safeName(const std::string& s) {
 }  // namespace
 
 void writeProcessedCurves(const Comparison& c, const std::string& dir) {
-    for (const TestComparison& t : c.tests) {
+    for (const CrashTestComparison& t : c.tests) {
         const fs::path tdir = fs::path(dir) / safeName(t.test);
         std::error_code ec;
         fs::create_directories(tdir, ec);

@@ -14,7 +14,7 @@ list(APPEND THORLX_SOURCES
   src/compare/channel_rating.cpp
   src/compare/residuals.cpp
   src/compare/simulation_data.cpp
-  src/compare/test_comparison.cpp
+  src/compare/crash_test_comparison.cpp
   src/compare/totals.cpp
   src/compare/injury_criteria.cpp
   src/compare/comparison_json.cpp

@@ -69,7 +69,7 @@ Weights readWeights(const std::string& file) {
 
 void applyWeights(Comparison& c, const Weights& w) {
     for (const WeightEntry& e : w.entries) {
-        auto t = std::find_if(c.tests.begin(), c.tests.end(), [&](const TestComparison& x) { return x.test == e.test; });
+        auto t = std::find_if(c.tests.begin(), c.tests.end(), [&](const CrashTestComparison& x) { return x.test == e.test; });
         if (t == c.tests.end()) {
             std::string names;
             for (const auto& x : c.tests) names += " " + x.test;
@@ -93,7 +93,7 @@ void computeTotals(Comparison& c) {
     double sw = 0, si = 0, sc = 0;
     c.ranking.clear();
     for (std::size_t t = 0; t < c.tests.size(); ++t) {
-        TestComparison& tc = c.tests[t];
+        CrashTestComparison& tc = c.tests[t];
         double w = 0, iso = 0, cora = 0;
         for (std::size_t k = 0; k < tc.channels.size(); ++k) {
             const ChannelComparison& ch = tc.channels[k];

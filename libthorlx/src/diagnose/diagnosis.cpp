@@ -21,7 +21,7 @@ namespace thorlx::diagnose {
 namespace {
 
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
-using Blocks = std::vector<std::unique_ptr<calibrate::TestResidual>>;
+using Blocks = std::vector<std::unique_ptr<calibrate::CrashTestResidual>>;
 
 std::vector<const calibrate::ResidualBlock*> view(const Blocks& b) {
     std::vector<const calibrate::ResidualBlock*> v;
@@ -71,7 +71,7 @@ Scenario withEffect(Scenario sc, const CandidateEffect& e) {
 // Every test compared at these values (rated).
 compare::Comparison compareStep(const Blocks& blocks, const std::vector<double>& values) {
     compare::Comparison c;
-    std::vector<std::future<compare::TestComparison>> jobs;
+    std::vector<std::future<compare::CrashTestComparison>> jobs;
     for (const auto& b : blocks) jobs.push_back(std::async(std::launch::async, [&b, &values] { return b->compareAt(values); }));
     for (auto& j : jobs) c.tests.push_back(j.get());
     compare::computeTotals(c);
@@ -407,7 +407,7 @@ std::vector<std::string> defaultBaseParameters() {
             "ankle_dorsi_soft_stop.moment_scale", "achilles_cable.force_scale", "achilles_cable.damping"};
 }
 
-Diagnosis diagnose(const ModelDescription& model, const std::vector<DiagnosisTest>& tests,
+Diagnosis diagnose(const ModelDescription& model, const std::vector<calibrate::MeasuredCrashTest>& tests,
                    const std::vector<CandidateEffect>& catalogue, const ChannelTable& table, const DiagnosisOptions& o) {
     const auto t0 = std::chrono::steady_clock::now();
     auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
@@ -422,7 +422,7 @@ Diagnosis diagnose(const ModelDescription& model, const std::vector<DiagnosisTes
     say("fitting the base model (" + std::to_string(base.size()) + " parameters, " + std::to_string(tests.size()) + " tests)");
     Blocks base_blocks;
     for (const auto& t : tests)
-        base_blocks.push_back(std::make_unique<calibrate::TestResidual>(model, t.scenario, t.measurement, base, table));
+        base_blocks.push_back(std::make_unique<calibrate::CrashTestResidual>(model, t.scenario, t.measurement, base, table));
     calibrate::CalibrationResult fit = calibrate::fitParameters(base, view(base_blocks), withProgress(o.fit, "  base fit", say));
     d.simulations += fit.evaluations + long(tests.size());
     d.effective_samples = fit.effective_samples;

@@ -20,7 +20,7 @@ struct Features {
 };
 
 // The joint's state at the pulse centres, from its simulated angle (or displacement) channel.
-bool stateFeatures(const compare::TestComparison& tc, const std::string& quantity, const std::vector<ChannelSpec>& rows,
+bool stateFeatures(const compare::CrashTestComparison& tc, const std::string& quantity, const std::vector<ChannelSpec>& rows,
                    const std::vector<double>& centres, Features& out) {
     const compare::ChannelComparison* ch = nullptr;
     for (const auto& c : tc.channels) {
@@ -100,7 +100,7 @@ std::string kindOf(const std::string& feature) {
 
 }  // namespace
 
-std::vector<LocatedDiscrepancy> locateDiscrepancy(const calibrate::TestResidual& block, const ModelDescription& model,
+std::vector<LocatedDiscrepancy> locateDiscrepancy(const calibrate::CrashTestResidual& block, const ModelDescription& model,
                                                   const std::vector<double>& values, const std::vector<double>& r0v,
                                                   double noise_sum_squares, const std::vector<std::vector<double>>& nuisance,
                                                   const ChannelTable& table, const LocatorOptions& o, long* simulations) {
@@ -112,7 +112,7 @@ std::vector<LocatedDiscrepancy> locateDiscrepancy(const calibrate::TestResidual&
     std::vector<double> centres;
     for (double t = 0; t <= sc.duration + 1e-12; t += o.pulse_spacing) centres.push_back(t);
     const std::size_t m = centres.size();
-    const compare::TestComparison base = block.compareAt(values);
+    const compare::CrashTestComparison base = block.compareAt(values);
     if (simulations) ++*simulations;
 
     for (const JointDescription& j : model.joints) {

@@ -5,7 +5,7 @@
 #include <future>
 #include <map>
 
-#include "thorlx/calibrate/test_residual.h"
+#include "thorlx/calibrate/crash_test_residual.h"
 
 #include "thorlx/leg.h"
 #include "thorlx/synthetic_measurement.h"
@@ -41,7 +41,7 @@ RunResult ExcitationRanker::run(const Scenario& sc, const CandidateEffect* e) co
         o.output_rate = sc.output_rate;
         // The residual's fixed step: an added element (and the state it brings) must not
         // move an adaptive integrator's steps, which would show as a difference of its own.
-        o.solver = calibrate::TestResidualOptions().solver;
+        o.solver = calibrate::CrashTestResidualOptions().solver;
         o.check_energy = false;
         return simulate(leg, table_, o);
     } catch (const std::exception& ex) {  // the effect does not apply here (a fixture on a moving knee ...)

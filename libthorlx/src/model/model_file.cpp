@@ -394,11 +394,11 @@ ModelDescription readModelFile(const std::string& path) {
             md.forces.push_back(fe);
         } else if (n == "plugin") {
             f.onlyAttributes(e, {"name", "library", "source"});
-            PluginReference pr{f.attr(e, "name"), f.attr(e, "library"), f.attr(e, "source"), e->Row()};
+            EffectPluginReference pr{f.attr(e, "name"), f.attr(e, "library"), f.attr(e, "source"), e->Row()};
             if (pr.library.empty()) f.fail(e, "attribute 'library' is empty: give a path or a library name");
-            for (const auto& other : md.plugins)
+            for (const auto& other : md.effect_plugins)
                 if (other.name == pr.name) f.fail(e, "duplicate plugin name");
-            md.plugins.push_back(pr);
+            md.effect_plugins.push_back(pr);
         } else if (n == "candidate") {
             md.candidates.push_back(readCandidate(f, e));
             for (std::size_t i = 0; i + 1 < md.candidates.size(); ++i)

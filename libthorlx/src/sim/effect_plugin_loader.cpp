@@ -22,18 +22,18 @@ namespace {
 
 std::vector<fs::path> searchDirectories(const ModelDescription& model) {
     std::vector<fs::path> dirs;
-    if (const char* env = std::getenv("THORLX_PLUGIN_PATH")) {
+    if (const char* env = std::getenv("THORLX_EFFECT_PLUGIN_PATH")) {
         std::istringstream is(env);
         for (std::string d; std::getline(is, d, ':');)
             if (!d.empty()) dirs.push_back(d);
     }
     dirs.push_back(fs::absolute(model.file).parent_path());
-    if (install::runningFromBuildTree()) dirs.push_back(THORLX_PLUGIN_BUILD_DIR);
-    else dirs.push_back(install::installedPluginDirectory());
+    if (install::runningFromBuildTree()) dirs.push_back(THORLX_EFFECT_PLUGIN_BUILD_DIR);
+    else dirs.push_back(install::installedEffectPluginDirectory());
     return dirs;
 }
 
-fs::path findLibrary(const ModelDescription& model, const PluginReference& ref, std::string& looked) {
+fs::path findLibrary(const ModelDescription& model, const EffectPluginReference& ref, std::string& looked) {
     if (ref.library.find('/') != std::string::npos) {
         fs::path p = ref.library;
         if (p.is_relative()) p = fs::absolute(model.file).parent_path() / p;
@@ -98,13 +98,13 @@ const ElementTypeRegistry& load(const fs::path& file, const std::string& where) 
 std::map<std::string, const ElementType*> loadEffectPlugins(const ModelDescription& model) {
     std::map<std::string, const ElementType*> types;
     std::map<std::string, std::string> owner;
-    for (const PluginReference& ref : model.plugins) {
+    for (const EffectPluginReference& ref : model.effect_plugins) {
         const std::string where = model.file + ":" + std::to_string(ref.line) + ": plugin '" + ref.name + "': ";
         std::string looked;
         const fs::path file = findLibrary(model, ref, looked);
         if (file.empty())
             throw Error(where + "library '" + ref.library + "' not found (looked for " + looked +
-                        "; set THORLX_PLUGIN_PATH to add directories)");
+                        "; set THORLX_EFFECT_PLUGIN_PATH to add directories)");
         for (const ElementType& t : load(file, where).types()) {
             if (builtinElementTypes().find(t.type))
                 throw Error(where + "effect type '" + t.type + "' is a built-in type: give it another name");

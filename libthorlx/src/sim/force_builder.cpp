@@ -28,7 +28,7 @@ void Leg::Impl::resolveElementTypes() {
             for (const auto& kv : types)
                 if (!sim::builtinElementTypes().find(kv.first)) names += ", " + kv.first;
             context.fail("unknown force element type (expected " + names +
-                         (model.plugins.empty() ? "; or a type of an effect plugin the file names with <thorlx:plugin>)"
+                         (model.effect_plugins.empty() ? "; or a type of an effect plugin the file names with <thorlx:plugin>)"
                                                 : " from the file's plugins)"));
         }
         context.checkDeclaration(*it->second);

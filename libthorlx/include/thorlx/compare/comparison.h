@@ -81,7 +81,7 @@ struct EnergyCurves {
     bool empty() const { return kinetic.empty(); }
 };
 
-struct TestComparison {
+struct CrashTestComparison {
     std::string test;             ///< scenario name
     /// The injury criteria and peaks, measurement and model (injury_criteria.h);
     /// empty when the comparison was not rated (CompareOptions::rate false).
@@ -108,7 +108,7 @@ struct TestComparison {
 };
 
 struct Comparison {
-    std::vector<TestComparison> tests;
+    std::vector<CrashTestComparison> tests;
     double iso_total = 0;         ///< weighted mean over tests
     double cora_total = 0;
     /// Every channel of every test, worst ISO rating first: (test index, channel index).

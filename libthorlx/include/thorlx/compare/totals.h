@@ -45,7 +45,7 @@ struct Weights {
 /// Reads a weights file. @throws thorlx::Error naming the file and line.
 Weights readWeights(const std::string& file);
 
-/// Sets TestComparison::weight and ChannelComparison::weight from @p w.
+/// Sets CrashTestComparison::weight and ChannelComparison::weight from @p w.
 /// @throws thorlx::Error naming the file and line of an entry whose test or
 ///         channel is not in @p c.
 void applyWeights(Comparison& c, const Weights& w);

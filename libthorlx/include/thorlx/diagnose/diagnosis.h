@@ -30,8 +30,8 @@
 #include <vector>
 
 #include "thorlx/calibrate/calibrator.h"
-#include "thorlx/calibrate/measured_test.h"
-#include "thorlx/calibrate/test_residual.h"
+#include "thorlx/calibrate/crash_test_residual.h"
+#include "thorlx/calibrate/measured_crash_test.h"
 #include "thorlx/compare/comparison.h"
 #include "thorlx/diagnose/candidate_effect.h"
 #include "thorlx/diagnose/discrepancy_locator.h"
@@ -163,10 +163,7 @@ struct Diagnosis {
     double wall_s = 0;
 };
 
-/// One measured test for the diagnosis.
-using DiagnosisTest = calibrate::MeasuredTest;
-
-Diagnosis diagnose(const ModelDescription& model, const std::vector<DiagnosisTest>& tests,
+Diagnosis diagnose(const ModelDescription& model, const std::vector<calibrate::MeasuredCrashTest>& tests,
                    const std::vector<CandidateEffect>& catalogue, const ChannelTable& table,
                    const DiagnosisOptions& options);
 

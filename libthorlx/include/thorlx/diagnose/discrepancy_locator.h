@@ -30,7 +30,7 @@
 #include <string>
 #include <vector>
 
-#include "thorlx/calibrate/test_residual.h"
+#include "thorlx/calibrate/crash_test_residual.h"
 #include "thorlx/channel_table.h"
 
 namespace thorlx::diagnose {
@@ -63,7 +63,7 @@ struct LocatorOptions {
 /// parameters' Jacobian over this test's residual (one column each), refitted
 /// with the force (what they absorb is not the force's). @p simulations counts
 /// the runs.
-std::vector<LocatedDiscrepancy> locateDiscrepancy(const calibrate::TestResidual& block, const ModelDescription& model,
+std::vector<LocatedDiscrepancy> locateDiscrepancy(const calibrate::CrashTestResidual& block, const ModelDescription& model,
                                                   const std::vector<double>& values, const std::vector<double>& r0,
                                                   double noise_sum_squares,
                                                   const std::vector<std::vector<double>>& nuisance_columns,

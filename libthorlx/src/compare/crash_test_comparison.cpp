@@ -1,4 +1,4 @@
-#include "thorlx/compare/test_comparison.h"
+#include "thorlx/compare/crash_test_comparison.h"
 
 #include <map>
 
@@ -31,7 +31,7 @@ EnergyCurves energyCurves(const SimulationData& sim) {
 
 }  // namespace
 
-TestComparison compareTest(const MeasurementSet& m, const SimulationData& sim, const CompareOptions& o) {
+CrashTestComparison compareCrashTest(const MeasurementSet& m, const SimulationData& sim, const CompareOptions& o) {
     const MatchResult match = matchChannels(m, sim.channels);
     if (match.matches.empty()) {
         std::string codes;
@@ -41,7 +41,7 @@ TestComparison compareTest(const MeasurementSet& m, const SimulationData& sim, c
                     "simulation '" + sim.name + "'; expected ISO codes equal but for the last character "
                     "(check the side LE/RI, or give a mapping file with --map)");
     }
-    TestComparison tc;
+    CrashTestComparison tc;
     tc.test = sim.name;
     tc.measurement = m.file;
     tc.simulation = sim.source;

@@ -1,21 +1,21 @@
-#include "thorlx/calibrate/test_residual.h"
+#include "thorlx/calibrate/crash_test_residual.h"
 
 #include <algorithm>
 #include <cmath>
 
 #include "thorlx/compare/channel_matching.h"
+#include "thorlx/compare/crash_test_comparison.h"
 #include "thorlx/compare/processing.h"
 #include "thorlx/compare/simulation_data.h"
-#include "thorlx/compare/test_comparison.h"
 #include "thorlx/error.h"
 #include "thorlx/leg.h"
 #include "thorlx/simulation.h"
 
 namespace thorlx::calibrate {
 
-TestResidual::TestResidual(const ModelDescription& model, Scenario scenario, compare::MeasurementSet measurement,
+CrashTestResidual::CrashTestResidual(const ModelDescription& model, Scenario scenario, compare::MeasurementSet measurement,
                            std::vector<CalibrationParameter> params, const ChannelTable& table,
-                           const TestResidualOptions& options)
+                           const CrashTestResidualOptions& options)
     : model_(model), scenario_(std::move(scenario)), measurement_(std::move(measurement)), params_(std::move(params)),
       table_(table), options_(options) {
     scenario_.solver = options_.solver;
@@ -44,7 +44,7 @@ TestResidual::TestResidual(const ModelDescription& model, Scenario scenario, com
         PreparedChannel pc;
         pc.measured_code = c.iso_code;
         pc.sim_code = c.sim_code;
-        pc.cfc = c.cfc;  // compareTest filters the simulated curve whenever the class is > 0
+        pc.cfc = c.cfc;  // compareCrashTest filters the simulated curve whenever the class is > 0
         pc.base = signal::TimeBase{c.t0, c.dt, c.test.size()};
         pc.test = c.test;
         pc.weight = w / peak;
@@ -59,18 +59,18 @@ TestResidual::TestResidual(const ModelDescription& model, Scenario scenario, com
                     "): no channel in common with the simulation to fit (check the ISO codes or the mapping file)");
 }
 
-TestResidual::TestResidual(const TestResidual& l, std::vector<CalibrationParameter> params, Scenario scenario)
+CrashTestResidual::CrashTestResidual(const CrashTestResidual& l, std::vector<CalibrationParameter> params, Scenario scenario)
     : model_(l.model_), scenario_(std::move(scenario)), measurement_(l.measurement_), params_(std::move(params)),
       table_(l.table_), options_(l.options_), time_shift_(l.time_shift_), prepared_(l.prepared_), codes_(l.codes_),
       sim_codes_(l.sim_codes_), size_(l.size_), baseline_(l.baseline_) {
     scenario_.solver = options_.solver;
 }
 
-std::unique_ptr<TestResidual> TestResidual::withParameters(std::vector<CalibrationParameter> params, Scenario sc) const {
-    return std::unique_ptr<TestResidual>(new TestResidual(*this, std::move(params), std::move(sc)));
+std::unique_ptr<CrashTestResidual> CrashTestResidual::withParameters(std::vector<CalibrationParameter> params, Scenario sc) const {
+    return std::unique_ptr<CrashTestResidual>(new CrashTestResidual(*this, std::move(params), std::move(sc)));
 }
 
-RunResult TestResidual::simulateAt(const std::vector<double>& values, const std::vector<std::string>& only) const {
+RunResult CrashTestResidual::simulateAt(const std::vector<double>& values, const std::vector<std::string>& only) const {
     LegConfiguration cfg = scenario_.leg;
     for (std::size_t i = 0; i < params_.size(); ++i) cfg.parameters[params_[i].path] = values[i];
     const Leg leg(model_, cfg);
@@ -85,7 +85,7 @@ RunResult TestResidual::simulateAt(const std::vector<double>& values, const std:
     return r;
 }
 
-compare::TestComparison TestResidual::run(const std::vector<double>& values, bool rate) const {
+compare::CrashTestComparison CrashTestResidual::run(const std::vector<double>& values, bool rate) const {
     const RunResult r = simulateAt(values, {});
     compare::CompareOptions co;
     // After the baseline, hold time zero. A test without an impactor is driven by a
@@ -93,25 +93,25 @@ compare::TestComparison TestResidual::run(const std::vector<double>& values, boo
     // and an onset would move with the very effects being fitted (friction delays it).
     if (!codes_.empty() || !scenario_.leg.impactor) co.t0 = time_shift_;
     co.rate = rate;
-    return compare::compareTest(measurement_, compare::simulationFromRun(scenario_.name, scenario_.file, r), co);
+    return compare::compareCrashTest(measurement_, compare::simulationFromRun(scenario_.name, scenario_.file, r), co);
 }
 
-std::vector<std::pair<int, int>> TestResidual::channelSegments() const {
+std::vector<std::pair<int, int>> CrashTestResidual::channelSegments() const {
     std::vector<std::pair<int, int>> out;
     for (const PreparedChannel& pc : prepared_) out.push_back({pc.offset, int(pc.test.size())});
     return out;
 }
 
-std::vector<TestResidual::ChannelLayout> TestResidual::channelLayout() const {
+std::vector<CrashTestResidual::ChannelLayout> CrashTestResidual::channelLayout() const {
     std::vector<ChannelLayout> out;
     for (const PreparedChannel& pc : prepared_)
         out.push_back({pc.measured_code, pc.offset, int(pc.test.size()), pc.base, pc.cfc, pc.weight});
     return out;
 }
 
-compare::TestComparison TestResidual::compareAt(const std::vector<double>& values) const { return run(values, true); }
+compare::CrashTestComparison CrashTestResidual::compareAt(const std::vector<double>& values) const { return run(values, true); }
 
-bool TestResidual::evaluate(const std::vector<double>& values, double* residuals) const {
+bool CrashTestResidual::evaluate(const std::vector<double>& values, double* residuals) const {
     const RunResult r = simulateAt(values, sim_codes_);
     const ChannelSet& S = r.channels;
     std::vector<double> t(S.sampleCount());
@@ -119,7 +119,7 @@ bool TestResidual::evaluate(const std::vector<double>& values, double* residuals
     for (const PreparedChannel& pc : prepared_) {
         const Channel* ch = S.find(pc.sim_code);
         if (!ch) return false;
-        // The simulated side exactly as compareTest processes it.
+        // The simulated side exactly as compareCrashTest processes it.
         const std::string where = "simulation '" + scenario_.name + "', channel " + pc.sim_code;
         const compare::Curve sim = compare::filterOnOwnBase(compare::Curve{t, ch->values}, pc.cfc, where);
         const std::vector<double> x = signal::resampleLinear(sim.t, sim.x, pc.base);
@@ -129,8 +129,8 @@ bool TestResidual::evaluate(const std::vector<double>& values, double* residuals
     return true;
 }
 
-bool TestResidual::evaluateByFullComparison(const std::vector<double>& values, double* residuals) const {
-    const compare::TestComparison tc = run(values, false);
+bool CrashTestResidual::evaluateByFullComparison(const std::vector<double>& values, double* residuals) const {
+    const compare::CrashTestComparison tc = run(values, false);
     for (const PreparedChannel& pc : prepared_) {
         auto it = std::find_if(tc.channels.begin(), tc.channels.end(),
                                [&](const compare::ChannelComparison& c) { return c.iso_code == pc.measured_code; });

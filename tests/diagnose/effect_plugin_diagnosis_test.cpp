@@ -54,7 +54,7 @@ HiddenCase bushingCase() {
 
 }  // namespace
 
-TEST(DiagnosePluginEffect, NamesTheKindAndPlaceOfAnEffectOutsideTheCatalogue) {
+TEST(DiagnoseEffectPlugin, NamesTheKindAndPlaceOfAnEffectOutsideTheCatalogue) {
     const diagnose::Diagnosis d = runHiddenCase(bushingCase(), "plugin_unknown");
     ASSERT_FALSE(d.accepted.empty()) << d.residual_kind.kind << " at " << d.residual_kind.where;
     EXPECT_EQ(d.accepted.front(), "parallel_damping:tibia_slider");
@@ -62,7 +62,7 @@ TEST(DiagnosePluginEffect, NamesTheKindAndPlaceOfAnEffectOutsideTheCatalogue) {
     EXPECT_NEAR(candidate(d, "parallel_damping:tibia_slider").strength, kHiddenDamping, 0.2 * kHiddenDamping);
 }
 
-TEST(DiagnosePluginEffect, DescribesTheKindAndPlaceWhenTheFamilyIsNotAccepted) {
+TEST(DiagnoseEffectPlugin, DescribesTheKindAndPlaceWhenTheFamilyIsNotAccepted) {
     // With the families screened but nothing accepted (a 90 % error drop demanded),
     // what remains is described by the family that explains most of it.
     HiddenCase c = bushingCase();
@@ -74,7 +74,7 @@ TEST(DiagnosePluginEffect, DescribesTheKindAndPlaceWhenTheFamilyIsNotAccepted) {
     EXPECT_GT(d.residual_kind.share, 0.5);
 }
 
-TEST(DiagnosePluginEffect, AcceptsThePluginEffectOnceItIsACandidate) {
+TEST(DiagnoseEffectPlugin, AcceptsThePluginEffectOnceItIsACandidate) {
     HiddenCase c = bushingCase();
     c.believed_model = pluginModel(true);
     const diagnose::Diagnosis d = runHiddenCase(c, "plugin_candidate");
@@ -86,7 +86,7 @@ TEST(DiagnosePluginEffect, AcceptsThePluginEffectOnceItIsACandidate) {
 
 // Without the families, the locator finds where and what from the residual alone: a
 // missing force on the tibia slider proportional to its rate (f = -c dq/dt).
-TEST(DiagnosePluginEffect, LocatesTheMissingForceAndItsLawWithoutAList) {
+TEST(DiagnoseEffectPlugin, LocatesTheMissingForceAndItsLawWithoutAList) {
     HiddenCase c = bushingCase();
     c.families = false;
     const diagnose::Diagnosis d = runHiddenCase(c, "plugin_located");

@@ -85,7 +85,7 @@ void expectIdentical(const LegRun& a, const LegRun& b, const char* what) {
 
 }  // namespace
 
-TEST(PluginThreads, TwoLegsInTwoThreadsEqualOneAtATime) {
+TEST(CAbiPluginThreads, TwoLegsInTwoThreadsEqualOneAtATime) {
     const LegRun ball_alone = ballImpact();
     const LegRun sled_alone = hostSled();
     ASSERT_EQ(sled_alone.status, THORLX_OK) << sled_alone.error;
@@ -99,7 +99,7 @@ TEST(PluginThreads, TwoLegsInTwoThreadsEqualOneAtATime) {
     expectIdentical(sled_alone, sled_thread, "host sled");
 }
 
-TEST(PluginThreads, FourLegsInFourThreads) {
+TEST(CAbiPluginThreads, FourLegsInFourThreads) {
     const LegRun ball_alone = ballImpact();
     const LegRun sled_alone = hostSled();
     std::vector<LegRun> runs(4);

@@ -1,4 +1,4 @@
-#include "thorlx/calibrate/measured_test.h"
+#include "thorlx/calibrate/measured_crash_test.h"
 
 #include <filesystem>
 #include <set>
@@ -9,9 +9,9 @@ namespace fs = std::filesystem;
 
 namespace thorlx::calibrate {
 
-std::vector<MeasuredTest> readMeasuredTests(const std::vector<std::string>& dirs, const std::string& scenario_dir,
+std::vector<MeasuredCrashTest> readMeasuredCrashTests(const std::vector<std::string>& dirs, const std::string& scenario_dir,
                                             const std::string& model_file) {
-    std::vector<MeasuredTest> out;
+    std::vector<MeasuredCrashTest> out;
     std::set<std::string> names;
     for (const std::string& dir : dirs) {
         const fs::path p(dir);

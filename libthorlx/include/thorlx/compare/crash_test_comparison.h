@@ -1,6 +1,6 @@
 #pragma once
-/// @file test_comparison.h
-/// Comparing one test: a measurement set against a simulation of the same
+/// @file crash_test_comparison.h
+/// Comparing one crash test: a measurement set against a simulation of the same
 /// test. The steps, each in its own header:
 ///   1. match channels by ISO code (channel_matching.h); measured channels
 ///      the simulation lacks go to missing_channels;
@@ -35,7 +35,7 @@ struct CompareOptions {
 
 /// @throws thorlx::Error (file, channel, line) for a measurement none of whose
 ///         channels matches the simulation, and as the steps above do.
-TestComparison compareTest(const MeasurementSet& measurement, const SimulationData& sim,
+CrashTestComparison compareCrashTest(const MeasurementSet& measurement, const SimulationData& sim,
                            const CompareOptions& options = {});
 
 }  // namespace thorlx::compare

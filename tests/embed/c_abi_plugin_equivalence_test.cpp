@@ -72,29 +72,29 @@ void expectSameChannels(const std::string& scenario, const SolverOptions* solver
 
 }  // namespace
 
-TEST(PluginEquivalence, Ball3FixedStepRk3EveryOutputInterval) {
+TEST(CAbiPluginEquivalence, Ball3FixedStepRk3EveryOutputInterval) {
     SolverOptions s;
     s.integrator = "rk3";
     s.fixed_step = 1e-5;
     expectSameChannels("ball3", &s, 1, 1e-9);
 }
 
-TEST(PluginEquivalence, Ball3FixedStepRk3HostStepsOfThreeOutputIntervals) {
+TEST(CAbiPluginEquivalence, Ball3FixedStepRk3HostStepsOfThreeOutputIntervals) {
     SolverOptions s;
     s.integrator = "rk3";
     s.fixed_step = 1e-5;
     expectSameChannels("ball3", &s, 3, 1e-9);
 }
 
-TEST(PluginEquivalence, Ball3ScenarioSolverAdaptiveRkMerson) {
+TEST(CAbiPluginEquivalence, Ball3ScenarioSolverAdaptiveRkMerson) {
     expectSameChannels("ball3", nullptr, 2, 1e-9);
 }
 
-TEST(PluginEquivalence, SledDecelerationWithTheScenarioKneeTable) {
+TEST(CAbiPluginEquivalence, SledDecelerationWithTheScenarioKneeTable) {
     expectSameChannels("sled_deceleration", nullptr, 5, 1e-9);
 }
 
-TEST(PluginEquivalence, EnergyBalanceHoldsThroughThePlugin) {
+TEST(CAbiPluginEquivalence, EnergyBalanceHoldsThroughThePlugin) {
     thorlx_leg* leg = nullptr;
     SolverOptions s;
     s.integrator = "rk3";

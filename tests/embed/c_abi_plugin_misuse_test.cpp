@@ -45,14 +45,14 @@ thorlx_leg* makeLeg(bool init, bool host_mount = true) {
 
 }  // namespace
 
-TEST(PluginMisuse, VersionAndStatusNames) {
+TEST(CAbiPluginMisuse, VersionAndStatusNames) {
     EXPECT_EQ(thorlx_get_abi_version(), THORLX_PLUGIN_ABI_VERSION);
     EXPECT_STRNE(thorlx_get_version(), "");
     EXPECT_STREQ(thorlx_get_status_name(THORLX_ERR_ORDER), "THORLX_ERR_ORDER");
     EXPECT_STREQ(thorlx_get_status_name(12345), "(not a thorlx status)");
 }
 
-TEST(PluginMisuse, WrongAbiVersionIsRefusedWithBothVersions) {
+TEST(CAbiPluginMisuse, WrongAbiVersionIsRefusedWithBothVersions) {
     thorlx_leg* leg = reinterpret_cast<thorlx_leg*>(0x1);  // must come back NULL
     EXPECT_EQ(thorlx_create_leg(THORLX_PLUGIN_ABI_VERSION + 1, nullptr, &leg), THORLX_ERR_ABI_VERSION);
     EXPECT_EQ(leg, nullptr);
@@ -64,7 +64,7 @@ TEST(PluginMisuse, WrongAbiVersionIsRefusedWithBothVersions) {
     EXPECT_EQ(leg, nullptr);
 }
 
-TEST(PluginMisuse, CreationFailuresGoToTheGlobalMessage) {
+TEST(CAbiPluginMisuse, CreationFailuresGoToTheGlobalMessage) {
     thorlx_leg* leg = nullptr;
     EXPECT_FAILS(nullptr, thorlx_create_leg(THORLX_PLUGIN_ABI_VERSION, nullptr, nullptr), THORLX_ERR_NULL_ARGUMENT, "NULL");
     EXPECT_FAILS(nullptr, thorlx_create_leg(THORLX_PLUGIN_ABI_VERSION, "/no/such/model.urdf", &leg), THORLX_ERR_MODEL,
@@ -82,7 +82,7 @@ TEST(PluginMisuse, CreationFailuresGoToTheGlobalMessage) {
     EXPECT_EQ(thorlx_get_global_error(small, 0), THORLX_ERR_NULL_ARGUMENT);
 }
 
-TEST(PluginMisuse, NullHandleEverywhere) {
+TEST(CAbiPluginMisuse, NullHandleEverywhere) {
     double v[9] = {0};
     int i = 0;
     long n = 0;
@@ -133,7 +133,7 @@ TEST(PluginMisuse, NullHandleEverywhere) {
     thorlx_destroy_leg(nullptr);  // ignored
 }
 
-TEST(PluginMisuse, CallsOutOfOrder) {
+TEST(CAbiPluginMisuse, CallsOutOfOrder) {
     thorlx_leg* leg = makeLeg(false);
     ASSERT_NE(leg, nullptr);
     double v[3] = {0, 0, 0}, t = 0;
@@ -181,7 +181,7 @@ TEST(PluginMisuse, CallsOutOfOrder) {
     thorlx_destroy_leg(leg);
 }
 
-TEST(PluginMisuse, NaNAndInfiniteInputs) {
+TEST(CAbiPluginMisuse, NaNAndInfiniteInputs) {
     thorlx_leg* leg = makeLeg(false);
     ASSERT_NE(leg, nullptr);
     EXPECT_FAILS(leg, thorlx_set_solver(leg, "rk3", kNaN, 0, 0), THORLX_ERR_INVALID_ARGUMENT, "accuracy");
@@ -233,7 +233,7 @@ TEST(PluginMisuse, NaNAndInfiniteInputs) {
     thorlx_destroy_leg(leg);
 }
 
-TEST(PluginMisuse, UnknownNamesAndIntegrator) {
+TEST(CAbiPluginMisuse, UnknownNamesAndIntegrator) {
     thorlx_leg* leg = makeLeg(false);
     ASSERT_NE(leg, nullptr);
     EXPECT_FAILS(leg, thorlx_set_solver(leg, "runge-kutta-99", 1e-5, 0, 0), THORLX_ERR_INVALID_ARGUMENT, "rk-merson");
@@ -281,7 +281,7 @@ TEST(PluginMisuse, UnknownNamesAndIntegrator) {
     thorlx_destroy_leg(leg);
 }
 
-TEST(PluginMisuse, ABadModelParameterFailsInitAndLeavesTheLegConfigurable) {
+TEST(CAbiPluginMisuse, ABadModelParameterFailsInitAndLeavesTheLegConfigurable) {
     thorlx_leg* leg = makeLeg(false, false);
     ASSERT_NE(leg, nullptr);
     ASSERT_EQ(thorlx_set_parameter(leg, "tibia_compliance_spring.K0", -5), THORLX_OK) << errorOf(leg);
@@ -298,7 +298,7 @@ TEST(PluginMisuse, ABadModelParameterFailsInitAndLeavesTheLegConfigurable) {
 // An integration that blows up (a host that throws the knee at 1e300 m/s)
 // reports THORLX_ERR_SOLVER once; the leg then refuses to go on but still
 // answers its getters and is destroyed cleanly.
-TEST(PluginMisuse, FailedIntegrationStopsTheLegCleanly) {
+TEST(CAbiPluginMisuse, FailedIntegrationStopsTheLegCleanly) {
     thorlx_leg* leg = makeLeg(true);
     ASSERT_NE(leg, nullptr);
     const double p[3] = {0, 0, 0}, v[3] = {1e300, 0, 0};
@@ -317,7 +317,7 @@ TEST(PluginMisuse, FailedIntegrationStopsTheLegCleanly) {
 }
 
 // Index arithmetic that would overflow (issue 13): refused, never an out-of-bounds read.
-TEST(PluginMisuse, SampleRangesThatWouldOverflowAreRefused) {
+TEST(CAbiPluginMisuse, SampleRangesThatWouldOverflowAreRefused) {
     thorlx_leg* leg = makeLeg(false);
     ASSERT_NE(leg, nullptr);
     ASSERT_EQ(thorlx_set_output_rate(leg, 10000), THORLX_OK) << errorOf(leg);
@@ -339,7 +339,7 @@ TEST(PluginMisuse, SampleRangesThatWouldOverflowAreRefused) {
 }
 
 // A recording that could not fit in memory is refused before the advance allocates it.
-TEST(PluginMisuse, AnOutputSizeBeyondMemoryIsRefusedBeforeAllocating) {
+TEST(CAbiPluginMisuse, AnOutputSizeBeyondMemoryIsRefusedBeforeAllocating) {
     thorlx_leg* leg = makeLeg(false);
     ASSERT_NE(leg, nullptr);
     ASSERT_EQ(thorlx_set_output_rate(leg, 1e6), THORLX_OK) << errorOf(leg);  // the highest rate: 10 s are > 2 GB
@@ -349,7 +349,7 @@ TEST(PluginMisuse, AnOutputSizeBeyondMemoryIsRefusedBeforeAllocating) {
 }
 
 // A state no leg can be in gives non-finite derivatives: an error, not OK with NaN in ydot.
-TEST(PluginMisuse, NonFiniteDerivativesAreAnError) {
+TEST(CAbiPluginMisuse, NonFiniteDerivativesAreAnError) {
     thorlx_leg* leg = makeLeg(true);
     ASSERT_NE(leg, nullptr);
     int n = 0;

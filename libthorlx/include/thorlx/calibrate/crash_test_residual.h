@@ -1,6 +1,6 @@
 #pragma once
-/// @file test_residual.h
-/// One measured test as a calibration residual block: run the scenario with
+/// @file crash_test_residual.h
+/// One measured crash test as a calibration residual block: run the scenario with
 /// the trial parameters, process both sides exactly as thorlx-compare does
 /// (SAE J211 filtering, the common 10 kHz base), and stack
 ///     r = w (simulation - measurement) / max|measurement|
@@ -18,7 +18,7 @@
 /// Prepared once, evaluated many times: the measured side (matching, filtering,
 /// time shift, resampling to the common base) is processed at the baseline and
 /// kept; an evaluation runs the leg recording only the residual's channels and
-/// processes just the simulated side, exactly as compareTest does (the residual
+/// processes just the simulated side, exactly as compareCrashTest does (the residual
 /// is bit for bit the one of a full comparison: tests/calibrate/calibrator_test.cpp).
 /// The leg itself is built anew per evaluation from the parsed model: 0.2-0.3 ms
 /// against a 120 ms run of 10-25 ms (docs/model.md#speed), and a fresh build is
@@ -41,20 +41,20 @@
 
 namespace thorlx::calibrate {
 
-struct TestResidualOptions {
+struct CrashTestResidualOptions {
     /// The solver inside the loop: fixed step, so the residual is smooth.
     SolverOptions solver{"rk3", 1e-6, 1e-4, 0};
     /// Channel weights by ISO code (the last character, the filter class, is ignored).
     std::map<std::string, double> channel_weights;
 };
 
-class TestResidual : public ResidualBlock {
+class CrashTestResidual : public ResidualBlock {
 public:
     /// Runs the baseline. Throws thorlx::Error if the test has no channel in
     /// common with the simulation, or the baseline run fails.
-    TestResidual(const ModelDescription& model, Scenario scenario, compare::MeasurementSet measurement,
+    CrashTestResidual(const ModelDescription& model, Scenario scenario, compare::MeasurementSet measurement,
                  std::vector<CalibrationParameter> params, const ChannelTable& table,
-                 const TestResidualOptions& options = {});
+                 const CrashTestResidualOptions& options = {});
 
     std::string name() const override { return scenario_.name; }
     const Scenario& scenario() const { return scenario_; }
@@ -66,11 +66,11 @@ public:
     /// The same test (same channels, time zero, weights: residuals comparable
     /// entry by entry) with another parameter list and scenario (e.g. a candidate
     /// effect switched on). No baseline run.
-    std::unique_ptr<TestResidual> withParameters(std::vector<CalibrationParameter> params, Scenario scenario) const;
+    std::unique_ptr<CrashTestResidual> withParameters(std::vector<CalibrationParameter> params, Scenario scenario) const;
 
     /// The full comparison (ratings, windows, residuals) at these values.
-    compare::TestComparison compareAt(const std::vector<double>& values_si) const;
-    const compare::TestComparison& baseline() const { return baseline_; }
+    compare::CrashTestComparison compareAt(const std::vector<double>& values_si) const;
+    const compare::CrashTestComparison& baseline() const { return baseline_; }
     /// Codes of the channels in the residual, in order.
     const std::vector<std::string>& channels() const { return codes_; }
 
@@ -85,7 +85,7 @@ public:
     };
     std::vector<ChannelLayout> channelLayout() const;
 
-    /// The residual as a full comparison gives it (compareTest on both sides, nothing
+    /// The residual as a full comparison gives it (compareCrashTest on both sides, nothing
     /// kept from the baseline but time zero): what evaluate() must equal bit for bit.
     bool evaluateByFullComparison(const std::vector<double>& values_si, double* residuals) const;
 
@@ -99,21 +99,21 @@ private:
         double weight = 0;           // w / max|measurement|
         int offset = 0;              // into the residual vector
     };
-    TestResidual(const TestResidual& layout, std::vector<CalibrationParameter> params, Scenario scenario);
+    CrashTestResidual(const CrashTestResidual& layout, std::vector<CalibrationParameter> params, Scenario scenario);
     RunResult simulateAt(const std::vector<double>& values_si, const std::vector<std::string>& only_channels) const;
-    compare::TestComparison run(const std::vector<double>& values_si, bool rate) const;
+    compare::CrashTestComparison run(const std::vector<double>& values_si, bool rate) const;
     ModelDescription model_;
     Scenario scenario_;
     compare::MeasurementSet measurement_;
     std::vector<CalibrationParameter> params_;
     const ChannelTable& table_;
-    TestResidualOptions options_;
+    CrashTestResidualOptions options_;
     double time_shift_ = 0;
     std::vector<PreparedChannel> prepared_;
     std::vector<std::string> codes_;      // measured codes, in residual order
     std::vector<std::string> sim_codes_;  // the simulated channels they need
     int size_ = 0;
-    compare::TestComparison baseline_;
+    compare::CrashTestComparison baseline_;
 };
 
 }  // namespace thorlx::calibrate
