@@ -164,6 +164,17 @@ TEST(EffectPlugin, MistakesAreErrorsNamingTheFileAndLine) {
     }
 }
 
+TEST(EffectPlugin, TheSearchPathsOldVariableIsNamedNotSilentlyIgnored) {
+    const fs::path dir = tempDir("old_variable");
+    const std::string model = modelWith(dir, damperBlock(0, "no_such_effects"));
+    ASSERT_EQ(::setenv("THORLX_PLUGIN_PATH", dir.c_str(), 1), 0);
+    const std::string e = buildError(model);
+    ::unsetenv("THORLX_PLUGIN_PATH");
+    EXPECT_NE(e.find("THORLX_PLUGIN_PATH is set, but that is the old name: libthorlx reads THORLX_EFFECT_PLUGIN_PATH"),
+              std::string::npos) << e;
+    EXPECT_EQ(buildError(model).find("old name"), std::string::npos) << "only when the old variable is set";
+}
+
 TEST(EffectPlugin, CandidateDeclarationsAreChecked) {
     const fs::path dir = tempDir("candidates");
     const std::string good = "  <thorlx:candidate name=\"tibia_bushing_damping\" strength=\"tibia_bushing_damper.damping\" "

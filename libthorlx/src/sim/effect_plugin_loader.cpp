@@ -102,9 +102,15 @@ std::map<std::string, const ElementType*> loadEffectPlugins(const ModelDescripti
         const std::string where = model.file + ":" + std::to_string(ref.line) + ": plugin '" + ref.name + "': ";
         std::string looked;
         const fs::path file = findLibrary(model, ref, looked);
-        if (file.empty())
+        if (file.empty()) {
+            // The variable was THORLX_PLUGIN_PATH before "plugin" alone came to mean the C-ABI plugin only.
+            const std::string old_name = std::getenv("THORLX_PLUGIN_PATH")
+                                             ? "; THORLX_PLUGIN_PATH is set, but that is the old name: libthorlx "
+                                               "reads THORLX_EFFECT_PLUGIN_PATH"
+                                             : "";
             throw Error(where + "library '" + ref.library + "' not found (looked for " + looked +
-                        "; set THORLX_EFFECT_PLUGIN_PATH to add directories)");
+                        "; set THORLX_EFFECT_PLUGIN_PATH to add directories" + old_name + ")");
+        }
         for (const ElementType& t : load(file, where).types()) {
             if (builtinElementTypes().find(t.type))
                 throw Error(where + "effect type '" + t.type + "' is a built-in type: give it another name");
