@@ -204,8 +204,8 @@ std::string windowText(const cmp::ChannelComparison& ch) {
     const cmp::FailureWindow* inner = nullptr;
     const cmp::FailureWindow* outer = nullptr;
     for (const auto& w : ch.windows) {
-        if (!inner && w.corridor == "inner") inner = &w;
-        if (!outer && w.corridor == "outer") outer = &w;
+        if (!inner && w.corridor == cmp::Corridor::Inner) inner = &w;
+        if (!outer && w.corridor == cmp::Corridor::Outer) outer = &w;
     }
     if (!inner) return "inside the inner corridor throughout";
     // The phase named is where the window's largest deviation is (FailureWindow::phase).

@@ -99,13 +99,13 @@ TEST(FailureWindows, AWindowAtAKnownPlaceInTheRightPhase) {
     const double t0 = 0.002;
     const std::vector<FailureWindow> w = failureWindows(t, c, t0, kDt, ph);
     ASSERT_EQ(w.size(), 3u);
-    EXPECT_EQ(w[0].corridor, "inner");
+    EXPECT_EQ(w[0].corridor, Corridor::Inner);
     EXPECT_DOUBLE_EQ(w[0].t_start, t0 + 150 * kDt);
     EXPECT_DOUBLE_EQ(w[0].t_end, t0 + 170 * kDt);
     EXPECT_EQ(w[0].phase, EventPhase::Loading);
     EXPECT_NEAR(w[0].max_deviation, 0.2, 1e-12);
-    EXPECT_EQ(w[1].corridor, "inner");  // inner before outer at the same start
-    EXPECT_EQ(w[2].corridor, "outer");
+    EXPECT_EQ(w[1].corridor, Corridor::Inner);  // inner before outer at the same start
+    EXPECT_EQ(w[2].corridor, Corridor::Outer);
     for (int k = 1; k <= 2; ++k) {
         EXPECT_DOUBLE_EQ(w[k].t_start, t0 + 240 * kDt);
         EXPECT_DOUBLE_EQ(w[k].t_end, t0 + 250 * kDt);
@@ -118,12 +118,12 @@ TEST(FailureWindows, ThePhaseIsThatOfTheLargestDeviation) {
     const std::vector<double> t = triangle();
     std::vector<double> c = withDeviation(t, 180, 200, 0.1);  // loading into the peak
     c[183] += 0.3;  // the largest deviation is in loading
-    const std::vector<FailureWindow> w = corridorWindows(t, c, 0, kDt, 0.05, "inner", eventPhases(t));
+    const std::vector<FailureWindow> w = corridorWindows(t, c, 0, kDt, 0.05, Corridor::Inner, eventPhases(t));
     ASSERT_EQ(w.size(), 1u);
     EXPECT_EQ(w[0].phase, EventPhase::Loading);
     EXPECT_NEAR(w[0].max_deviation, 0.4, 1e-12);
     c[198] += 0.5;  // now in the peak
-    EXPECT_EQ(corridorWindows(t, c, 0, kDt, 0.05, "inner", eventPhases(t)).at(0).phase, EventPhase::Peak);
+    EXPECT_EQ(corridorWindows(t, c, 0, kDt, 0.05, Corridor::Inner, eventPhases(t)).at(0).phase, EventPhase::Peak);
 }
 
 TEST(FailureWindows, WindowsCloserThan1msAreMerged) {
@@ -131,13 +131,13 @@ TEST(FailureWindows, WindowsCloserThan1msAreMerged) {
     const std::vector<EventPhase> none;
     // gap of 9 samples (0.9 ms): merged
     std::vector<double> c = withDeviation(withDeviation(t, 100, 120, 1.0), 129, 150, 1.0);
-    std::vector<FailureWindow> w = corridorWindows(t, c, 0, kDt, 0.5, "inner", none);
+    std::vector<FailureWindow> w = corridorWindows(t, c, 0, kDt, 0.5, Corridor::Inner, none);
     ASSERT_EQ(w.size(), 1u);
     EXPECT_DOUBLE_EQ(w[0].t_start, 100 * kDt);
     EXPECT_DOUBLE_EQ(w[0].t_end, 150 * kDt);
     // gap of exactly 10 samples (1 ms): not merged
     c = withDeviation(withDeviation(t, 100, 120, 1.0), 130, 150, 1.0);
-    w = corridorWindows(t, c, 0, kDt, 0.5, "inner", none);
+    w = corridorWindows(t, c, 0, kDt, 0.5, Corridor::Inner, none);
     ASSERT_EQ(w.size(), 2u);
     EXPECT_DOUBLE_EQ(w[1].t_start, 130 * kDt);
 }
@@ -147,14 +147,14 @@ TEST(FailureWindows, WindowsShorterThanHalfAMillisecondAreDropped) {
     const std::vector<EventPhase> none;
     // 5 samples: 0.4 ms from first to last: dropped; 6 samples: 0.5 ms: kept.
     std::vector<double> c = withDeviation(withDeviation(t, 100, 104, 1.0), 300, 305, 1.0);
-    std::vector<FailureWindow> w = corridorWindows(t, c, 0, kDt, 0.5, "outer", none);
+    std::vector<FailureWindow> w = corridorWindows(t, c, 0, kDt, 0.5, Corridor::Outer, none);
     ASSERT_EQ(w.size(), 1u);
     EXPECT_DOUBLE_EQ(w[0].t_start, 300 * kDt);
     EXPECT_DOUBLE_EQ(w[0].t_end, 305 * kDt);
-    EXPECT_EQ(w[0].corridor, "outer");
+    EXPECT_EQ(w[0].corridor, Corridor::Outer);
     // A single sample: dropped.
     c = withDeviation(t, 500, 500, 9.0);
-    EXPECT_TRUE(corridorWindows(t, c, 0, kDt, 0.5, "inner", none).empty());
+    EXPECT_TRUE(corridorWindows(t, c, 0, kDt, 0.5, Corridor::Inner, none).empty());
 }
 
 TEST(FailureWindows, MergingComesBeforeDropping) {
@@ -163,7 +163,7 @@ TEST(FailureWindows, MergingComesBeforeDropping) {
     std::vector<double> c = t;
     for (int s : {200, 206, 212})
         for (int i = s; i < s + 3; ++i) c[i] = 1.0;
-    const std::vector<FailureWindow> w = corridorWindows(t, c, 0, kDt, 0.5, "inner", {});
+    const std::vector<FailureWindow> w = corridorWindows(t, c, 0, kDt, 0.5, Corridor::Inner, {});
     ASSERT_EQ(w.size(), 1u);
     EXPECT_DOUBLE_EQ(w[0].t_start, 200 * kDt);
     EXPECT_DOUBLE_EQ(w[0].t_end, 214 * kDt);
@@ -177,11 +177,11 @@ TEST(FailureWindows, TheHalfWidthIsExclusiveAndRelativeToMaxAbsT) {
     c = withDeviation(t, 100, 200, -10.5);
     const std::vector<FailureWindow> w = failureWindows(t, c, 0, kDt, eventPhases(t));
     ASSERT_EQ(w.size(), 1u);
-    EXPECT_EQ(w[0].corridor, "inner");
+    EXPECT_EQ(w[0].corridor, Corridor::Inner);
 }
 
 TEST(FailureWindows, LengthsMustAgree) {
-    EXPECT_HAS(errorOf([] { corridorWindows({1, 2, 3}, {1, 2}, 0, kDt, 0.1, "inner", {}); }), "samples");
+    EXPECT_HAS(errorOf([] { corridorWindows({1, 2, 3}, {1, 2}, 0, kDt, 0.1, Corridor::Inner, {}); }), "samples");
 }
 
 // -------------------------------------------------------------- error kinds
@@ -262,5 +262,5 @@ TEST(ErrorKind, FromCurves) {
     EXPECT_DOUBLE_EQ(small.inner_half_width[0], 0.05 * m);
     EXPECT_DOUBLE_EQ(small.outer_half_width[0], 0.5 * m);
     ASSERT_FALSE(small.windows.empty());
-    EXPECT_EQ(small.windows.front().corridor, "inner");
+    EXPECT_EQ(small.windows.front().corridor, Corridor::Inner);
 }

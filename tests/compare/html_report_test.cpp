@@ -82,7 +82,7 @@ struct EnvGuard {
 };
 
 /// Contiguous runs where |sim - test| > half_width, as failure windows.
-void addWindows(ChannelComparison& ch, double half_width, const std::string& corridor) {
+void addWindows(ChannelComparison& ch, double half_width, Corridor corridor) {
     const std::size_t n = ch.test.size();
     std::size_t i = 0;
     while (i < n) {
@@ -144,8 +144,8 @@ ChannelComparison makeChannel(const std::string& name, const std::string& code, 
     ch.peak_error = thorlx::signal::peakError(ch.test, ch.sim);
     ch.time_of_peak_error = thorlx::signal::timeOfPeakError(ch.test, ch.sim, ch.dt);
     ch.nrmse = thorlx::signal::nrmse(ch.test, ch.sim);
-    addWindows(ch, 0.05 * m, "inner");
-    addWindows(ch, 0.5 * m, "outer");
+    addWindows(ch, 0.05 * m, Corridor::Inner);
+    addWindows(ch, 0.5 * m, Corridor::Outer);
     ch.error_kind = bump > 0 ? ErrorKind::Shape : (shift_ms != 0 ? ErrorKind::Phase : ErrorKind::Magnitude);
     return ch;
 }
@@ -426,7 +426,7 @@ TEST(HtmlReport, ShowsTotalsRankingAndWindows) {
     const ChannelComparison& f = c.tests[0].channels[0];
     bool found = false;
     for (const auto& w : f.windows) {
-        if (w.corridor != "outer") continue;
+        if (w.corridor != Corridor::Outer) continue;
         found = true;
         std::snprintf(buf, sizeof buf, "%.1f&ndash;%.1f ms", w.t_start * 1e3, w.t_end * 1e3);
         EXPECT_NE(page.find(std::string("win-outer\">outer</span> ") + buf), std::string::npos) << buf;

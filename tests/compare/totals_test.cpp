@@ -174,7 +174,7 @@ TEST(ComparisonJson, HoldsEveryScoreWindowTotalAndTheRanking) {
     x.test.assign(4, 1.0);
     x.sim.assign(4, 1.0);
     x.phases = {EventPhase::PreImpact, EventPhase::Loading, EventPhase::Loading, EventPhase::Peak};
-    x.windows.push_back({"inner", 0.0012, 0.0019, EventPhase::Loading, 12.5});
+    x.windows.push_back({Corridor::Inner, 0.0012, 0.0019, EventPhase::Loading, 12.5});
     x.residuals.push_back({"achilles_cable.stretch", "m", {0, 0, 0, 0}, {0, 0, 0, 0}});
     c.tests[1].missing_channels = {"11KNSLLE00THDSXD"};
     c.tests[1].unrated_channels = {"11TIBILELOTHFOYD: the measured curve is constant"};

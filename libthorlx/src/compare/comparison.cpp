@@ -15,6 +15,14 @@ const char* toString(EventPhase p) {
     return "?";
 }
 
+const char* toString(Corridor c) {
+    switch (c) {
+        case Corridor::Inner: return "inner";
+        case Corridor::Outer: return "outer";
+    }
+    return "?";
+}
+
 const char* toString(ErrorKind k) {
     switch (k) {
         case ErrorKind::None: return "none";

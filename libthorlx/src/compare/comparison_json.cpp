@@ -24,7 +24,7 @@ json channelJson(const ChannelComparison& c) {
                           {"t_end_s", num(c.t0 + static_cast<double>(s.last) * c.dt)}});
     json windows = json::array();
     for (const FailureWindow& w : c.windows)
-        windows.push_back({{"corridor", w.corridor},
+        windows.push_back({{"corridor", toString(w.corridor)},
                            {"t_start_s", num(w.t_start)},
                            {"t_end_s", num(w.t_end)},
                            {"phase", toString(w.phase)},

@@ -22,7 +22,7 @@ std::size_t samples(double seconds, double dt) {
 }  // namespace
 
 std::vector<FailureWindow> corridorWindows(const std::vector<double>& test, const std::vector<double>& sim,
-                                           double t0, double dt, double half_width, const std::string& corridor,
+                                           double t0, double dt, double half_width, Corridor corridor,
                                            const std::vector<EventPhase>& phases,
                                            const FailureWindowOptions& o) {
     if (test.size() != sim.size())
@@ -71,12 +71,12 @@ std::vector<FailureWindow> failureWindows(const std::vector<double>& test, const
                                           const FailureWindowOptions& o) {
     double m = 0;
     for (double v : test) m = std::max(m, std::fabs(v));
-    std::vector<FailureWindow> w = corridorWindows(test, sim, t0, dt, o.a0 * m, "inner", phases, o);
-    std::vector<FailureWindow> outer = corridorWindows(test, sim, t0, dt, o.b0 * m, "outer", phases, o);
+    std::vector<FailureWindow> w = corridorWindows(test, sim, t0, dt, o.a0 * m, Corridor::Inner, phases, o);
+    std::vector<FailureWindow> outer = corridorWindows(test, sim, t0, dt, o.b0 * m, Corridor::Outer, phases, o);
     w.insert(w.end(), outer.begin(), outer.end());
     std::stable_sort(w.begin(), w.end(), [](const FailureWindow& a, const FailureWindow& b) {
         if (a.t_start != b.t_start) return a.t_start < b.t_start;
-        return a.corridor == "inner" && b.corridor != "inner";
+        return a.corridor == Corridor::Inner && b.corridor != Corridor::Inner;
     });
     return w;
 }

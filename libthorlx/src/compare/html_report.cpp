@@ -325,9 +325,9 @@ std::string windowsList(const ChannelComparison& ch) {
     if (ch.windows.empty()) return "<span class=\"ok\">stays inside the inner corridor</span>";
     std::string o = "<ul class=\"windows\">";
     for (const FailureWindow& w : ch.windows) {
-        const bool outer = w.corridor == "outer";
+        const bool outer = w.corridor == Corridor::Outer;
         o += "<li><span class=\"win " + std::string(outer ? "win-outer" : "win-inner") + "\">" +
-             htmlEscape(w.corridor) + "</span> " + fixed(w.t_start * 1e3, 1) + "&ndash;" + fixed(w.t_end * 1e3, 1) +
+             toString(w.corridor) + std::string("</span> ") + fixed(w.t_start * 1e3, 1) + "&ndash;" + fixed(w.t_end * 1e3, 1) +
              " ms, " + toString(w.phase) + ", max |sim &minus; meas| " + general(w.max_deviation) + " " +
              htmlEscape(ch.unit) + "</li>";
     }
@@ -455,7 +455,7 @@ std::string channelJson(const CrashTestComparison& t, const ChannelComparison& c
         const FailureWindow& w = ch.windows[i];
         if (i) o += ',';
         o += "{\"outer\":";
-        o += w.corridor == "outer" ? "true" : "false";
+        o += w.corridor == Corridor::Outer ? "true" : "false";
         o += ",\"a\":";
         appendNumber(o, w.t_start * 1e3, 8);
         o += ",\"b\":";
@@ -1018,7 +1018,7 @@ std::string buildPage(const Comparison& c, const HtmlReportOptions& o, const std
     for (const auto& t : c.tests)
         for (const auto& ch : t.channels) {
             ++n_channels;
-            for (const auto& w : ch.windows) (w.corridor == "outer" ? n_outer : n_inner)++;
+            for (const auto& w : ch.windows) (w.corridor == Corridor::Outer ? n_outer : n_inner)++;
         }
 
     std::string h;

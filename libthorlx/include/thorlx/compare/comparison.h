@@ -21,9 +21,14 @@ namespace thorlx::compare {
 enum class EventPhase { PreImpact, Loading, Peak, Unloading, Rebound };
 const char* toString(EventPhase p);
 
+/// The ISO/TS 18571 corridors around the test curve T: inner |C - T| <= a0 max|T|,
+/// outer |C - T| <= b0 max|T| (a0 < b0).
+enum class Corridor { Inner, Outer };
+const char* toString(Corridor c);
+
 /// A stretch of time where the simulation is outside a corridor of the test curve.
 struct FailureWindow {
-    std::string corridor;   ///< "inner" (|C - T| > a0 max|T|) or "outer" (> b0 max|T|)
+    Corridor corridor = Corridor::Inner;  ///< the corridor the simulation leaves
     double t_start = 0;     ///< s
     double t_end = 0;       ///< s
     EventPhase phase = EventPhase::Loading;  ///< the phase the window's largest deviation falls in

@@ -39,7 +39,7 @@ struct FailureWindowOptions {
 /// @p phases has one entry per sample (or is empty: phases are then Loading).
 /// @throws thorlx::Error if the curve lengths differ or dt <= 0.
 std::vector<FailureWindow> corridorWindows(const std::vector<double>& test, const std::vector<double>& sim,
-                                           double t0, double dt, double half_width, const std::string& corridor,
+                                           double t0, double dt, double half_width, Corridor corridor,
                                            const std::vector<EventPhase>& phases,
                                            const FailureWindowOptions& options = {});
 
