@@ -136,6 +136,18 @@ struct CandidateDescription {
 };
 
 /// The whole model file.
+/// Where a parameter sits: "element.param" names parameter `param` of force element
+/// `element`; a name without a dot is a model-wide <thorlx:parameter> (a global).
+/// The one place a path is split or joined.
+struct ParameterPath {
+    std::string element;  ///< "" for a global
+    std::string name;
+
+    static ParameterPath parse(const std::string& path);
+    bool isGlobal() const { return element.empty(); }
+    std::string str() const { return isGlobal() ? name : element + "." + name; }
+};
+
 struct ModelDescription {
     std::string file;         ///< path it was read from
     std::string robot_name;

@@ -64,13 +64,12 @@ void writeModelFileWithUpdates(const std::string& in_file, const std::map<std::s
     for (const ForceElementDescription& fe : added)
         if (model.findForce(fe.name)) throw Error(in_file + ": cannot add force element '" + fe.name + "': the file has one of that name");
     for (const auto& [path, u] : updates) {
-        const auto dot = path.find('.');
-        const std::string element = path.substr(0, dot), param = dot == std::string::npos ? "" : path.substr(dot + 1);
+        const ParameterPath where = ParameterPath::parse(path);
         auto it = std::find_if(added.begin(), added.end(), [&](const ForceElementDescription& fe) {
-            return dot != std::string::npos && fe.name == element && fe.params.count(param);
+            return !where.isGlobal() && fe.name == where.element && fe.params.count(where.name);
         });
         if (it != added.end()) {
-            Parameter& p = it->params.at(path.substr(dot + 1));
+            Parameter& p = it->params.at(where.name);
             p.value = p.file_value = u.value_si;
             p.source = u.source;
             continue;

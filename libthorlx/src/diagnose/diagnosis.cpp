@@ -552,7 +552,7 @@ Diagnosis diagnose(const ModelDescription& model, const std::vector<calibrate::M
     for (std::size_t i = 0; i < d.accepted_effects.size(); ++i)  // the fitted strengths into the entries
         for (auto& fe : d.accepted_effects[i].adds)
             for (auto& [name, p] : fe.params)
-                if (fe.name + "." + name == d.accepted_effects[i].strength)
+                if (ParameterPath{fe.name, name}.str() == d.accepted_effects[i].strength)
                     for (const auto& fp : d.final_parameters)
                         if (fp.parameter.path == d.accepted_effects[i].strength) p.value = p.file_value = fp.value;
 

@@ -59,7 +59,7 @@ std::vector<CandidateEffect> discrepancyFamilies(const ModelDescription& model,
         CandidateEffect e;
         e.name = family + ":" + where_id;
         e.description = description;
-        e.strength = fe.name + "." + param;
+        e.strength = ParameterPath{fe.name, param}.str();
         e.probe = probe;
         e.lower = lower;
         e.upper = upper;

@@ -596,13 +596,19 @@ Parameter& ModelDescription::parameterByPath(const std::string& path) {
     return const_cast<Parameter&>(static_cast<const ModelDescription&>(*this).parameterByPath(path));
 }
 
-const Parameter& ModelDescription::parameterByPath(const std::string& path) const {
+ParameterPath ParameterPath::parse(const std::string& path) {
     const auto dot = path.find('.');
-    if (dot == std::string::npos) {
-        auto it = globals.find(path);
+    if (dot == std::string::npos) return {"", path};
+    return {path.substr(0, dot), path.substr(dot + 1)};
+}
+
+const Parameter& ModelDescription::parameterByPath(const std::string& path) const {
+    const ParameterPath p = ParameterPath::parse(path);
+    if (p.isGlobal()) {
+        auto it = globals.find(p.name);
         if (it != globals.end()) return it->second;
-    } else if (const ForceElementDescription* fe = findForce(path.substr(0, dot))) {
-        auto it = fe->params.find(path.substr(dot + 1));
+    } else if (const ForceElementDescription* fe = findForce(p.element)) {
+        auto it = fe->params.find(p.name);
         if (it != fe->params.end()) return it->second;
     }
     throw Error(file + ": no parameter '" + path + "' (parameters are named element.param, e.g. "
@@ -613,7 +619,7 @@ std::vector<std::string> ModelDescription::parameterPaths() const {
     std::vector<std::string> out;
     for (const auto& kv : globals) out.push_back(kv.first);
     for (const auto& fe : forces)
-        for (const auto& kv : fe.params) out.push_back(fe.name + "." + kv.first);
+        for (const auto& kv : fe.params) out.push_back(ParameterPath{fe.name, kv.first}.str());
     return out;
 }
 
