@@ -83,9 +83,9 @@ py::dict runScenario(const std::string& scenario_path, const std::string& model_
         const thorlx::Scenario sc = prepared(scenario_path, model_path, parameters);
         name = sc.name;
         r = thorlx::runScenario(sc, channelTable());
-        if (r.completed) ti = thorlx::compare::tibiaIndexChannels(r.channels);
-        if (r.completed && !out.empty())
-            thorlx::writeRunOutputs(sc, r, out, {"thorlx.run (Python)", scenario_origin, model_origin});
+        if (r.completed)
+            ti = out.empty() ? thorlx::compare::tibiaIndexChannels(r.channels)
+                             : thorlx::writeRunOutputs(sc, r, out, {"thorlx.run (Python)", scenario_origin, model_origin});
     }
     const std::size_t n_ch = r.channels.channels.size(), n = r.channels.sampleCount();
     std::vector<double> block(n_ch * n);  // C order: one row a channel

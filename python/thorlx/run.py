@@ -92,8 +92,10 @@ def run(request: RunRequest | str, out: str | os.PathLike | None = None) -> Resu
     if isinstance(request, str):
         request = RunRequest.of(request)
     with materialized(request) as (scenario_path, model_path), named_as_given(request, scenario_path):
+        if out is None:  # a sweep's usual run: no origins to look up (each reads a file)
+            return Result(_core.run_scenario(scenario_path, model_path, request.all_parameters()))
         return Result(_core.run_scenario(
-            scenario_path, model_path, request.all_parameters(), out=os.fspath(out) if out is not None else "",
+            scenario_path, model_path, request.all_parameters(), out=os.fspath(out),
             scenario_origin=request.scenario.origin(),
             model_origin=request.model.origin() if request.model is not None else ""))
 

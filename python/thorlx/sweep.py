@@ -371,6 +371,7 @@ def write_table(df: pd.DataFrame, out: str) -> None:
 # --------------------------------------------------------------------------- the sweep
 
 DASHBOARD_PORT = 8787  # Dask's usual one; a busy port makes Dask take a free one (and say so)
+_NEEDS_BOKEH = "Dask's dashboard needs bokeh (pip install bokeh==3.9.2, as pinned in python/requirements.txt)"
 
 
 @contextlib.contextmanager
@@ -421,8 +422,7 @@ def sweep(base, design: Iterable[Mapping[str, float]], out, *, scheduler=None, n
         folder's journal, so the folder stays complete on its own).
     """
     if dashboard and importlib.util.find_spec("bokeh") is None:
-        raise ValueError("dashboard: Dask's dashboard needs bokeh (pip install bokeh==3.9.2, "
-                         "as pinned in python/requirements.txt)")
+        raise ValueError(f"dashboard: {_NEEDS_BOKEH}")
     if hasattr(design, "to_dict"):  # a DataFrame of design points
         design = design.to_dict("records")
     design = [dict(p) for p in design]
@@ -644,7 +644,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         if args.workers < 1:
             raise UsageError("--workers", f"{args.workers}; at least 1")
         if args.dashboard and importlib.util.find_spec("bokeh") is None:
-            raise UsageError("--dashboard", "Dask's dashboard needs bokeh (pip install bokeh==3.9.2)")
+            raise UsageError("--dashboard", _NEEDS_BOKEH)
         design, design_option = _design_from_args(args)
         fixed = {}  # a bare path is a model parameter, as in RunRequest.with_parameters
         for name, value in _pairs("--set", args.set, "PATH=VALUE"):

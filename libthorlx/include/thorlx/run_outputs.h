@@ -38,13 +38,15 @@ struct ChannelExtremes {
 ChannelExtremes extremesOf(const ChannelSet& set, const Channel& channel);
 
 /// Stages the outputs of a completed run @p result of @p scenario under @p prefix
-/// ("" or "<name>/") of @p folder; the caller commits. @throws thorlx::Error for
-/// a run that did not complete (it has no outputs) or a file that cannot be written.
-void stageRunOutputs(const Scenario& scenario, const RunResult& result, io::OutputFolder& folder,
-                     const std::string& prefix, const RunOrigin& origin);
+/// ("" or "<name>/") of @p folder; the caller commits. Returns the Tibia Index
+/// channels it wrote (empty without tibia load cells), so a caller need not
+/// compute them again. @throws thorlx::Error for a run that did not complete (it
+/// has no outputs) or a file that cannot be written.
+ChannelSet stageRunOutputs(const Scenario& scenario, const RunResult& result, io::OutputFolder& folder,
+                           const std::string& prefix, const RunOrigin& origin);
 
 /// The same into folder @p dir on its own, committed.
-void writeRunOutputs(const Scenario& scenario, const RunResult& result, const std::string& dir,
-                     const RunOrigin& origin);
+ChannelSet writeRunOutputs(const Scenario& scenario, const RunResult& result, const std::string& dir,
+                           const RunOrigin& origin);
 
 }  // namespace thorlx

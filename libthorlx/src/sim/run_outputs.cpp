@@ -25,6 +25,13 @@ ChannelExtremes extremesOf(const ChannelSet& set, const Channel& c) {
 
 namespace {
 
+// @p origin with its defaults filled in: the scenario's own file and model.
+RunOrigin resolved(RunOrigin origin, const Scenario& sc) {
+    if (origin.scenario_file.empty()) origin.scenario_file = sc.file;
+    if (origin.model_file.empty()) origin.model_file = sc.model_file;
+    return origin;
+}
+
 json summaryOf(const Scenario& sc, const RunResult& r, const ChannelSet& tibia_index, const RunOrigin& origin) {
     json criteria = json::object();
     for (const Channel& c : tibia_index.channels) {
@@ -42,8 +49,8 @@ json summaryOf(const Scenario& sc, const RunResult& r, const ChannelSet& tibia_i
     json overrides = json::object();
     for (const auto& [path, value] : sc.leg.parameters) overrides[path] = value;
     return {{"scenario", sc.name},
-            {"scenario_file", origin.scenario_file.empty() ? sc.file : origin.scenario_file},
-            {"model", origin.model_file.empty() ? sc.model_file : origin.model_file},
+            {"scenario_file", origin.scenario_file},
+            {"model", origin.model_file},
             {"parameter_overrides", overrides},
             {"writer", origin.writer},
             {"completed", r.completed},
@@ -64,17 +71,17 @@ json summaryOf(const Scenario& sc, const RunResult& r, const ChannelSet& tibia_i
 
 }  // namespace
 
-void stageRunOutputs(const Scenario& sc, const RunResult& r, io::OutputFolder& out, const std::string& prefix,
-                     const RunOrigin& origin) {
+ChannelSet stageRunOutputs(const Scenario& sc, const RunResult& r, io::OutputFolder& out, const std::string& prefix,
+                           const RunOrigin& given) {
     if (!r.completed)
         throw Error("scenario " + sc.name + ": the run did not complete (" + r.failure + "); it has no outputs to write");
-    const std::string scenario_file = origin.scenario_file.empty() ? sc.file : origin.scenario_file;
-    const std::string model_file = origin.model_file.empty() ? sc.model_file : origin.model_file;
+    const RunOrigin origin = resolved(given, sc);
     io::IsoMmeHeader h;
     h.test_number = sc.name;
     h.title = sc.description;
     h.data_source = "simulation";
-    h.fields.push_back({"Comments", "libthorlx " + origin.writer + ", scenario " + scenario_file + ", model " + model_file});
+    h.fields.push_back({"Comments", "libthorlx " + origin.writer + ", scenario " + origin.scenario_file + ", model " +
+                                        origin.model_file});
     io::writeIsoMme(r.channels, out.stage(prefix + "iso-mme"), h);
     io::writeChannelCsv(r.channels, out.stage(prefix + "channels.csv"));
     const ChannelSet ti = compare::tibiaIndexChannels(r.channels);
@@ -83,12 +90,14 @@ void stageRunOutputs(const Scenario& sc, const RunResult& r, io::OutputFolder& o
         io::writeIsoMme(ti, out.stage(prefix + "criteria"), h);
     }
     out.write(prefix + "summary.json", summaryOf(sc, r, ti, origin).dump(2) + "\n");
+    return ti;
 }
 
-void writeRunOutputs(const Scenario& sc, const RunResult& r, const std::string& dir, const RunOrigin& origin) {
+ChannelSet writeRunOutputs(const Scenario& sc, const RunResult& r, const std::string& dir, const RunOrigin& origin) {
     io::OutputFolder folder(dir, origin.writer);
-    stageRunOutputs(sc, r, folder, "", origin);
+    ChannelSet ti = stageRunOutputs(sc, r, folder, "", origin);
     folder.commit();
+    return ti;
 }
 
 }  // namespace thorlx
