@@ -7,6 +7,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install_deps.sh
+. scripts/build_env.sh
 cmake --preset release -DTHORLX_SIMBODY="${THORLX_SIMBODY:-release}" -DTHORLX_BUILD_TESTS=OFF > /dev/null
 cmake --build --preset release -j"$(nproc)"
 out=${1:-out/demo}

@@ -6,6 +6,7 @@
 set -euo pipefail
 PACKAGES=(
   cmake ninja-build g++ pkg-config
+  ccache                # compiler cache: a fresh clone, the sanitizer tree and the wheel reuse objects (scripts/build_env.sh)
   libsimbody-dev        # multibody dynamics (3.7)
   libceres-dev          # calibration (2.1)
   liblcm-dev liblcm-bin liblcm-java libglib2.0-dev   # streaming; glib for lcm.pc

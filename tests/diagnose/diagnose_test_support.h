@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <filesystem>
 #include <map>
+#include <sstream>
+#include <stdexcept>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -165,6 +167,25 @@ inline const diagnose::CandidateResult& candidate(const diagnose::Diagnosis& d, 
     for (const auto& c : d.candidates)
         if (c.effect.name == name) return c;
     throw std::runtime_error("no candidate " + name);
+}
+
+// The matrix cases this executable runs: every case, or the ones its build names in
+// THORLX_CASES (comma-separated: the CI subset, tests/diagnose/tests.cmake). A name
+// that is no case throws while the tests are listed, so the subset cannot vanish.
+template <class Case, class Id>
+std::vector<Case> selectedCases(const std::vector<Case>& all, Id id) {
+#ifdef THORLX_CASES
+    std::vector<Case> out;
+    std::stringstream names(THORLX_CASES);
+    for (std::string name; std::getline(names, name, ',');) {
+        auto it = std::find_if(all.begin(), all.end(), [&](const Case& c) { return id(c) == name; });
+        if (it == all.end()) throw std::logic_error("THORLX_CASES names no case '" + name + "'");
+        out.push_back(*it);
+    }
+    return out;
+#else
+    return all;
+#endif
 }
 
 }  // namespace thorlx::test

@@ -138,7 +138,8 @@ TEST_P(HiddenFamily, IsNamedByKindAndPlaceRecoveredAndTheErrorFallsToTheNoiseFlo
     EXPECT_DOUBLE_EQ(entry.params.at(d.accepted_effects[0].strength.substr(entry.name.size() + 1)).value, fitted);
 }
 
-INSTANTIATE_TEST_SUITE_P(Families, HiddenFamily, ::testing::ValuesIn(cases()),
+INSTANTIATE_TEST_SUITE_P(Families, HiddenFamily,
+                         ::testing::ValuesIn(selectedCases(cases(), [](const FamilyCase& c) { return c.id; })),
                          [](const ::testing::TestParamInfo<FamilyCase>& i) { return i.param.id; });
 
 // Without the families the same systematic residual is never called noise: it is

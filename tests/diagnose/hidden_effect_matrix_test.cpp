@@ -112,5 +112,6 @@ TEST_P(HiddenEffect, IsRankedFirstRecoveredAndTheErrorFallsToTheNoiseFloor) {
                                                  << ", noise floor " << floor;
 }
 
-INSTANTIATE_TEST_SUITE_P(Catalogue, HiddenEffect, ::testing::ValuesIn(kCases),
+INSTANTIATE_TEST_SUITE_P(Catalogue, HiddenEffect,
+                         ::testing::ValuesIn(selectedCases(kCases, [](const EffectCase& c) { return c.effect; })),
                          [](const ::testing::TestParamInfo<EffectCase>& i) { return i.param.effect; });

@@ -1,17 +1,26 @@
 thorlx_add_test(test_diagnose_noise_floor diagnose/noise_floor_test.cpp)
-thorlx_add_test(test_diagnose_hidden_effects diagnose/diagnose_test.cpp)
+thorlx_add_test(test_diagnose_hidden_effects diagnose/diagnose_test.cpp LABEL diagnosis)
 # A hidden effect written as a plugin (libthorlx_bushing_damper), outside the catalogue.
-thorlx_add_test(test_diagnose_plugin_effect diagnose/effect_plugin_diagnosis_test.cpp)
+thorlx_add_test(test_diagnose_plugin_effect diagnose/effect_plugin_diagnosis_test.cpp LABEL diagnosis)
 add_dependencies(test_diagnose_plugin_effect thorlx_bushing_damper)
-# One hidden-effect case per catalogue effect; each writes its row of the confusion
+# One hidden-effect case per catalogue effect, and the hidden effects outside the
+# catalogue found by the generic families; each case writes its row of a confusion
 # matrix (scripts/confusion_matrix.py turns the rows into docs/diagnose_confusion.md).
-thorlx_add_test(test_diagnose_hidden_effect_matrix diagnose/hidden_effect_matrix_test.cpp)
-target_link_libraries(test_diagnose_hidden_effect_matrix PRIVATE nlohmann_json::nlohmann_json)
-target_compile_definitions(test_diagnose_hidden_effect_matrix PRIVATE
-  THORLX_CONFUSION_DIR="${PROJECT_BINARY_DIR}/artifacts/confusion")
-# Hidden effects outside the catalogue, found by the generic families; rows of the families' confusion matrix.
-thorlx_add_test(test_diagnose_families diagnose/family_effect_test.cpp)
-target_link_libraries(test_diagnose_families PRIVATE nlohmann_json::nlohmann_json)
-target_compile_definitions(test_diagnose_families PRIVATE THORLX_CONFUSION_DIR="${PROJECT_BINARY_DIR}/artifacts/confusion")
+# Each matrix builds twice: every case (label long: scripts/diagnose_benchmark.sh, not
+# CI) and a subset of classes apart (THORLX_CASES; label diagnosis: CI runs it).
+function(thorlx_add_matrix_test name source ci_cases)
+  thorlx_add_test(${name}_all ${source} LABEL long)
+  thorlx_add_test(${name} ${source} LABEL diagnosis)
+  target_compile_definitions(${name} PRIVATE THORLX_CASES="${ci_cases}")
+  foreach(t ${name} ${name}_all)
+    target_link_libraries(${t} PRIVATE nlohmann_json::nlohmann_json)
+    target_compile_definitions(${t} PRIVATE THORLX_CONFUSION_DIR="${PROJECT_BINARY_DIR}/artifacts/confusion")
+  endforeach()
+endfunction()
+# A tendon law, a joint friction and a sensor offset; a fixture, a sensor lag and a mass.
+thorlx_add_matrix_test(test_diagnose_hidden_effect_matrix diagnose/hidden_effect_matrix_test.cpp
+                       "achilles_hysteresis,tibia_slider_coulomb,lower_cell_offset")
+thorlx_add_matrix_test(test_diagnose_families diagnose/family_effect_test.cpp
+                       "compliant_knee_fixture,lower_cell_fz_lag,heavier_foot")
 # The diagnosis as a section of the HTML report.
 thorlx_add_test(test_diagnose_report diagnose/diagnosis_report_test.cpp)

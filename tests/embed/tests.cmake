@@ -32,12 +32,12 @@ if(NOT THORLX_SANITIZE)
   # without earlier timings ctest would start it last, alone; its minutes of building are
   # better spent beside the other tests. ctest averages this value into its cost data, so it
   # must be a real duration, not a large priority number.
-  set_tests_properties(embed_sanitizers PROPERTIES TIMEOUT 3600 LABELS sanitizers COST 430)
+  set_tests_properties(embed_sanitizers PROPERTIES TIMEOUT 3600 LABELS "build;sanitizers" COST 430)
   # Each fuzz target for 20 s, seeded from the bundled files; a crash, sanitizer report, hang
   # or runaway allocation fails the test, with the input kept in <dir>/findings/. Without
   # clang this fails with the reason (scripts/fuzz.sh: needs clang++), never silently passes.
   add_test(NAME fuzz_smoke COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/fuzz.sh --build ${sanitize_dir} 20)
-  set_tests_properties(fuzz_smoke PROPERTIES DEPENDS embed_sanitizers TIMEOUT 1800 LABELS sanitizers COST 150)
+  set_tests_properties(fuzz_smoke PROPERTIES DEPENDS embed_sanitizers TIMEOUT 1800 LABELS "build;sanitizers" COST 150)
 endif()
 # Benchmark, not a test: build it and run it by hand (docs/embedding.md, Cost).
 add_executable(embed_benchmark embed/embed_benchmark.cpp)

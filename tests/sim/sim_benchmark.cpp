@@ -67,8 +67,8 @@ int main(int argc, char** argv) {
             for (std::string t; std::getline(ss, t, ',');) tests.push_back(t);
         } else usage(("unknown argument '" + arg + "'").c_str());
     }
-    std::printf("%-10s %9s %9s %9s %7s %7s %7s %10s %9s\n", "scenario", "read[ms]", "build[ms]", "run[ms]", "RTF",
-                "steps", "evals", "us/eval*", "E err");
+    std::printf("%-10s %9s %9s %9s %7s %7s %7s %8s %10s %9s\n", "scenario", "read[ms]", "build[ms]", "run[ms]", "RTF",
+                "steps", "evals", "realized", "us/eval*", "E err");
     double total_run = 0, total_build = 0;
     for (const std::string& name : tests) {
         Scenario sc = bundledScenario(name);
@@ -101,12 +101,14 @@ int main(int argc, char** argv) {
         const long samples = long(best.channels.sampleCount());
         total_run += best.wall_s;
         total_build += best_build;
-        std::printf("%-10s %9.2f %9.2f %9.1f %7.2f %7ld %7ld %10.2f %9.1e\n", name.c_str(), best_read * 1e3,
+        const long realized = stepped ? samples : best.samples_from_state;
+        std::printf("%-10s %9.2f %9.2f %9.1f %7.2f %7ld %7ld %8ld %10.2f %9.1e\n", name.c_str(), best_read * 1e3,
                     best_build * 1e3, best.wall_s * 1e3, sc.duration / best.wall_s, best.steps, best.realizations,
-                    best.wall_s * 1e6 / double(best.realizations + samples), best.energy_error);
+                    realized, best.wall_s * 1e6 / double(best.realizations + realized), best.energy_error);
     }
     std::printf("all: run %.1f ms, build %.1f ms\n", total_run * 1e3, total_build * 1e3);
     std::printf("RTF: real-time factor, simulated over wall time (higher is faster)\n"
-                "* wall time of the run per evaluation, counting each output sample as one evaluation\n");
+                "realized: output samples realized from a state (the rest interpolated between step ends)\n"
+                "* wall time of the run per evaluation, counting each realized sample as one evaluation\n");
     return 0;
 }

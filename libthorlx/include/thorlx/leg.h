@@ -137,7 +137,10 @@ public:
     class Sampler {
     public:
         const std::vector<std::string>& names() const { return names_; }
-        /// out must hold names().size() values.
+        /// The stage the state must be realized to before sample(): Acceleration when a
+        /// quantity reads accelerations, forces or load-cell reactions, else less.
+        SimTK::Stage stage() const { return stage_; }
+        /// out must hold names().size() values. Not for two threads at once (its scratch).
         void sample(const SimTK::State& s, double* out) const;
 
     private:
@@ -146,6 +149,8 @@ public:
         std::vector<std::string> names_;
         std::vector<int> index_;
         bool needs_reactions_ = false;
+        SimTK::Stage stage_ = SimTK::Stage::Model;
+        mutable SimTK::Vector_<SimTK::SpatialVec> reactions_;  // scratch: no allocation per sample
     };
     /// Throws naming the quantity if this leg does not have it.
     Sampler makeSampler(const std::vector<std::string>& names) const;

@@ -69,6 +69,9 @@ struct RunResult {
     std::vector<std::string> channel_quantities;  ///< the leg quantity behind each channel
     long steps = 0;             ///< integrator steps taken
     long realizations = 0;      ///< derivative evaluations (realize to Acceleration)
+    /// Output samples realized from the interpolated state (dense output's kStepEnds:
+    /// where a quantity is not smooth between two step ends; kState: every one between).
+    long samples_from_state = 0;
     double wall_s = 0;          ///< wall time of the integration and sampling, s
     double energy_reference = 0;  ///< J: initial kinetic energy, else the largest |external work|
     double energy_error = 0;    ///< max |balance error| over the run / energy_reference (NaN: not checked)

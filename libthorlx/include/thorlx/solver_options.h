@@ -30,6 +30,18 @@ struct SolverOptions {
     /// realized to accelerations); false steps exactly to every output time, so an
     /// adaptive step is at most the output interval and a longer fixed step is cut to it.
     bool dense_output = true;
+    /// With dense output, how a sample between two step ends is made.
+    /// kStepEnds (default): every recorded quantity is read at the step ends, where
+    /// the integrator realized the state to accelerations for its own derivatives,
+    /// and interpolated to the output time by the cubic through the four step ends
+    /// around it: no realization per sample. kState: the state is interpolated
+    /// (cubic Hermite in the values and their derivatives) and realized to the stage
+    /// the recorded quantities need (accelerations and load-cell reactions: a full
+    /// evaluation per sample). docs/model.md#speed gives both's largest differences.
+    enum class DenseSamples { kStepEnds, kState };
+    DenseSamples dense_samples = DenseSamples::kStepEnds;
+    /// "step_ends" or "state" (scenario files' solver.dense_samples).
+    static DenseSamples parseDenseSamples(const std::string& name);
 
     // The work budget: a run that cannot finish within it fails with a clear
     // error (RunResult::failure) instead of running on, whatever the input.

@@ -69,12 +69,13 @@ struct Leg::Impl {
     double initial_energy = 0;
     SimTK::Vec3 gravity{0};  // what the accelerometers subtract
 
-    // Measurements: each probe reads a state realized to Acceleration and the work
+    // Measurements: each probe reads a state realized to its stage and the work
     // several probes share, done at most once per state (SampleInputs).
     struct SampleInputs {
-        explicit SampleInputs(const SimTK::MultibodySystem& sys) : system(sys) {}
+        SampleInputs(const SimTK::MultibodySystem& sys, const SimTK::Vector_<SimTK::SpatialVec>& r)
+            : system(sys), reactions(r) {}
         const SimTK::MultibodySystem& system;
-        SimTK::Vector_<SimTK::SpatialVec> reactions;  // mobilizer reactions, in Ground at each body's M frame
+        const SimTK::Vector_<SimTK::SpatialVec>& reactions;  // mobilizer reactions, in Ground at each body's M frame
         double kinetic(const SimTK::State& s) const;    // J, computed on first use
         double potential(const SimTK::State& s) const;  // J, computed on first use
     private:
@@ -85,8 +86,11 @@ struct Leg::Impl {
     std::vector<std::string> quantity_names;
     std::vector<Probe> probes;
     std::vector<bool> probe_needs_reactions;
+    std::vector<SimTK::Stage> probe_stage;  // the stage each probe's state must be realized to
     void buildQuantities();  // leg_quantities.cpp
-    void addQuantity(const std::string& name, Probe p, bool needs_reactions = false);
+    /// A probe of a function of the state alone needs Velocity; anything that reads
+    /// accelerations or forces (reactions: the mobilizer reactions, too), Acceleration.
+    void addQuantity(const std::string& name, Probe p, SimTK::Stage stage, bool needs_reactions = false);
     int quantityIndex(const std::string& name) const;
     /// Throws (naming the element) unless `name` could be a quantity of this model.
     void checkQuantityName(const ElementContext& c, const std::string& name, const char* attribute) const;

@@ -18,10 +18,11 @@ namespace thorlx {
 
 using namespace SimTK;
 
-void Leg::Impl::addQuantity(const std::string& name, Probe p, bool needs_reactions) {
+void Leg::Impl::addQuantity(const std::string& name, Probe p, Stage stage, bool needs_reactions) {
     quantity_names.push_back(name);
     probes.push_back(std::move(p));
     probe_needs_reactions.push_back(needs_reactions);
+    probe_stage.push_back(needs_reactions ? Stage::Acceleration : stage);
 }
 
 int Leg::Impl::quantityIndex(const std::string& name) const {
@@ -63,8 +64,8 @@ void Leg::Impl::buildQuantities() {
         };
         const std::string p = lc.name + "_load_cell.";
         for (int k = 0; k < 3; ++k) {
-            addQuantity(p + "F" + char('x' + k), [wrench, k](const State& s, const SampleInputs& in) { return wrench(s, in)[1][k]; }, true);
-            addQuantity(p + "M" + char('x' + k), [wrench, k](const State& s, const SampleInputs& in) { return wrench(s, in)[0][k]; }, true);
+            addQuantity(p + "F" + char('x' + k), [wrench, k](const State& s, const SampleInputs& in) { return wrench(s, in)[1][k]; }, Stage::Acceleration, true);
+            addQuantity(p + "M" + char('x' + k), [wrench, k](const State& s, const SampleInputs& in) { return wrench(s, in)[0][k]; }, Stage::Acceleration, true);
         }
     }
 
@@ -80,7 +81,7 @@ void Leg::Impl::buildQuantities() {
             addQuantity(site.name + ".A" + char('x' + k), [&b, X_BS, g, k](const State& s, const SampleInputs&) {
                 const Vec3 a_G = b.findStationAccelerationInGround(s, X_BS.p()) - g;
                 return (~(b.getBodyRotation(s) * X_BS.R()) * a_G)[k];
-            });
+            }, Stage::Acceleration);
     }
 
     for (const JointDescription& j : model.joints) {
@@ -91,28 +92,31 @@ void Leg::Impl::buildQuantities() {
         auto mj = moving_joints.find(j.name);
         if (mj != moving_joints.end()) {
             const MobilizedBody& b = m.getMobilizedBody(mj->second.body);
-            addQuantity(qn, [&b](const State& s, const SampleInputs&) { return b.getOneQ(s, 0); });
-            addQuantity(un, [&b](const State& s, const SampleInputs&) { return b.getOneU(s, 0); });
+            addQuantity(qn, [&b](const State& s, const SampleInputs&) { return b.getOneQ(s, 0); }, Stage::Position);
+            addQuantity(un, [&b](const State& s, const SampleInputs&) { return b.getOneU(s, 0); }, Stage::Velocity);
         } else {
             const double q = locked_joints.at(j.name);
-            addQuantity(qn, [q](const State&, const SampleInputs&) { return q; });
-            addQuantity(un, [](const State&, const SampleInputs&) { return 0.0; });
+            addQuantity(qn, [q](const State&, const SampleInputs&) { return q; }, Stage::Model);
+            addQuantity(un, [](const State&, const SampleInputs&) { return 0.0; }, Stage::Model);
         }
     }
 
     for (const ForceElement* e : elements)
         for (ElementQuantity q : e->quantities())
-            addQuantity(e->name() + "." + q.name, [read = std::move(q.read)](const State& s, const SampleInputs&) { return read(s); });
+            addQuantity(e->name() + "." + q.name, [read = std::move(q.read)](const State& s, const SampleInputs&) { return read(s); },
+                        q.stage);
     for (const AppliedMoment* am : applied)
-        addQuantity(am->name() + ".moment", [am](const State& s, const SampleInputs&) { return am->getMoment(s); });
+        addQuantity(am->name() + ".moment", [am](const State& s, const SampleInputs&) { return am->getMoment(s); }, Stage::Velocity);
 
     // The impactor's readings (its accelerometer is an instrument like the others).
     if (impactor.isValid()) {
         const MobilizedBody& b = m.getMobilizedBody(impactor);
         const double q0 = b.getOneQ(initial_state, 0);
-        addQuantity("impactor.acceleration", [&b](const State& s, const SampleInputs&) { return b.getOneUDot(s, 0); });
-        addQuantity("impactor.velocity", [&b](const State& s, const SampleInputs&) { return b.getOneU(s, 0); });
-        addQuantity("impactor.displacement", [&b, q0](const State& s, const SampleInputs&) { return b.getOneQ(s, 0) - q0; });
+        addQuantity("impactor.acceleration", [&b](const State& s, const SampleInputs&) { return b.getOneUDot(s, 0); },
+                    Stage::Acceleration);
+        addQuantity("impactor.velocity", [&b](const State& s, const SampleInputs&) { return b.getOneU(s, 0); }, Stage::Velocity);
+        addQuantity("impactor.displacement", [&b, q0](const State& s, const SampleInputs&) { return b.getOneQ(s, 0) - q0; },
+                    Stage::Position);
     }
 
     // Instrument errors (element types' sensor_law: sensor_calibration,
@@ -143,6 +147,7 @@ void Leg::Impl::buildQuantities() {
         const double c = l.law.cross_talk;
         probes[l.quantity] = [x, y, c](const State& s, const SampleInputs& in) { return x(s, in) + c * y(s, in); };
         probe_needs_reactions[l.quantity] = probe_needs_reactions[l.quantity] || probe_needs_reactions[j];
+        probe_stage[l.quantity] = std::max(probe_stage[l.quantity], probe_stage[j]);
     }
     for (const Law& l : laws) {
         const double g = l.law.gain, off = l.law.offset;
@@ -161,24 +166,27 @@ void Leg::Impl::buildQuantities() {
         Probe pMy = probes[my], pFx = probes[fx];
         addQuantity("ankle_dorsi.moment_from_lower_load_cell", [pMy, pFx, H](const State& s, const SampleInputs& in) {
             return -pMy(s, in) - pFx(s, in) * H;
-        }, true);
+        }, Stage::Acceleration, true);
     }
 
     // Kinetic and stored energy once per state: the channels and the balance share them.
     const double E0 = initial_energy;
-    addQuantity("energy.kinetic", [](const State& s, const SampleInputs& in) { return in.kinetic(s); });
-    addQuantity("energy.stored", [](const State& s, const SampleInputs& in) { return in.potential(s); });
-    addQuantity("energy.dissipated", [this](const State& s, const SampleInputs&) { return ledger->getTotalDissipatedEnergy(s); });
-    addQuantity("energy.external_work", [this](const State& s, const SampleInputs&) { return ledger->getExternalWork(s); });
+    addQuantity("energy.kinetic", [](const State& s, const SampleInputs& in) { return in.kinetic(s); }, Stage::Velocity);
+    addQuantity("energy.stored", [](const State& s, const SampleInputs& in) { return in.potential(s); }, Stage::Velocity);
+    addQuantity("energy.dissipated", [this](const State& s, const SampleInputs&) { return ledger->getTotalDissipatedEnergy(s); },
+                Stage::Velocity);
+    addQuantity("energy.external_work", [this](const State& s, const SampleInputs&) { return ledger->getExternalWork(s); },
+                Stage::Velocity);
     addQuantity("energy.balance_error", [this, E0](const State& s, const SampleInputs& in) {
         return in.kinetic(s) + in.potential(s) + ledger->getTotalDissipatedEnergy(s) - E0 - ledger->getExternalWork(s);
-    });
+    }, Stage::Velocity);
     for (std::size_t i = 0; i < elements.size(); ++i) {
         const ForceElement* e = elements[i];
-        addQuantity("energy.stored." + e->name(), [e](const State& s, const SampleInputs&) { return e->calcPotentialEnergy(s); });
+        addQuantity("energy.stored." + e->name(), [e](const State& s, const SampleInputs&) { return e->calcPotentialEnergy(s); },
+                    Stage::Velocity);
         addQuantity("energy.dissipated." + e->name(), [this, i](const State& s, const SampleInputs&) {
             return ledger->getDissipatedEnergy(s, i);
-        });
+        }, Stage::Velocity);
     }
 }
 
@@ -196,6 +204,7 @@ Leg::Sampler Leg::makeSampler(const std::vector<std::string>& names) const {
         if (i < 0) impl_->fail("this leg has no quantity '" + n + "' (is its instrument or element part of the configuration?)");
         smp.index_.push_back(i);
         smp.needs_reactions_ = smp.needs_reactions_ || impl_->probe_needs_reactions[i];
+        smp.stage_ = std::max(smp.stage_, impl_->probe_stage[i]);
     }
     return smp;
 }
@@ -211,8 +220,8 @@ double Leg::Impl::SampleInputs::potential(const State& s) const {
 }
 
 void Leg::Sampler::sample(const State& s, double* out) const {
-    Impl::SampleInputs in(leg_->impl_->system);
-    if (needs_reactions_) leg_->getMatter().calcMobilizerReactionForces(s, in.reactions);
+    Impl::SampleInputs in(leg_->impl_->system, reactions_);
+    if (needs_reactions_) leg_->getMatter().calcMobilizerReactionForces(s, reactions_);
     for (std::size_t k = 0; k < index_.size(); ++k) out[k] = leg_->impl_->probes[index_[k]](s, in);
 }
 

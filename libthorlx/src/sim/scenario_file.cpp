@@ -242,13 +242,21 @@ Scenario readScenarioFile(const std::string& path) {
     }
     if (j.contains("solver")) {
         const json& so = j["solver"];
-        r.keys(so, "solver", {"integrator", "accuracy", "fixed_step_s", "max_step_s", "dense_output", "max_steps",
-                              "min_step_s", "wall_limit_s"});
+        r.keys(so, "solver", {"integrator", "accuracy", "fixed_step_s", "max_step_s", "dense_output", "dense_samples",
+                              "max_steps", "min_step_s", "wall_limit_s"});
         if (so.contains("integrator")) sc.solver.integrator = r.string(so["integrator"], "solver.integrator");
         if (so.contains("accuracy")) sc.solver.accuracy = r.number(so["accuracy"], "solver.accuracy");
         if (so.contains("fixed_step_s")) sc.solver.fixed_step = r.number(so["fixed_step_s"], "solver.fixed_step_s");
         if (so.contains("max_step_s")) sc.solver.max_step = r.number(so["max_step_s"], "solver.max_step_s");
         if (so.contains("dense_output")) sc.solver.dense_output = r.boolean(so["dense_output"], "solver.dense_output");
+        if (so.contains("dense_samples")) {
+            const std::string v = r.string(so["dense_samples"], "solver.dense_samples");
+            try {
+                sc.solver.dense_samples = SolverOptions::parseDenseSamples(v);
+            } catch (const Error&) {
+                r.fail("solver.dense_samples", "expected \"step_ends\" or \"state\", got \"" + v + "\"");
+            }
+        }
         if (so.contains("max_steps")) {
             const double v = r.number(so["max_steps"], "solver.max_steps");
             if (!(v >= 0 && v <= 1e15 && v == std::floor(v)))

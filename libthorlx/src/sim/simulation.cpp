@@ -15,6 +15,13 @@ namespace thorlx {
 
 using namespace SimTK;
 
+namespace {
+// Samples between step ends come from the step-end cubic where, at the interval's
+// middle, it differs from the interpolated state's quantities by at most this share
+// of each quantity's largest magnitude (dense_output.h; docs/model.md#speed).
+constexpr double kStepEndTolerance = 5e-4;
+}  // namespace
+
 RunResult simulate(const Leg& leg, const ChannelTable& table, const RunOptions& o) {
     RunResult res;
     if (!(o.duration > 0) || !(o.output_rate > 0)) throw Error("simulate: duration and output rate must be positive");
@@ -103,11 +110,9 @@ RunResult simulate(const Leg& leg, const ChannelTable& table, const RunOptions& 
         o.publisher->beginRun(stream::makeRunHeader(res.channels, quantities, n, o.publish_every,
                                                     o.run_id.empty() ? stream::makeRunId(o.scenario) : o.run_id,
                                                     o.scenario, leg.getModel().file));
-    // One output sample: the state at t realized to Acceleration (the realization an
-    // integrated sample needs is the integrator's next first stage, so it is not extra).
-    auto record = [&](long i, double t, const State& s) {
-        sys.realize(s, Stage::Acceleration);
-        sampler.sample(s, row.data());
+    // One output sample from its quantities (row): the reading filters, the checks, the
+    // channels, the stream, the energy account and progress.
+    auto emit = [&](long i, double t) {
         for (std::size_t k = 0; k < specs.size(); ++k)
             for (auto& f : reading_filters[k]) row[k] = f(t, row[k]);
         for (std::size_t k = 0; k < specs.size(); ++k) {
@@ -125,6 +130,14 @@ RunResult simulate(const Leg& leg, const ChannelTable& table, const RunOptions& 
             o.progress({t, o.duration, long(integ->getNumStepsTaken())});
             next_progress = i + std::max(1L, n / 100);
         }
+    };
+    // One output sample of a state: realized to the stage its quantities need (the
+    // realization an integrated sample needs is the integrator's next first stage, so
+    // it is not extra).
+    auto record = [&](long i, double t, const State& s) {
+        sys.realize(s, sampler.stage());
+        sampler.sample(s, row.data());
+        emit(i, t);
     };
     // The work budget (solver.max_steps, solver.wall_limit), checked after every return of the integrator.
     struct BudgetExceeded : std::runtime_error {
@@ -145,7 +158,58 @@ RunResult simulate(const Leg& leg, const ChannelTable& table, const RunOptions& 
         }
     };
     try {
-        if (dense) {
+        if (dense && o.solver.dense_samples == SolverOptions::DenseSamples::kStepEnds) {
+            // Every quantity read at the step ends (realized to accelerations for the
+            // integrator's derivatives anyway), each sample interpolated between them.
+            const double t_end = (n - 1) * dt;
+            integ->setFinalTime(t_end);
+            // A quantity's scale is at least 1e-6 in its SI unit (no smoothness asked of
+            // round-off), an energy's at least the impact energy (the balance's reference).
+            std::vector<double> floor(sampled.size(), 1e-6);
+            for (std::size_t k = 0; k < sampled.size(); ++k)
+                if (sampled[k].rfind("energy.", 0) == 0) floor[k] = std::max(1e-6, ke0);
+            sim::StepEndSamples ends(
+                sys,
+                [&](const State& s, double* out) {
+                    sys.realize(s, sampler.stage());
+                    sampler.sample(s, out);
+                },
+                kStepEndTolerance, floor);
+            auto addStepEnd = [&](const State& s) {
+                sys.realize(s, Stage::Acceleration);
+                sampler.sample(s, row.data());
+                for (std::size_t k = 0; k < sampled.size(); ++k)
+                    if (!std::isfinite(row[k]))
+                        throw Error("quantity " + sampled[k] + " became non-finite at t = " + std::to_string(s.getTime()) +
+                                    " s");
+                ends.add(s, row.data());
+            };
+            long i = 0;
+            auto emitSettled = [&](bool final) {
+                const double before = ends.settledBefore(final);
+                for (; i < n && i * dt < before; ++i) {
+                    if (ends.smoothAt(i * dt)) {
+                        ends.at(i * dt, row.data());
+                        emit(i, i * dt);
+                    } else {
+                        record(i, i * dt, ends.stateAt(i * dt));
+                        ++res.samples_from_state;
+                    }
+                }
+            };
+            addStepEnd(integ->getState());
+            while (i < n) {
+                const Integrator::SuccessfulStepStatus st = integ->stepTo(t_end, Infinity);
+                checkBudget();
+                const State& s = integ->getState();
+                addStepEnd(s);
+                const bool final = st == Integrator::EndOfSimulation || s.getTime() >= t_end * (1 - 1e-15);
+                emitSettled(final);
+                if (final && i < n)
+                    throw Error("the integrator ended the simulation early at t = " + std::to_string(s.getTime()) + " s");
+            }
+            res.samples_from_state += ends.checks();
+        } else if (dense) {
             const double t_end = (n - 1) * dt;
             integ->setFinalTime(t_end);
             sim::DenseOutput between(sys);
@@ -158,7 +222,7 @@ RunResult simulate(const Leg& leg, const ChannelTable& table, const RunOptions& 
                 const State& s = integ->getState();
                 const double t1 = s.getTime();
                 // Samples strictly inside the step are interpolated; one at its end is the step's own state.
-                for (; i < n && i * dt < t1 - 1e-12 * dt; ++i) record(i, i * dt, between.at(s, i * dt));
+                for (; i < n && i * dt < t1 - 1e-12 * dt; ++i) record(i, i * dt, between.at(s, i * dt)), ++res.samples_from_state;
                 if (i < n && std::abs(i * dt - t1) <= 1e-12 * dt) record(i, i * dt, s), ++i;
                 else sys.realize(s, Stage::Acceleration);  // the derivatives the next interpolation needs
                 between.advance(s);

@@ -15,6 +15,12 @@ std::vector<std::string> SolverOptions::integratorNames() {
     return {"rk-merson", "rk3", "rk-feldberg", "explicit-euler", "semi-explicit-euler2", "verlet", "cpodes"};
 }
 
+SolverOptions::DenseSamples SolverOptions::parseDenseSamples(const std::string& name) {
+    if (name == "step_ends") return DenseSamples::kStepEnds;
+    if (name == "state") return DenseSamples::kState;
+    throw Error("solver.dense_samples: unknown value '" + name + "' (expected step_ends or state)");
+}
+
 std::string SolverOptions::validate() const {
     const auto names = integratorNames();
     if (std::find(names.begin(), names.end(), integrator) == names.end()) {

@@ -29,7 +29,7 @@ if(TARGET thorlx_fmu_package)
                    -DREFERENCE=$<TARGET_FILE:fmu_reference> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/fmu_fmpy_work
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/embed/fmu/run_fmpy_test.cmake)
-  set_tests_properties(fmu_fmpy PROPERTIES TIMEOUT 900)
+  set_tests_properties(fmu_fmpy PROPERTIES TIMEOUT 900 LABELS build)
 endif()
 
 # docs/embedding.md's variables table is the FMU's own (thorlx-fmu-describe --markdown).

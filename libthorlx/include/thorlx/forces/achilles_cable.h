@@ -75,10 +75,10 @@ public:
     SimTK::Real calcDissipatedPower(const SimTK::State&) const override;
     /// "tension" (N), "stretch" (m), "stretch_rate" (m/s), "wrap_angle" (rad).
     std::vector<ElementQuantity> quantities() const override {
-        return {{"tension", [this](const SimTK::State& s) { return getTension(s); }},
-                {"stretch", [this](const SimTK::State& s) { return getStretch(s); }},
-                {"stretch_rate", [this](const SimTK::State& s) { return getStretchRate(s); }},
-                {"wrap_angle", [this](const SimTK::State& s) { return getWrapAngle(s); }}};
+        return {{"tension", [this](const SimTK::State& s) { return getTension(s); }, SimTK::Stage::Velocity},
+                {"stretch", [this](const SimTK::State& s) { return getStretch(s); }, SimTK::Stage::Velocity},
+                {"stretch_rate", [this](const SimTK::State& s) { return getStretchRate(s); }, SimTK::Stage::Velocity},
+                {"wrap_angle", [this](const SimTK::State& s) { return getWrapAngle(s); }, SimTK::Stage::Velocity}};
     }
     /// Re-routed for the positioned foot (Appendix II): the free length is the
     /// positioned path plus slack_at_position.

@@ -47,7 +47,7 @@ public:
     /// "moment": the moment the stop applies to the foot about the joint axis, N m
     /// (the negative of getResistiveMoment: the joint reading's sense).
     std::vector<ElementQuantity> quantities() const override {
-        return {{"moment", [this](const SimTK::State& s) { return -getResistiveMoment(s); }}};
+        return {{"moment", [this](const SimTK::State& s) { return -getResistiveMoment(s); }, SimTK::Stage::Velocity}};
     }
 
 private:

@@ -19,10 +19,14 @@ namespace thorlx {
 
 /// One quantity an element reports, e.g. {"tension", ...}: the leg lists it as
 /// "<element>.<name>", in SI and SAE J211 polarity, read from a state realized
-/// to Acceleration.
+/// to `stage`. The default, Acceleration, is always safe; an element whose
+/// reading is a function of the state alone (positions, velocities, its own
+/// state variables: every built-in one) declares Velocity, so a sample that
+/// records no acceleration is realized no further.
 struct ElementQuantity {
     std::string name;
     std::function<double(const SimTK::State&)> read;
+    SimTK::Stage stage = SimTK::Stage::Acceleration;
 };
 
 class ForceElement : public SimTK::Force::Custom::Implementation {

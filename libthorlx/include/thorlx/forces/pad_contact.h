@@ -49,8 +49,8 @@ public:
     SimTK::Real calcDissipatedPower(const SimTK::State&) const override;
     /// "force" (N, >= 0) and "penetration" (m).
     std::vector<ElementQuantity> quantities() const override {
-        return {{"force", [this](const SimTK::State& s) { return getNormalForce(s); }},
-                {"penetration", [this](const SimTK::State& s) { return getPenetration(s); }}};
+        return {{"force", [this](const SimTK::State& s) { return getNormalForce(s); }, SimTK::Stage::Velocity},
+                {"penetration", [this](const SimTK::State& s) { return getPenetration(s); }, SimTK::Stage::Velocity}};
     }
 
 private:

@@ -40,7 +40,7 @@ public:
     SimTK::Real calcDissipatedPower(const SimTK::State&) const override;
     /// "force": the spring force, N (getSpringForce).
     std::vector<ElementQuantity> quantities() const override {
-        return {{"force", [this](const SimTK::State& s) { return getSpringForce(s); }}};
+        return {{"force", [this](const SimTK::State& s) { return getSpringForce(s); }, SimTK::Stage::Velocity}};
     }
     void realizeTopology(SimTK::State&) const override;
     void realizeAcceleration(const SimTK::State&) const override;

@@ -37,7 +37,7 @@ public:
     SimTK::Real calcDissipatedPower(const SimTK::State&) const override;
     /// "force": the sleeve's axial force, N.
     std::vector<ElementQuantity> quantities() const override {
-        return {{"force", [this](const SimTK::State& s) { return getForce(s); }}};
+        return {{"force", [this](const SimTK::State& s) { return getForce(s); }, SimTK::Stage::Velocity}};
     }
     /// The sleeve is stress-free in the positioned leg.
     void adoptInitialPose(const SimTK::State& s) override { setRestLength(getLength(s)); }
