@@ -1,6 +1,6 @@
 # libthorlx: the THOR-LX leg library. Each module lists its own sources in a
 # sources.cmake beside them (appending to THORLX_SOURCES).
-set(THORLX_SOURCES src/channel_set.cpp src/install_layout.cpp)
+set(THORLX_SOURCES src/channel_set.cpp src/install_layout.cpp src/parallel.cpp)
 include(src/model/sources.cmake)
 include(src/forces/sources.cmake)
 include(src/sim/sources.cmake)

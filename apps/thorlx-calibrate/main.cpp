@@ -21,7 +21,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <future>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -47,6 +46,7 @@
 #include "thorlx/diagnose/candidate_effect.h"
 #include "thorlx/error.h"
 #include "thorlx/io/output_folder.h"
+#include "thorlx/parallel.h"
 #include "thorlx/stream/lcm_channel_publisher.h"
 
 namespace fs = std::filesystem;
@@ -59,12 +59,10 @@ std::atomic<bool> g_stop{false};
 void onSigint(int) { g_stop = true; }
 
 compare::Comparison compareAll(const std::vector<std::unique_ptr<calibrate::CrashTestResidual>>& tests,
-                               const std::vector<std::vector<double>>& values_per_test) {
+                               const std::vector<std::vector<double>>& values_per_test, int threads) {
     compare::Comparison c;
-    std::vector<std::future<compare::CrashTestComparison>> jobs;
-    for (std::size_t k = 0; k < tests.size(); ++k)
-        jobs.push_back(std::async(std::launch::async, [&, k] { return tests[k]->compareAt(values_per_test[k]); }));
-    for (auto& j : jobs) c.tests.push_back(j.get());
+    c.tests.resize(tests.size());
+    parallelFor(threads, tests.size(), [&](std::size_t k) { c.tests[k] = tests[k]->compareAt(values_per_test[k]); });
     compare::computeTotals(c);
     return c;
 }
@@ -252,7 +250,7 @@ int main(int argc, char** argv) {
         co.stop = &g_stop;
         std::vector<compare::Comparison::ProgressPoint> progress;
         co.progress = [&](int it, double cost, double el, const std::vector<double>& v) {
-            const compare::Comparison c = compareAll(tests, std::vector<std::vector<double>>(tests.size(), v));
+            const compare::Comparison c = compareAll(tests, std::vector<std::vector<double>>(tests.size(), v), co.threads);
             std::fprintf(stderr, "iteration %3d  cost %.6e  ISO total %.4f  elapsed %.1f s\n", it, cost, c.iso_total, el);
             progress.push_back({it, "iteration " + std::to_string(it), cost, c.iso_total, el});
             if (publisher) {
@@ -280,7 +278,7 @@ int main(int argc, char** argv) {
         compare::Comparison before, after;
         for (const auto& t : tests) before.tests.push_back(t->baseline());
         compare::computeTotals(before);
-        after = compareAll(tests, std::vector<std::vector<double>>(tests.size(), fitted));
+        after = compareAll(tests, std::vector<std::vector<double>>(tests.size(), fitted), co.threads);
 
         std::string test_list, channel_list;
         for (const auto& t : tests) test_list += (test_list.empty() ? "" : ", ") + t->name();

@@ -83,6 +83,8 @@ int main(int argc, char** argv) {
             .option("--excite", "DIR", "scenarios to rank for effects the tests cannot see (default: the bundled ones)",
                     [&](const std::string& v) { excite_dir = v; })
             .flag("--no-excite", "do not rank scenarios for unseen effects", [&] { excite_dir.clear(); })
+            .option("--threads", "N", "simulations run in parallel (tests, candidates, pulses), 1-256 (default 2)",
+                    [&](const std::string& v) { o.fit.threads = int(cli::wholeOption("--threads", v, 1, 256)); })
             .option("--lcm", "URL", "stream each step as an LCM progress message (docs/streaming.md)",
                     [&](const std::string& v) { lcm_url = v, lcm = true; });
         if (!cl.parse(argc, argv)) return cli::kDone;

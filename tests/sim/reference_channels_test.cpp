@@ -89,4 +89,44 @@ TEST_P(ReferenceChannels, DenseOutputStaysWithinTheSolverTolerance) {
     EXPECT_LT(dense.realizations * 3, stepped.realizations) << dense.realizations << " vs " << stepped.realizations;
 }
 
+// The default samples (the step ends' quantities, interpolated; solver.dense_samples
+// "step_ends") against samples of the interpolated state realized one by one
+// ("state"): every channel within kStepEndTolerance of its peak (largest measured
+// over the ten tests: 5.9e-4, docs/model.md#speed; an energy, of the impact energy:
+// 1.7e-4), the balance within 5e-5 of the
+// impact energy (measured: 1.2e-5, Ball 1; the interpolated state's own error, which
+// the step ends do not have), and most samples not realized at all.
+constexpr double kStepEndTolerance = 1e-3;
+
+TEST_P(ReferenceChannels, StepEndSamplesMatchSamplesOfTheInterpolatedState) {
+    Scenario sc = bundledScenario(GetParam());
+    const RunResult ends = runScenario(sc, bundledTable());
+    sc.solver.dense_samples = SolverOptions::DenseSamples::kState;
+    const RunResult state = runScenario(sc, bundledTable());
+    ASSERT_TRUE(ends.completed && state.completed) << ends.failure << state.failure;
+    ASSERT_EQ(ends.channels.sampleCount(), state.channels.sampleCount());
+    double worst = 0;
+    std::string where;
+    for (const Channel& c : state.channels.channels) {
+        const Channel* e = ends.channels.find(c.iso_code);
+        ASSERT_NE(e, nullptr) << c.iso_code;
+        double peak = 0, diff = 0;
+        for (std::size_t i = 0; i < c.values.size(); ++i) {
+            peak = std::max(peak, std::abs(c.values[i]));
+            diff = std::max(diff, std::abs(e->values[i] - c.values[i]));
+        }
+        // Energies against the impact energy (the account's reference), the balance tighter.
+        const bool energy = c.iso_code.rfind("11ENRG", 0) == 0;
+        const double allowed = c.iso_code == kBalanceCode ? 5e-5 * state.energy_reference
+                               : energy                   ? kStepEndTolerance * state.energy_reference
+                                                          : kStepEndTolerance * peak + 1e-12;
+        if (diff / allowed > worst) worst = diff / allowed, where = c.iso_code + " |d| = " + std::to_string(diff);
+    }
+    EXPECT_LE(worst, 1.0) << GetParam() << ": " << where;
+    // The same steps; samples realized only where an interval is not smooth (and one check an interval).
+    EXPECT_EQ(ends.steps, state.steps);
+    EXPECT_LT(ends.samples_from_state * 3, state.samples_from_state)
+        << ends.samples_from_state << " of " << ends.channels.sampleCount() << " samples realized";
+}
+
 INSTANTIATE_TEST_SUITE_P(CorrelationTests, ReferenceChannels, ::testing::ValuesIn(kCorrelationTests));

@@ -251,6 +251,11 @@ TEST_F(ScenarioErrors, AccuracyOutOfRange) {
     expectMentions(readError(f), {f, "solver.accuracy", "must lie in (0, 1)"});
 }
 
+TEST_F(ScenarioErrors, UnknownDenseSamples) {
+    const std::string f = variant("skin1", R"("integrator": "rk-merson",)", R"("integrator": "rk-merson", "dense_samples": "steps",)");
+    expectMentions(readError(f), {f, "solver.dense_samples", "expected \"step_ends\" or \"state\", got \"steps\""});
+}
+
 TEST_F(ScenarioErrors, AppliedMomentWithUnequalPoints) {
     const std::string f = variant("cert_inversion_eversion", R"(      0,
       30,

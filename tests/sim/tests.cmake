@@ -17,3 +17,4 @@ target_compile_definitions(test_sim_effect_plugin PRIVATE THORLX_SIM_EXE="$<TARG
 thorlx_add_test(test_sim_reference_channels sim/reference_channels_test.cpp)
 thorlx_add_test(test_sim_family_elements sim/family_elements_test.cpp)
 thorlx_add_test(test_sim_work_budget sim/work_budget_test.cpp)
+thorlx_add_test(test_parallel sim/parallel_test.cpp)

@@ -4,7 +4,6 @@
 #include <cstdio>
 #include <chrono>
 #include <cmath>
-#include <future>
 #include <limits>
 #include <map>
 
@@ -15,6 +14,7 @@
 #include "thorlx/diagnose/discrepancy_families.h"
 #include "thorlx/diagnose/noise_floor.h"
 #include "thorlx/error.h"
+#include "thorlx/parallel.h"
 
 namespace thorlx::diagnose {
 
@@ -29,17 +29,17 @@ std::vector<const calibrate::ResidualBlock*> view(const Blocks& b) {
     return v;
 }
 
-// All blocks' residuals stacked, two blocks at a time (the machine's cores).
-std::vector<double> stacked(const Blocks& blocks, const std::vector<double>& values, long& sims) {
+// All blocks' residuals stacked, the blocks spread over `threads` threads.
+std::vector<double> stacked(const Blocks& blocks, const std::vector<double>& values, long& sims, int threads) {
     std::vector<std::vector<double>> parts(blocks.size());
-    std::vector<std::future<bool>> jobs;
-    for (std::size_t k = 0; k < blocks.size(); ++k) {
+    std::vector<char> ok(blocks.size(), 0);
+    parallelFor(threads, blocks.size(), [&](std::size_t k) {
         parts[k].resize(std::size_t(blocks[k]->size()));
-        jobs.push_back(std::async(std::launch::async, [&, k] { return blocks[k]->evaluate(values, parts[k].data()); }));
-    }
+        ok[k] = blocks[k]->evaluate(values, parts[k].data());
+    });
     std::vector<double> r;
     for (std::size_t k = 0; k < blocks.size(); ++k) {
-        if (!jobs[k].get()) throw Error("diagnosis: test " + blocks[k]->name() + " cannot be evaluated");
+        if (!ok[k]) throw Error("diagnosis: test " + blocks[k]->name() + " cannot be evaluated");
         r.insert(r.end(), parts[k].begin(), parts[k].end());
     }
     sims += long(blocks.size());
@@ -69,11 +69,10 @@ Scenario withEffect(Scenario sc, const CandidateEffect& e) {
 }
 
 // Every test compared at these values (rated).
-compare::Comparison compareStep(const Blocks& blocks, const std::vector<double>& values) {
+compare::Comparison compareStep(const Blocks& blocks, const std::vector<double>& values, int threads) {
     compare::Comparison c;
-    std::vector<std::future<compare::CrashTestComparison>> jobs;
-    for (const auto& b : blocks) jobs.push_back(std::async(std::launch::async, [&b, &values] { return b->compareAt(values); }));
-    for (auto& j : jobs) c.tests.push_back(j.get());
+    c.tests.resize(blocks.size());
+    parallelFor(threads, blocks.size(), [&](std::size_t k) { c.tests[k] = blocks[k]->compareAt(values); });
     compare::computeTotals(c);
     return c;
 }
@@ -166,7 +165,7 @@ public:
             try {
                 std::vector<double> v = values_;
                 v.push_back(e->probe);
-                const Projection pr = project(stacked(with(*e), v, d_.simulations), r0_, e->probe, Q_);
+                const Projection pr = project(stacked(with(*e), v, d_.simulations, o_.fit.threads), r0_, e->probe, Q_);
                 judgeScreening(c, pr);
                 c.unseen = c.unseen || std::pow(e->probe, 2) * pr.S.squaredNorm() < sample_variance_;
                 sperp[e->name] = pr.Sp;
@@ -319,7 +318,8 @@ private:
         vh.push_back(hf.params.back().value);
         Blocks one;
         one.push_back(blocks[h]->withParameters(params, blocks[h]->scenario()));
-        return halfSquares(stacked(one, vh, d_.simulations)) < halfSquares(stacked(one, vb, d_.simulations));
+        return halfSquares(stacked(one, vh, d_.simulations, o_.fit.threads)) <
+               halfSquares(stacked(one, vb, d_.simulations, o_.fit.threads));
     }
 
     const Blocks& blocks_;
@@ -438,7 +438,7 @@ Diagnosis diagnose(const ModelDescription& model, const std::vector<calibrate::M
     say("noise floor " + std::to_string(d.noise_floor) + " (cost of noise alone); base cost " + fixed(multiple(cost_base), 1) +
         " times it");
 
-    std::vector<compare::Comparison> step_reports{compareStep(base_blocks, startValues(base))};
+    std::vector<compare::Comparison> step_reports{compareStep(base_blocks, startValues(base), o.fit.threads)};
     d.steps.push_back({"base", cost_base, step_reports.back().iso_total, multiple(cost_base), elapsed()});
     d.final_parameters = fit.params;
 
@@ -540,7 +540,7 @@ Diagnosis diagnose(const ModelDescription& model, const std::vector<calibrate::M
         fit = winner_fit;
         r0 = fit.residuals;
         cost_base = halfSquares(r0);
-        step_reports.push_back(compareStep(base_blocks, startValues(base)));
+        step_reports.push_back(compareStep(base_blocks, startValues(base), o.fit.threads));
         d.steps.push_back({"+ " + win.effect.name, cost_base, step_reports.back().iso_total, multiple(cost_base), elapsed()});
         d.final_parameters = fit.params;
         auto drop = [&](std::vector<const CandidateEffect*>& v) {
@@ -564,7 +564,7 @@ Diagnosis diagnose(const ModelDescription& model, const std::vector<calibrate::M
         if (!unseen.empty()) {
             say("observability: ranking " + std::to_string(o.excitation_scenarios.size()) + " scenarios for " +
                 std::to_string(unseen.size()) + " effects the tests cannot see");
-            const ExcitationRanker ranker(model, o.excitation_scenarios, table);
+            const ExcitationRanker ranker(model, o.excitation_scenarios, table, o.fit.threads);
             d.simulations += long(o.excitation_scenarios.size());
             for (CandidateResult* c : unseen) {
                 std::vector<Excitation> r = ranker.rank(c->effect, &d.simulations);
@@ -628,7 +628,9 @@ Diagnosis diagnose(const ModelDescription& model, const std::vector<calibrate::M
                 const Eigen::Map<const Eigen::MatrixXd> J(fit.jacobian_si.data(), Eigen::Index(r0.size()), Eigen::Index(base.size()));
                 for (std::size_t c = 0; c < base.size(); ++c)
                     for (int i = 0; i < b->size(); ++i) jb[c].push_back(J(off + i, Eigen::Index(c)));
-                d.located = locateDiscrepancy(*b, model, startValues(base), seg, noise, jb, table, LocatorOptions{}, &d.simulations);
+                LocatorOptions locator;
+                locator.threads = o.fit.threads;
+                d.located = locateDiscrepancy(*b, model, startValues(base), seg, noise, jb, table, locator, &d.simulations);
                 break;
             }
             off += b->size();

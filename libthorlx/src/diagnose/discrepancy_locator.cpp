@@ -1,8 +1,9 @@
 #include "thorlx/diagnose/discrepancy_locator.h"
 
+#include "thorlx/parallel.h"
+
 #include <algorithm>
 #include <cmath>
-#include <future>
 #include <limits>
 #include <random>
 
@@ -121,34 +122,28 @@ std::vector<LocatedDiscrepancy> locateDiscrepancy(const calibrate::CrashTestResi
         Features feats;
         if (!stateFeatures(base, j.name + (rev ? ".angle" : ".displacement"), rows, centres, feats)) continue;
         const double a = rev ? 1.0 : 200.0;  // N m or N: a pulse small against the leg's loads
-        // One column of G per pulse, two runs at a time.
+        // One column of G per pulse, the runs spread over the threads.
         Eigen::MatrixXd G(n, Eigen::Index(m));
-        bool ok = true;
-        for (std::size_t k0 = 0; k0 < m && ok; k0 += 2) {
-            std::vector<std::future<bool>> jobs;
-            std::vector<std::vector<double>> cols(2, std::vector<double>(std::size_t(n)));
-            for (std::size_t k = k0; k < std::min(m, k0 + 2); ++k)
-                jobs.push_back(std::async(std::launch::async, [&, k] {
-                    Scenario pulsed = sc;
-                    AppliedJointMoment pulse;
-                    pulse.joint = j.name;
-                    pulse.inside_joint = true;
-                    pulse.time = {centres[k] - o.pulse_spacing, centres[k], centres[k] + o.pulse_spacing};
-                    pulse.moment = {0, a, 0};
-                    pulsed.leg.applied_moments.push_back(pulse);
-                    try {
-                        return block.withParameters(block.parameters(), pulsed)->evaluate(values, cols[k - k0].data());
-                    } catch (const std::exception&) {
-                        return false;
-                    }
-                }));
-            for (std::size_t k = k0; k < std::min(m, k0 + 2); ++k) {
-                ok = jobs[k - k0].get() && ok;
-                const Eigen::Map<const Eigen::VectorXd> rk(cols[k - k0].data(), n);
-                G.col(Eigen::Index(k)) = (rk - r0) / a;
+        std::vector<std::vector<double>> cols(m, std::vector<double>(std::size_t(n)));
+        std::vector<char> done(m, 0);
+        parallelFor(o.threads, m, [&](std::size_t k) {
+            Scenario pulsed = sc;
+            AppliedJointMoment pulse;
+            pulse.joint = j.name;
+            pulse.inside_joint = true;
+            pulse.time = {centres[k] - o.pulse_spacing, centres[k], centres[k] + o.pulse_spacing};
+            pulse.moment = {0, a, 0};
+            pulsed.leg.applied_moments.push_back(pulse);
+            try {
+                done[k] = block.withParameters(block.parameters(), pulsed)->evaluate(values, cols[k].data());
+            } catch (const std::exception&) {
+                done[k] = 0;
             }
-            if (simulations) *simulations += long(jobs.size());
-        }
+        });
+        if (simulations) *simulations += long(m);
+        const bool ok = std::all_of(done.begin(), done.end(), [](char c) { return c != 0; });
+        if (ok)
+            for (std::size_t k = 0; k < m; ++k) G.col(Eigen::Index(k)) = (Eigen::Map<const Eigen::VectorXd>(cols[k].data(), n) - r0) / a;
         if (!ok) continue;
         // What the base parameters can absorb is not the force's to explain: G projected
         // orthogonal to their Jacobian columns (refitting them with the force, eliminated).

@@ -2,23 +2,23 @@
 
 #include <algorithm>
 #include <cmath>
-#include <future>
 #include <map>
 
 #include "thorlx/calibrate/crash_test_residual.h"
 
 #include "thorlx/leg.h"
+#include "thorlx/parallel.h"
 #include "thorlx/synthetic_measurement.h"
 
 namespace thorlx::diagnose {
 
-ExcitationRanker::ExcitationRanker(const ModelDescription& model, std::vector<Scenario> scenarios, const ChannelTable& table)
-    : model_(model), table_(table) {
-    std::vector<std::future<RunResult>> jobs;
-    for (const Scenario& sc : scenarios)
-        jobs.push_back(std::async(std::launch::async, [this, sc] { return run(sc, nullptr); }));
+ExcitationRanker::ExcitationRanker(const ModelDescription& model, std::vector<Scenario> scenarios, const ChannelTable& table,
+                                   int threads)
+    : model_(model), table_(table), threads_(threads) {
+    std::vector<RunResult> runs(scenarios.size());
+    parallelFor(threads_, scenarios.size(), [&](std::size_t k) { runs[k] = run(scenarios[k], nullptr); });
     for (std::size_t k = 0; k < scenarios.size(); ++k) {
-        RunResult r = jobs[k].get();
+        RunResult& r = runs[k];
         if (!r.completed) {
             skipped_.push_back(scenarios[k].name + ": " + r.failure);
             continue;
@@ -52,12 +52,11 @@ RunResult ExcitationRanker::run(const Scenario& sc, const CandidateEffect* e) co
 }
 
 std::vector<Excitation> ExcitationRanker::rank(const CandidateEffect& effect, long* simulations) const {
-    std::vector<std::future<RunResult>> jobs;
-    for (const Scenario& sc : scenarios_)
-        jobs.push_back(std::async(std::launch::async, [this, &sc, &effect] { return run(sc, &effect); }));
+    std::vector<RunResult> runs(scenarios_.size());
+    parallelFor(threads_, scenarios_.size(), [&](std::size_t k) { runs[k] = run(scenarios_[k], &effect); });
     std::vector<Excitation> out;
     for (std::size_t k = 0; k < scenarios_.size(); ++k) {
-        const RunResult r = jobs[k].get();
+        const RunResult& r = runs[k];
         if (simulations) ++*simulations;
         if (!r.completed) continue;
         Excitation best{scenarios_[k].name, "", 0};

@@ -54,6 +54,7 @@ struct LocatorOptions {
     double pulse_spacing = 0.001;   ///< s (an impact lasts a few ms)
     int bootstrap = 200;
     unsigned seed = 1;
+    int threads = 2;                ///< pulsed runs in parallel (parallel.h)
 };
 
 /// For every free joint of @p block's test, at parameter values @p values, with its

@@ -31,9 +31,10 @@ struct Excitation {
 
 class ExcitationRanker {
 public:
-    /// Runs every scenario once on @p model (the base), two at a time. A scenario that
-    /// cannot run on this model is left out (its reason in skipped()).
-    ExcitationRanker(const ModelDescription& model, std::vector<Scenario> scenarios, const ChannelTable& table);
+    /// Runs every scenario once on @p model (the base), @p threads at a time (parallel.h),
+    /// as rank() does. A scenario that cannot run on this model is left out (its reason in skipped()).
+    ExcitationRanker(const ModelDescription& model, std::vector<Scenario> scenarios, const ChannelTable& table,
+                     int threads = 2);
     /// The scenarios by the effect's visibility, largest first.
     std::vector<Excitation> rank(const CandidateEffect& effect, long* simulations = nullptr) const;
     const std::vector<std::string>& skipped() const { return skipped_; }
@@ -43,6 +44,7 @@ private:
     const ModelDescription& model_;
     std::vector<Scenario> scenarios_;
     const ChannelTable& table_;
+    int threads_;
     std::vector<RunResult> base_;
     std::vector<std::string> skipped_;
 };
