@@ -130,3 +130,30 @@ TEST_P(ReferenceChannels, StepEndSamplesMatchSamplesOfTheInterpolatedState) {
 }
 
 INSTANTIATE_TEST_SUITE_P(CorrelationTests, ReferenceChannels, ::testing::ValuesIn(kCorrelationTests));
+
+// Samples of channels that need no acceleration (angles, the cable's force, an energy)
+// are realized to velocities only (Sampler::stage), and equal the same channels of a
+// run that records everything, bit for bit.
+TEST(StageOfSamples, ChannelsWithoutAccelerationsAreRealizedNoFurtherAndEqualTheFullRun) {
+    Scenario sc = bundledScenario("ball3");
+    sc.solver.dense_samples = SolverOptions::DenseSamples::kState;
+    const Leg leg(readModelFile(sc.model_file), sc.leg);
+    const std::vector<std::string> codes = {"11ANKLLE00THANY0", "11ACHILE00THFOR0", "11ENRG00KITHEN00"};
+    EXPECT_EQ(leg.makeSampler({"ankle_dorsi.angle", "achilles_cable.tension", "energy.kinetic"}).stage(),
+              SimTK::Stage::Velocity);
+    EXPECT_EQ(leg.makeSampler({"ankle_dorsi.angle", "lower_load_cell.Fz"}).stage(), SimTK::Stage::Acceleration);
+    RunOptions o;
+    o.duration = sc.duration;
+    o.output_rate = sc.output_rate;
+    o.solver = sc.solver;
+    const RunResult all = simulate(leg, bundledTable(), o);
+    o.only_channels = codes;
+    o.check_energy = false;
+    const RunResult some = simulate(leg, bundledTable(), o);
+    ASSERT_TRUE(all.completed && some.completed) << all.failure << some.failure;
+    for (const std::string& c : codes) {
+        ASSERT_NE(some.channels.find(c), nullptr) << c;
+        EXPECT_EQ(some.channels.find(c)->values, all.channels.find(c)->values) << c;
+    }
+}
+

@@ -113,12 +113,8 @@ void StepEndSamples::at(double t, double* out) const {
 const State& StepEndSamples::stateAt(double t) {
     const int a = intervalOf(t);
     const End& e0 = ends_[a];
-    if (count_ == 1 || t == e0.t) {
-        hermite(e0.t, e0.y, e0.ydot, e0.t + 1, e0.y, e0.ydot, e0.t, y_);
-        return realizeAt(system_, scratch_, t, y_);
-    }
-    const End& e1 = ends_[a + 1];
-    hermite(e0.t, e0.y, e0.ydot, e1.t, e1.y, e1.ydot, t, y_);
+    if (count_ == 1 || t == e0.t) y_ = e0.y;
+    else hermite(e0.t, e0.y, e0.ydot, ends_[a + 1].t, ends_[a + 1].y, ends_[a + 1].ydot, t, y_);
     return realizeAt(system_, scratch_, t, y_);
 }
 

@@ -112,13 +112,16 @@ RunResult simulate(const Leg& leg, const ChannelTable& table, const RunOptions& 
                                                     o.scenario, leg.getModel().file));
     // One output sample from its quantities (row): the reading filters, the checks, the
     // channels, the stream, the energy account and progress.
+    auto nonFinite = [&](std::size_t k, double t) {
+        return Error((k < specs.size() ? "channel " + specs[k].iso_code + " (" + specs[k].quantity + ")"
+                                       : "quantity " + sampled[k]) +
+                     " became non-finite at t = " + std::to_string(t) + " s");
+    };
     auto emit = [&](long i, double t) {
         for (std::size_t k = 0; k < specs.size(); ++k)
             for (auto& f : reading_filters[k]) row[k] = f(t, row[k]);
         for (std::size_t k = 0; k < specs.size(); ++k) {
-            if (!std::isfinite(row[k]))
-                throw Error("channel " + specs[k].iso_code + " (" + specs[k].quantity + ") became non-finite at t = " +
-                            std::to_string(t) + " s");
+            if (!std::isfinite(row[k])) throw nonFinite(k, t);
             res.channels.channels[k].values.push_back(row[k]);
         }
         if (o.publisher && i % o.publish_every == 0) o.publisher->publishFrame(next_frame++, i, t, row.data(), specs.size());
@@ -179,9 +182,7 @@ RunResult simulate(const Leg& leg, const ChannelTable& table, const RunOptions& 
                 sys.realize(s, Stage::Acceleration);
                 sampler.sample(s, row.data());
                 for (std::size_t k = 0; k < sampled.size(); ++k)
-                    if (!std::isfinite(row[k]))
-                        throw Error("quantity " + sampled[k] + " became non-finite at t = " + std::to_string(s.getTime()) +
-                                    " s");
+                    if (!std::isfinite(row[k])) throw nonFinite(k, s.getTime());
                 ends.add(s, row.data());
             };
             long i = 0;
