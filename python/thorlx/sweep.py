@@ -50,8 +50,10 @@ outside it (e.g. a worker that cannot unpickle the request because thorlx is
 not installed there). A worker that *dies* (segfault, out of memory, a killed
 node) is a different thing: the scheduler notices the lost worker and reruns its
 tasks on the others, by itself, up to ``distributed.scheduler.allowed-failures``
-deaths per task (default 3); a task past that becomes a failed row
-("KilledWorker"), the rest of the sweep goes on. Failed rows carry no criteria
+deaths per task (default 3); a task past that becomes a failed row for each of
+its design points ("KilledWorker"), the rest of the sweep goes on. A task holds up
+to 8 design points (at least four tasks a worker thread): a scheduler round trip
+costs about what a short run does. Failed rows carry no criteria
 (NaN): the peaks of a run that stopped half-way would pass for real results.
 
 Clusters: by default ``sweep`` starts a LocalCluster of worker *processes* on the
@@ -245,6 +247,18 @@ def _run_point(base, point: dict, run_key: str, runner: Callable | None, runs_di
     row["pid"] = os.getpid()
     row["finished"] = time.time()
     return row
+
+
+def _run_points(base, points: list, run_keys: list, runner: Callable | None, runs_dir: str | None) -> list:
+    """Several design points in one task, in order: one row each (_run_point)."""
+    return [_run_point(base, p, k, runner, runs_dir) for p, k in zip(points, run_keys)]
+
+
+def _batch_size(runs: int, threads: int) -> int:
+    """Design points a task: a scheduler round trip costs about what a short run does, so
+    short runs go in batches, at most 8, and at least four tasks a thread keep every core
+    busy to the end (and a task lost with its worker reruns few points)."""
+    return max(1, min(8, runs // (4 * max(1, threads))))
 
 
 def run_folder(runs_dir: str, run_key: str) -> str:
@@ -496,24 +510,30 @@ def _submit_and_collect(base, design, todo, first_index, rows, record, *, schedu
                   file=sys.stderr, flush=True)
         base_future = client.submit(_identity, base, key=f"thorlx-base-{token}", pure=False)
         futures = {}
-        for k in todo:
-            point = design[first_index[k]]
-            fut = client.submit(_run_point, base_future, point, k, runner, runs_dir,
-                                key=f"thorlx-run-{k}-{token}", pure=False, retries=retries)
-            futures[fut] = k
+        size = _batch_size(len(todo), sum(client.nthreads().values()))
+        for b in range(0, len(todo), size):
+            keys = todo[b:b + size]
+            points = [design[first_index[k]] for k in keys]
+            fut = client.submit(_run_points, base_future, points, keys, runner, runs_dir,
+                                key=f"thorlx-runs-{keys[0]}-{token}", pure=False, retries=retries)
+            futures[fut] = keys
         done = failed = 0
+        next_progress = progress_every
         for fut in distributed.as_completed(futures):
-            k = futures.pop(fut)
+            keys = futures.pop(fut)
             try:
-                row = fut.result()
+                batch = fut.result()
             except Exception as e:  # noqa: BLE001 - e.g. KilledWorker: the task's workers kept dying
-                row = _failed_row(k, design[first_index[k]], f"{type(e).__name__}: {e}")
+                batch = [_failed_row(k, design[first_index[k]], f"{type(e).__name__}: {e}") for k in keys]
             fut.release()
-            rows[k] = row
-            record(row)
-            done += 1
-            failed += row["status"] != "ok"
-            if (progress_every > 0 and done % progress_every == 0) or done == len(todo):
+            for k, row in zip(keys, batch):
+                rows[k] = row
+                record(row)
+                done += 1
+                failed += row["status"] != "ok"
+            if (progress_every > 0 and done >= next_progress) or done == len(todo):
+                while progress_every > 0 and next_progress <= done:
+                    next_progress += progress_every
                 dt = time.perf_counter() - t0
                 print(f"sweep: {done}/{len(todo)} runs done ({failed} failed), {dt:.1f} s, "
                       f"{done / dt if dt > 0 else 0.0:.1f} runs/s", file=sys.stderr, flush=True)
