@@ -16,7 +16,9 @@
 #include <gtest/gtest.h>
 
 #include "sim_test_support.h"
+#include "sim/fixed_step_rk3.h"
 #include "thorlx/io/channel_csv.h"
+#include "thorlx/leg.h"
 
 using namespace thorlx;
 using namespace thorlx::test;
@@ -157,3 +159,32 @@ TEST(StageOfSamples, ChannelsWithoutAccelerationsAreRealizedNoFurtherAndEqualThe
     }
 }
 
+
+// The residuals' stepper (RK3 at a fixed step, sim/fixed_step_rk3.h) against Simbody's
+// RungeKutta3Integrator at the same step: the same states, bit for bit, step after step.
+TEST(FixedStepRk3, GivesSimbodysStatesBitForBit) {
+    for (const char* test : {"ball3", "achilles3", "heel1"}) {
+        const Scenario sc = bundledScenario(test);
+        const Leg leg(readModelFile(sc.model_file), sc.leg);
+        const SimTK::MultibodySystem& sys = leg.getSystem();
+        SolverOptions so;
+        so.integrator = "rk3";
+        so.fixed_step = 1e-4;
+        std::unique_ptr<SimTK::Integrator> simbody = makeIntegrator(sys, so);
+        simbody->setAllowInterpolation(false);
+        simbody->initialize(leg.getInitialState());
+        sim::FixedStepRk3 ours(sys, simbody->getState());
+        for (int i = 1; i <= 1200; ++i) {
+            const double t = i * 1e-4;
+            while (simbody->getTime() < t) simbody->stepTo(t, SimTK::Infinity);
+            ours.stepTo(t);
+            sys.realize(simbody->getState(), SimTK::Stage::Acceleration);
+            const SimTK::Vector& a = simbody->getState().getY();
+            const SimTK::Vector& b = ours.state().getY();
+            ASSERT_EQ(a.size(), b.size());
+            for (int k = 0; k < a.size(); ++k) ASSERT_EQ(a[k], b[k]) << test << ", step " << i << ", y[" << k << "]";
+            ASSERT_EQ(simbody->getTime(), ours.state().getTime()) << test << ", step " << i;
+        }
+        EXPECT_EQ(ours.steps(), 1200);
+    }
+}

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "sim/dense_output.h"
+#include "sim/fixed_step_rk3.h"
 #include "thorlx/error.h"
 #include "thorlx/stream/channel_publisher.h"
 
@@ -93,6 +94,13 @@ RunResult simulate(const Leg& leg, const ChannelTable& table, const RunOptions& 
         if (o.solver.fixed_step == 0 && o.solver.max_step == 0) integ->setMaximumStepSize(dt);
     }
     integ->initialize(leg.getInitialState());
+    // RK3 at a fixed step, stepping to every output time (the calibration's and the
+    // diagnosis's residuals): Simbody's own steps without the integrator's bookkeeping,
+    // bit for bit (sim/fixed_step_rk3.h).
+    std::unique_ptr<sim::FixedStepRk3> rk3;
+    if (!dense && o.solver.integrator == "rk3" && o.solver.fixed_step > 0)
+        rk3.reset(new sim::FixedStepRk3(sys, integ->getState()));
+    auto stepsTaken = [&] { return rk3 ? rk3->steps() : long(integ->getNumStepsTaken()); };
 
     // The elements' filters of recorded readings (an instrument's lag and low-pass, a plugin's saturation ...).
     std::vector<std::vector<std::function<double(double, double)>>> reading_filters(specs.size());
@@ -130,7 +138,7 @@ RunResult simulate(const Leg& leg, const ChannelTable& table, const RunOptions& 
             max_work = std::max(max_work, std::abs(row[specs.size() + 1]));
         }
         if (o.progress && (i >= next_progress || i == n - 1)) {
-            o.progress({t, o.duration, long(integ->getNumStepsTaken())});
+            o.progress({t, o.duration, stepsTaken()});
             next_progress = i + std::max(1L, n / 100);
         }
     };
@@ -147,16 +155,16 @@ RunResult simulate(const Leg& leg, const ChannelTable& table, const RunOptions& 
         using std::runtime_error::runtime_error;
     };
     auto checkBudget = [&] {
-        const long steps = long(integ->getNumStepsTaken());
+        const long steps = stepsTaken();
         if (o.solver.max_steps > 0 && steps > o.solver.max_steps)
             throw BudgetExceeded("the run took more than solver.max_steps = " + std::to_string(o.solver.max_steps) +
-                                 " steps and reached only t = " + std::to_string(integ->getTime()) + " s of " +
+                                 " steps and reached only t = " + std::to_string(rk3 ? rk3->state().getTime() : integ->getTime()) + " s of " +
                                  std::to_string(o.duration) + " s");
         if (o.solver.wall_limit > 0) {
             const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
             if (wall > o.solver.wall_limit)
                 throw BudgetExceeded("the run exceeded solver.wall_limit = " + std::to_string(o.solver.wall_limit) +
-                                     " s of wall time at t = " + std::to_string(integ->getTime()) + " s of " +
+                                     " s of wall time at t = " + std::to_string(rk3 ? rk3->state().getTime() : integ->getTime()) + " s of " +
                                      std::to_string(o.duration) + " s");
         }
     };
@@ -230,6 +238,21 @@ RunResult simulate(const Leg& leg, const ChannelTable& table, const RunOptions& 
                 if (st == Integrator::EndOfSimulation && i < n)
                     throw Error("the integrator ended the simulation early at t = " + std::to_string(t1) + " s");
             }
+        } else if (rk3) {
+            // As Simbody's fixed step: a step ends at the output time when it is within
+            // 0.95-1.001 of a step away, else a whole step is taken (AbstractIntegratorRep::takeOneStep).
+            const double h = o.solver.fixed_step;
+            record(0, 0.0, rk3->state());
+            for (long i = 1; i < n; ++i) {
+                const double t = i * dt;
+                while (rk3->state().getTime() < t) {
+                    const double t0 = rk3->state().getTime();
+                    rk3->stepTo(t < t0 + 0.95 * h ? t : (t > t0 + 1.001 * h ? t0 + h : t));
+                    checkBudget();
+                }
+                sys.realize(rk3->state(), Stage::Acceleration);  // the sample's and the next step's first stage
+                record(i, t, rk3->state());
+            }
         } else {
             record(0, 0.0, integ->getState());
             for (long i = 1; i < n; ++i) {
@@ -251,8 +274,8 @@ RunResult simulate(const Leg& leg, const ChannelTable& table, const RunOptions& 
                       " -- a stiff contact with loose accuracy does this: tighten solver.accuracy or set a fixed step";
     }
     res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
-    res.steps = integ->getNumStepsTaken();
-    res.realizations = integ->getNumRealizations();
+    res.steps = stepsTaken();
+    res.realizations = rk3 ? rk3->evaluations() : integ->getNumRealizations();
     res.energy_reference = ke0 > 0 ? ke0 : (max_work > 0 ? max_work : 1.0);
     res.energy_error = o.check_energy ? max_balance / res.energy_reference : std::nan("");
     if (res.completed && o.check_energy && o.max_energy_error > 0 && !(res.energy_error <= o.max_energy_error)) {

@@ -14,6 +14,7 @@ list(APPEND THORLX_SOURCES
   src/sim/simulation.cpp
   src/sim/run_outputs.cpp
   src/sim/dense_output.cpp
+  src/sim/fixed_step_rk3.cpp
   src/sim/sensor_dynamics.cpp
   src/sim/synthetic_measurement.cpp
   src/sim/knee_motion_prescription.cpp
