@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <limits>
 
+#include "sim/set_state.h"
+
 namespace thorlx::sim {
 
 using namespace SimTK;
@@ -18,19 +20,6 @@ void hermite(double t0, const Vector& y0, const Vector& ydot0, double t1, const 
                  h11 = (th3 - th2) * h;
     y.resize(y1.size());
     for (int k = 0; k < y1.size(); ++k) y[k] = h00 * y0[k] + h10 * ydot0[k] + h01 * y1[k] + h11 * ydot1[k];
-}
-
-// The state at t with Y = y, realized to Velocity; as Simbody's own interpolation, a
-// prescribed motion (a moving knee) is exact at t.
-const State& realizeAt(const System& system, State& scratch, double t, const Vector& y) {
-    scratch.updTime() = t;
-    scratch.updY() = y;
-    system.realize(scratch, Stage::Time);
-    system.prescribeQ(scratch);
-    system.realize(scratch, Stage::Position);
-    system.prescribeU(scratch);
-    system.realize(scratch, Stage::Velocity);
-    return scratch;
 }
 
 // Lagrange weights at t over the nodes ts[0..n).
@@ -115,7 +104,7 @@ const State& StepEndSamples::stateAt(double t) {
     const End& e0 = ends_[a];
     if (count_ == 1 || t == e0.t) y_ = e0.y;
     else hermite(e0.t, e0.y, e0.ydot, ends_[a + 1].t, ends_[a + 1].y, ends_[a + 1].ydot, t, y_);
-    return realizeAt(system_, scratch_, t, y_);
+    return setStateAndRealize(system_, scratch_, t, y_, Stage::Velocity);
 }
 
 void DenseOutput::begin(const State& s) {
@@ -133,7 +122,7 @@ void DenseOutput::advance(const State& end) {
 const State& DenseOutput::at(const State& end, double t) {
     system_.realize(end, Stage::Acceleration);
     hermite(t0_, y0_, ydot0_, end.getTime(), end.getY(), end.getYDot(), t, y_);
-    return realizeAt(system_, scratch_, t, y_);
+    return setStateAndRealize(system_, scratch_, t, y_, Stage::Velocity);
 }
 
 }  // namespace thorlx::sim

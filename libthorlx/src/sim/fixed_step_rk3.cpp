@@ -1,22 +1,13 @@
 #include "sim/fixed_step_rk3.h"
 
+#include "sim/set_state.h"
+
 namespace thorlx::sim {
 
 using namespace SimTK;
 
 FixedStepRk3::FixedStepRk3(const System& system, const State& start) : system_(system), state_(start) {
     system_.realize(state_, Stage::Acceleration);
-}
-
-// As Simbody's IntegratorRep::setAdvancedStateAndRealize{Derivatives,Kinematics}.
-void FixedStepRk3::setAndRealize(double t, Stage stage) {
-    state_.updY() = y_;
-    state_.updTime() = t;
-    system_.realize(state_, Stage::Time);
-    system_.prescribeQ(state_);
-    system_.realize(state_, Stage::Position);
-    system_.prescribeU(state_);
-    system_.realize(state_, stage);
 }
 
 void FixedStepRk3::stepTo(double t1) {
@@ -28,13 +19,13 @@ void FixedStepRk3::stepTo(double t1) {
     y_.resize(n);
     // Each line is one of Simbody's Vector expressions, element by element, in its order.
     for (int i = 0; i < n; ++i) y_[i] = y0_[i] + (h / 2) * f0_[i];
-    setAndRealize(t0 + h / 2, Stage::Acceleration);
+    setStateAndRealize(system_, state_, t0 + h / 2, y_, Stage::Acceleration);
     f1_ = state_.getYDot();
     for (int i = 0; i < n; ++i) y_[i] = y0_[i] + h * (2 * f1_[i] - f0_[i]);
-    setAndRealize(t1, Stage::Acceleration);
+    setStateAndRealize(system_, state_, t1, y_, Stage::Acceleration);
     f2_ = state_.getYDot();
     for (int i = 0; i < n; ++i) y_[i] = y0_[i] + (h / 6) * (f0_[i] + 4 * f1_[i] + f2_[i]);
-    setAndRealize(t1, Stage::Velocity);
+    setStateAndRealize(system_, state_, t1, y_, Stage::Velocity);
     evaluations_ += 2;
     ++steps_;
 }

@@ -28,7 +28,6 @@ public:
     long evaluations() const { return evaluations_; }  ///< derivative evaluations inside the steps
 
 private:
-    void setAndRealize(double t, SimTK::Stage stage);
     const SimTK::System& system_;
     SimTK::State state_;
     SimTK::Vector y0_, f0_, f1_, f2_, y_;
