@@ -1,7 +1,5 @@
 #include "thorlx/diagnose/discrepancy_locator.h"
 
-#include "thorlx/parallel.h"
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -10,6 +8,7 @@
 #include <Eigen/Dense>
 
 #include "thorlx/compare/channel_matching.h"
+#include "thorlx/parallel.h"
 
 namespace thorlx::diagnose {
 
@@ -141,10 +140,8 @@ std::vector<LocatedDiscrepancy> locateDiscrepancy(const calibrate::CrashTestResi
             }
         });
         if (simulations) *simulations += long(m);
-        const bool ok = std::all_of(done.begin(), done.end(), [](char c) { return c != 0; });
-        if (ok)
-            for (std::size_t k = 0; k < m; ++k) G.col(Eigen::Index(k)) = (Eigen::Map<const Eigen::VectorXd>(cols[k].data(), n) - r0) / a;
-        if (!ok) continue;
+        if (!std::all_of(done.begin(), done.end(), [](char c) { return c != 0; })) continue;
+        for (std::size_t k = 0; k < m; ++k) G.col(Eigen::Index(k)) = (Eigen::Map<const Eigen::VectorXd>(cols[k].data(), n) - r0) / a;
         // What the base parameters can absorb is not the force's to explain: G projected
         // orthogonal to their Jacobian columns (refitting them with the force, eliminated).
         if (!nuisance.empty()) {
