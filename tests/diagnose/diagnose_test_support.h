@@ -13,6 +13,8 @@
 #include <tuple>
 #include <vector>
 
+#include <unistd.h>
+
 #include "thorlx/diagnose/diagnosis.h"
 #include "thorlx/error.h"
 #include "thorlx/io/iso_mme.h"
@@ -130,7 +132,9 @@ inline double noiseFloorCost(const HiddenCase& c, const ModelDescription& believ
 inline diagnose::Diagnosis runHiddenCase(const HiddenCase& c, const std::string& tag, double* noise_floor = nullptr) {
     const ModelDescription believed = readModelFile(c.believed_model);
     const ChannelTable table = readChannelTable(src("data/channels/thorlx_channels.csv"));
-    const auto dir = std::filesystem::temp_directory_path() / ("thorlx_diagnose_" + tag);
+    // This process's own folder: the matrices' CI subset and their full set (two
+    // executables, tests.cmake) run the same cases, side by side under `ctest -j`.
+    const auto dir = std::filesystem::temp_directory_path() / ("thorlx_diagnose_" + tag + "_" + std::to_string(::getpid()));
     std::filesystem::remove_all(dir);
     std::vector<calibrate::MeasuredCrashTest> tests;
     std::uint64_t seed = c.seed;

@@ -9,6 +9,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 
 #include "diagnose_test_support.h"
@@ -23,7 +25,9 @@ const double kHiddenDamping = 150;  // N s/m: about 400 N at the heel tests' pea
 
 // The bundled leg with the plugin's damper (at zero) and, optionally, its candidate.
 std::string pluginModel(bool with_candidate) {
-    const fs::path dir = fs::temp_directory_path() / "thorlx_diagnose_plugin_models";
+    // A folder of this process's own: ctest runs this file's tests side by side, and one
+    // truncating the file another is reading made that one fail at once.
+    const fs::path dir = fs::temp_directory_path() / ("thorlx_diagnose_plugin_models_" + std::to_string(::getpid()));
     fs::create_directories(dir);
     std::ifstream in(src("models/thorlx_left.urdf"));
     std::stringstream text;
