@@ -532,8 +532,7 @@ def _submit_and_collect(base, design, todo, first_index, rows, record, *, schedu
                 done += 1
                 failed += row["status"] != "ok"
             if (progress_every > 0 and done >= next_progress) or done == len(todo):
-                while progress_every > 0 and next_progress <= done:
-                    next_progress += progress_every
+                next_progress = (done // progress_every + 1) * progress_every if progress_every > 0 else 0
                 dt = time.perf_counter() - t0
                 print(f"sweep: {done}/{len(todo)} runs done ({failed} failed), {dt:.1f} s, "
                       f"{done / dt if dt > 0 else 0.0:.1f} runs/s", file=sys.stderr, flush=True)

@@ -69,7 +69,7 @@ int StepEndSamples::intervalOf(double t) const {
 bool StepEndSamples::smoothAt(double t) {
     if (count_ < 4) return count_ == 1;  // a run of fewer than three steps: from the state
     const int a = intervalOf(t);
-    if (smooth_for_ == a && smooth_t_ == ends_[a].t) return smooth_;
+    if (smooth_for_ == a) return smooth_;
     // The interval's middle both ways: the cubic through the step ends and the
     // quantities of the interpolated state. Where they differ by more than the
     // tolerance (a contact closing, a cable going slack inside the interval), the
@@ -83,9 +83,7 @@ bool StepEndSamples::smoothAt(double t) {
     for (std::size_t k = 0; k < width_ && smooth; ++k) smooth = std::abs(cubic_[k] - check_[k]) <= tolerance_ * scale_[k];
     ++checks_;
     smooth_for_ = a;
-    smooth_t_ = ends_[a].t;
-    smooth_ = smooth;
-    return smooth;
+    return smooth_ = smooth;
 }
 
 void StepEndSamples::at(double t, double* out) const {

@@ -65,8 +65,7 @@ private:
     End ends_[4];
     int count_ = 0;                // step ends held, the newest last (at most 4)
     std::vector<double> scale_;    // largest |value| of each quantity at the step ends so far
-    int smooth_for_ = -1;          // the interval whose check is cached (and its left end's time)
-    double smooth_t_ = 0;
+    int smooth_for_ = -1;          // the interval whose check is cached (add() forgets it)
     bool smooth_ = true;
     long checks_ = 0;
     std::vector<double> check_, cubic_;

@@ -101,6 +101,7 @@ RunResult simulate(const Leg& leg, const ChannelTable& table, const RunOptions& 
     if (!dense && o.solver.integrator == "rk3" && o.solver.fixed_step > 0)
         rk3.reset(new sim::FixedStepRk3(sys, integ->getState()));
     auto stepsTaken = [&] { return rk3 ? rk3->steps() : long(integ->getNumStepsTaken()); };
+    auto timeReached = [&] { return rk3 ? rk3->state().getTime() : integ->getTime(); };
 
     // The elements' filters of recorded readings (an instrument's lag and low-pass, a plugin's saturation ...).
     std::vector<std::vector<std::function<double(double, double)>>> reading_filters(specs.size());
@@ -145,9 +146,12 @@ RunResult simulate(const Leg& leg, const ChannelTable& table, const RunOptions& 
     // One output sample of a state: realized to the stage its quantities need (the
     // realization an integrated sample needs is the integrator's next first stage, so
     // it is not extra).
-    auto record = [&](long i, double t, const State& s) {
+    auto read = [&](const State& s, double* out) {
         sys.realize(s, sampler.stage());
-        sampler.sample(s, row.data());
+        sampler.sample(s, out);
+    };
+    auto record = [&](long i, double t, const State& s) {
+        read(s, row.data());
         emit(i, t);
     };
     // The work budget (solver.max_steps, solver.wall_limit), checked after every return of the integrator.
@@ -158,13 +162,13 @@ RunResult simulate(const Leg& leg, const ChannelTable& table, const RunOptions& 
         const long steps = stepsTaken();
         if (o.solver.max_steps > 0 && steps > o.solver.max_steps)
             throw BudgetExceeded("the run took more than solver.max_steps = " + std::to_string(o.solver.max_steps) +
-                                 " steps and reached only t = " + std::to_string(rk3 ? rk3->state().getTime() : integ->getTime()) + " s of " +
+                                 " steps and reached only t = " + std::to_string(timeReached()) + " s of " +
                                  std::to_string(o.duration) + " s");
         if (o.solver.wall_limit > 0) {
             const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
             if (wall > o.solver.wall_limit)
                 throw BudgetExceeded("the run exceeded solver.wall_limit = " + std::to_string(o.solver.wall_limit) +
-                                     " s of wall time at t = " + std::to_string(rk3 ? rk3->state().getTime() : integ->getTime()) + " s of " +
+                                     " s of wall time at t = " + std::to_string(timeReached()) + " s of " +
                                      std::to_string(o.duration) + " s");
         }
     };
@@ -179,13 +183,7 @@ RunResult simulate(const Leg& leg, const ChannelTable& table, const RunOptions& 
             std::vector<double> floor(sampled.size(), 1e-6);
             for (std::size_t k = 0; k < sampled.size(); ++k)
                 if (sampled[k].rfind("energy.", 0) == 0) floor[k] = std::max(1e-6, ke0);
-            sim::StepEndSamples ends(
-                sys,
-                [&](const State& s, double* out) {
-                    sys.realize(s, sampler.stage());
-                    sampler.sample(s, out);
-                },
-                kStepEndTolerance, floor);
+            sim::StepEndSamples ends(sys, read, kStepEndTolerance, floor);
             auto addStepEnd = [&](const State& s) {
                 sys.realize(s, Stage::Acceleration);
                 sampler.sample(s, row.data());
