@@ -152,12 +152,13 @@ int main(int argc, char** argv) {
             if (c.refitted || c.accepted || shown < shown_max) {
                 ++shown;
                 std::printf("%-40s %8.1f %8.2f %12.4g %10.4g %12.4g %11.3g  %s\n", c.effect.name.c_str(), 100 * c.explained_share,
-                            c.survival, c.error_after_refit, c.delta_ic, c.strength, c.strength_stderr, c.verdict.c_str());
+                            c.survival, c.error_after_refit, c.delta_ic, c.strength, c.strength_stderr, c.verdictText().c_str());
             }
             cands.push_back({{"effect", c.effect.name}, {"explained_share", c.explained_share},
                              {"error_after_refit", num(c.error_after_refit)}, {"delta_ic", num(c.delta_ic)},
                              {"strength", num(c.strength)}, {"strength_stderr", c.refitted ? num(c.strength_stderr) : json(nullptr)},
-                             {"accepted", c.accepted}, {"verdict", c.verdict}, {"confounded", c.confounded},
+                             {"accepted", c.accepted}, {"verdict", c.verdictText()},
+                             {"verdict_kind", diagnose::verdictName(c.verdict)}, {"confounded", c.confounded},
                              {"survival", c.survival}, {"unphysical_sign", c.unphysical_sign}, {"unseen", c.unseen},
                              {"refitted", c.refitted},
                              {"lookalikes", c.lookalikes}, {"documented_lookalikes", c.effect.lookalikes},
@@ -196,7 +197,8 @@ int main(int argc, char** argv) {
                                            {"test", d.residual_kind.test}, {"channel", d.residual_kind.channel},
                                            {"window_s", {d.residual_kind.window_start, d.residual_kind.window_end}},
                                            {"window_multiple", num(d.residual_kind.window_multiple)}}},
-                        {"noise_floor", d.noise_floor}, {"noise", noise}, {"model_entries", entries}, {"located", located},
+                        {"noise_floor", d.noise_floor}, {"noise_threshold", d.noise_threshold},
+                        {"floor_ratio_sd", d.floor_ratio_sd}, {"noise", noise}, {"model_entries", entries}, {"located", located},
                         {"model_out", model_out.string()}, {"steps", steps}, {"simulations", d.simulations},
                         {"effective_samples", d.effective_samples}, {"wall_s", d.wall_s}};
         folder.write("diagnosis.json", j.dump(2) + "\n");

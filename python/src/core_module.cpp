@@ -217,7 +217,7 @@ py::dict diagnoseModel(const std::string& model_path, const std::vector<std::str
                                   py::arg("explained_share") = c.explained_share, py::arg("refitted") = c.refitted,
                                   py::arg("delta_ic") = c.delta_ic, py::arg("strength") = c.strength,
                                   py::arg("strength_stderr") = c.strength_stderr, py::arg("accepted") = c.accepted,
-                                  py::arg("lookalikes") = c.lookalikes, py::arg("verdict") = c.verdict));
+                                  py::arg("lookalikes") = c.lookalikes, py::arg("verdict") = c.verdictText()));
         rounds.append(py::dict(py::arg("round") = r.round, py::arg("accepted") = r.accepted, py::arg("candidates") = cands));
     }
     return py::dict(py::arg("accepted") = d.accepted, py::arg("steps") = steps, py::arg("rounds") = rounds,

@@ -129,7 +129,9 @@ inline double noiseFloorCost(const HiddenCase& c, const ModelDescription& believ
     return cost;
 }
 
-inline diagnose::Diagnosis runHiddenCase(const HiddenCase& c, const std::string& tag, double* noise_floor = nullptr) {
+/// @p measured: where to keep the measured tests the diagnosis saw (scenarios as believed).
+inline diagnose::Diagnosis runHiddenCase(const HiddenCase& c, const std::string& tag, double* noise_floor = nullptr,
+                                         std::vector<calibrate::MeasuredCrashTest>* measured = nullptr) {
     const ModelDescription believed = readModelFile(c.believed_model);
     const ChannelTable table = readChannelTable(src("data/channels/thorlx_channels.csv"));
     // This process's own folder: the matrices' CI subset and their full set (two
@@ -164,6 +166,7 @@ inline diagnose::Diagnosis runHiddenCase(const HiddenCase& c, const std::string&
     if (noise_floor) *noise_floor = noiseFloorCost(c, believed, tests, table);
     const diagnose::Diagnosis d = diagnose::diagnose(believed, tests, diagnose::catalogueFor(believed), table, o);
     std::filesystem::remove_all(dir);
+    if (measured) *measured = tests;
     return d;
 }
 

@@ -32,7 +32,7 @@ diagnose::CandidateResult candidate(const std::string& name, double share, bool 
     c.delta_ic = refitted ? -1234.4 : std::nan("");
     c.error_after_refit = refitted ? 42.0 : std::nan("");
     c.lookalikes = {"achilles_damping"};
-    c.verdict = accepted ? "" : "explains too little";
+    c.verdict = accepted ? diagnose::Verdict::kAccepted : diagnose::Verdict::kExplainsTooLittle;
     return c;
 }
 

@@ -1,8 +1,12 @@
 thorlx_add_test(test_diagnose_noise_floor diagnose/noise_floor_test.cpp)
+thorlx_add_test(test_diagnose_options diagnose/diagnosis_options_test.cpp)
 thorlx_add_test(test_diagnose_hidden_effects diagnose/diagnose_test.cpp LABEL diagnosis)
 # A hidden effect written as a plugin (libthorlx_bushing_damper), outside the catalogue.
 thorlx_add_test(test_diagnose_plugin_effect diagnose/effect_plugin_diagnosis_test.cpp LABEL diagnosis)
 add_dependencies(test_diagnose_plugin_effect thorlx_bushing_damper)
+# A hidden effect no family has the form of (the plugin's hardening bushing spring): a law learned.
+thorlx_add_test(test_diagnose_learned_law diagnose/learned_law_test.cpp LABEL diagnosis)
+add_dependencies(test_diagnose_learned_law thorlx_bushing_damper)
 # One hidden-effect case per catalogue effect, and the hidden effects outside the
 # catalogue found by the generic families; each case writes its row of a confusion
 # matrix (scripts/confusion_matrix.py turns the rows into docs/diagnose_confusion.md).

@@ -9,6 +9,7 @@
 
 #include "sim_test_support.h"
 #include "thorlx/diagnose/discrepancy_families.h"
+#include "thorlx/diagnose/discrepancy_locator.h"
 #include "thorlx/diagnose/observability.h"
 #include "thorlx/error.h"
 
@@ -177,4 +178,68 @@ TEST(FamilyElements, TheScenarioThatShowsAnEffectIsRankedFirst) {
     // Zero strength is invisible everywhere.
     e.probe = 0;
     for (const auto& x : ranker.rank(e)) EXPECT_EQ(x.visibility, 0.0) << x.scenario;
+}
+
+// The learned joint law (thorlx/forces/learned_joint_law.h), as the diagnosis writes it
+// from a located law: at scale 0 (and with every coefficient 0) it is the base model bit
+// for bit; at scale 1 it acts, its energy is in the ledger; a law that would feed energy
+// into the leg is refused by name.
+namespace {
+
+ForceElementDescription learnedLaw(const std::string& joint, std::vector<diagnose::LawTerm> law, double scale) {
+    diagnose::LocatedDiscrepancy l;
+    l.test = "heel1";
+    l.joint = joint;
+    l.law = std::move(law);
+    l.law_r2 = 0.9;
+    l.slip_velocity = 0.01;
+    const ModelDescription m = readModelFile(sourcePath("models/thorlx_left.urdf"));
+    const auto e = diagnose::learnedLawEffect(l, m);
+    if (!e) throw std::runtime_error("no learned law");
+    ForceElementDescription fe = e->adds.front();
+    fe.params.at("scale").value = scale;
+    return fe;
+}
+
+}  // namespace
+
+TEST(LearnedJointLaw, AtScaleZeroIsTheBaseModelAndAtOneKeepsTheBalance) {
+    const Scenario sc = bundledScenario("heel1");
+    // A hardening spring, a damper and friction on the tibia slider (forces added: beta < 0 resists).
+    const std::vector<diagnose::LawTerm> law = {{"q^3", -2e9, 0, 0}, {"dq/dt", -150, 0, 0}, {"sign(dq/dt)", -20, 0, 0}};
+    const RunResult base = runWith(sc, {});
+    EXPECT_TRUE(bitIdentical(base, runWith(sc, {learnedLaw("tibia_slider", law, 0)})));
+    const ForceElementDescription on = learnedLaw("tibia_slider", law, 1);
+    EXPECT_EQ(on.params.at("k3").value, 2e9);  // written as a resisting coefficient
+    EXPECT_EQ(on.params.at("c1").value, 150);
+    EXPECT_EQ(on.params.at("coulomb").value, 20);
+    EXPECT_EQ(on.params.at("k1").value, 0);
+    const RunResult r = runWith(sc, {on});
+    EXPECT_FALSE(bitIdentical(base, r));
+    EXPECT_LT(r.energy_error, 1e-3);
+    // Resisting the slide: the peak compression falls.
+    EXPECT_GT(minOf(channelOf(r, "tibia_slider.displacement")), minOf(channelOf(base, "tibia_slider.displacement")));
+    // A rotary law on the dorsi pin (the ball test turns it).
+    const Scenario ball = bundledScenario("ball3");
+    const RunResult rb = runWith(ball, {learnedLaw("ankle_dorsi", {{"q|q|", -50, 0, 0}, {"|q| dq/dt", -2, 0, 0}}, 1)}, 0.02);
+    EXPECT_LT(rb.energy_error, 1e-3);
+}
+
+TEST(LearnedJointLaw, ALawThatFeedsEnergyInIsRefusedByName) {
+    const Scenario sc = bundledScenario("heel1");
+    ForceElementDescription fe = learnedLaw("tibia_slider", {{"dq/dt", -150, 0, 0}}, 1);
+    fe.params.at("c1").value = -150;  // a negative damper
+    try {
+        runWith(sc, {fe}, 0.001);
+        ADD_FAILURE() << "a negative damping was accepted";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("c1"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find(fe.name), std::string::npos) << e.what();
+    }
+    // A located law outside what the element may carry is no candidate at all.
+    diagnose::LocatedDiscrepancy l;
+    l.joint = "tibia_slider";
+    l.law = {{"dq/dt", 1e9, 0, 0}};
+    l.law_r2 = 0.9;
+    EXPECT_FALSE(diagnose::learnedLawEffect(l, readModelFile(sourcePath("models/thorlx_left.urdf"))).has_value());
 }

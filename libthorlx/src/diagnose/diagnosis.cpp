@@ -170,7 +170,8 @@ public:
                 c.unseen = c.unseen || std::pow(e->probe, 2) * pr.S.squaredNorm() < sample_variance_;
                 sperp[e->name] = pr.Sp;
             } catch (const std::exception& ex) {
-                c.verdict = std::string("could not be screened: ") + ex.what();
+                c.verdict = Verdict::kCouldNotScreen;
+                c.verdict_detail = ex.what();
             }
             screened.push_back(c);
         }
@@ -200,7 +201,8 @@ public:
         for (std::size_t i = 0; i < screened.size(); ++i) {
             CandidateResult& c = screened[i];
             if (refitted >= max_refits) break;
-            if (c.unseen || c.unphysical_sign || c.confounded || c.explained_share < o_.min_share || !c.verdict.empty()) continue;
+            if (c.unseen || c.unphysical_sign || c.confounded || c.explained_share < o_.min_share || c.verdict != Verdict::kPending)
+                continue;
             ++refitted;
             c.refitted = true;
             std::vector<calibrate::CalibrationParameter> params = base_;
@@ -211,8 +213,9 @@ public:
             try {
                 rf = calibrate::fitParameters(params, view(blocks), withProgress(o_.fit, "  refit with " + c.effect.name, say));
             } catch (const std::exception& ex) {  // e.g. the screening's strength is where the leg cannot run
-                c.verdict = std::string("could not be refitted: ") + ex.what();
-                say(c.effect.name + ": " + c.verdict);
+                c.verdict = Verdict::kCouldNotRefit;
+                c.verdict_detail = ex.what();
+                say(c.effect.name + ": " + c.verdictText());
                 continue;
             }
             d_.simulations += rf.evaluations;
@@ -225,10 +228,13 @@ public:
             const bool drop = rf.cost_after < (1 - o_.min_error_drop) * cost_base;
             const bool ic = c.delta_ic < -o_.min_delta_ic;
             c.accepted = drop && ic && c.held_out_improves && c.strength_identifiable;
-            c.verdict = c.accepted ? "accepted"
-                                   : std::string("rejected:") + (drop ? "" : " error falls too little") +
-                                         (ic ? "" : " information criterion") + (c.held_out_improves ? "" : " held-out test") +
-                                         (c.strength_identifiable ? "" : " strength not identifiable");
+            c.verdict = c.accepted ? Verdict::kAccepted : Verdict::kRejected;
+            std::vector<std::string> failed;
+            if (!drop) failed.push_back("error falls too little");
+            if (!ic) failed.push_back("information criterion");
+            if (!c.held_out_improves) failed.push_back("held-out test");
+            if (!c.strength_identifiable) failed.push_back("strength not identifiable");
+            for (const auto& f : failed) c.verdict_detail += (c.verdict_detail.empty() ? "" : ", ") + f;
             if (c.accepted && (winner < 0 || rf.cost_after < winner_fit.cost_after)) {
                 winner = int(i);
                 winner_fit = rf;
@@ -236,11 +242,16 @@ public:
         }
         for (std::size_t i = 0; i < screened.size(); ++i) {
             CandidateResult& c = screened[i];
-            if (c.verdict.empty()) c.verdict = c.unseen ? "not seen: these tests do not excite it"
-                                               : c.unphysical_sign ? "rejected: unphysical sign"
-                                               : c.confounded     ? "rejected: confounded with the base parameters"
-                                                                  : "not refitted: explains too little";
-            if (winner >= 0 && int(i) != winner && c.accepted) { c.accepted = false; c.verdict = "passed, but another explained more"; }
+            if (c.verdict == Verdict::kPending) {
+                c.verdict = c.unseen ? Verdict::kNotSeen : c.unphysical_sign ? Verdict::kUnphysicalSign
+                            : c.confounded ? Verdict::kConfounded : Verdict::kExplainsTooLittle;
+                if (c.unseen) c.verdict_detail = "these tests do not excite it";
+            }
+            if (winner >= 0 && int(i) != winner && c.accepted) {
+                c.accepted = false;
+                c.verdict = Verdict::kOutranked;
+                c.verdict_detail = screened[std::size_t(winner)].effect.name + " explained more";
+            }
         }
         return winner;
     }
@@ -277,13 +288,13 @@ private:
             const auto segs = b->channelSegments();
             for (std::size_t ch = 0; ch < segs.size(); ++ch) {
                 const double en = alpha * alpha * Sp.segment(off + segs[ch].first, segs[ch].second).squaredNorm();
-                if (en > 0.05 * alpha * alpha * ss) c.evidence_channels.push_back(b->name() + "/" + b->channels()[ch]);
+                if (en > o_.evidence_share * alpha * alpha * ss) c.evidence_channels.push_back(b->name() + "/" + b->channels()[ch]);
             }
             off += len;
         }
         std::sort(per_test.rbegin(), per_test.rend());
         for (const auto& [en, t] : per_test)
-            if (en > 0.05 * alpha * alpha * ss) c.evidence_tests.push_back(t);
+            if (en > o_.evidence_share * alpha * alpha * ss) c.evidence_tests.push_back(t);
         if (!c.evidence_tests.empty()) c.held_out_test = c.evidence_tests.front();
     }
 
@@ -342,7 +353,7 @@ std::vector<ChannelNoise> channelNoise(const Blocks& blocks, const std::vector<d
             const std::vector<double> seg(r0.begin() + off + ch.offset, r0.begin() + off + ch.offset + ch.length);
             const NoiseEstimate e = estimateNoise(seg, ch.base.dt, ch.cfc);
             out.push_back({b->name(), ch.code, ch.weight > 0 ? e.sigma / ch.weight : 0, ch.length, e.band_low_hz,
-                           e.band_high_hz, e.variance});
+                           e.band_high_hz, e.bins, e.effective_samples, e.variance});
         }
         off += b->size();
     }
@@ -394,6 +405,33 @@ void locateWorst(const Blocks& blocks, const std::vector<double>& r, const std::
     }
 }
 
+// The locator on test `test` of the current base: a force on each of its free joints
+// and that force's law (discrepancy_locator.h), what the base parameters absorb removed.
+std::vector<LocatedDiscrepancy> locateIn(const std::string& test, const Blocks& blocks, const std::vector<double>& r0,
+                                         const calibrate::CalibrationResult& fit, const std::vector<double>& values,
+                                         const std::vector<ChannelNoise>& noise, const ModelDescription& model,
+                                         const ChannelTable& table, int threads, long& simulations) {
+    int off = 0;
+    for (const auto& b : blocks) {
+        if (b->name() == test) {
+            const std::vector<double> seg(r0.begin() + off, r0.begin() + off + b->size());
+            double noise_ss = 0;
+            for (const ChannelNoise& n : noise)
+                if (n.test == test)
+                    for (double v : n.variance) noise_ss += v;
+            std::vector<std::vector<double>> jb(values.size());  // this test's rows of the base Jacobian
+            const Eigen::Map<const Eigen::MatrixXd> J(fit.jacobian_si.data(), Eigen::Index(r0.size()), Eigen::Index(values.size()));
+            for (std::size_t c = 0; c < values.size(); ++c)
+                for (int i = 0; i < b->size(); ++i) jb[c].push_back(J(off + i, Eigen::Index(c)));
+            LocatorOptions locator;
+            locator.threads = threads;
+            return locateDiscrepancy(*b, model, values, seg, noise_ss, jb, table, locator, &simulations);
+        }
+        off += b->size();
+    }
+    return {};
+}
+
 std::string fixed(double x, int digits) {
     char buf[64];
     std::snprintf(buf, sizeof buf, "%.*f", digits, x);
@@ -401,6 +439,52 @@ std::string fixed(double x, int digits) {
 }
 
 }  // namespace
+
+const char* verdictName(Verdict v) {
+    switch (v) {
+        case Verdict::kPending: return "pending";
+        case Verdict::kAccepted: return "accepted";
+        case Verdict::kRejected: return "rejected";
+        case Verdict::kNotSeen: return "not seen";
+        case Verdict::kUnphysicalSign: return "rejected: unphysical sign";
+        case Verdict::kConfounded: return "rejected: confounded with the base parameters";
+        case Verdict::kExplainsTooLittle: return "not refitted: explains too little";
+        case Verdict::kCouldNotScreen: return "could not be screened";
+        case Verdict::kCouldNotRefit: return "could not be refitted";
+        case Verdict::kOutranked: return "passed, but outranked";
+    }
+    return "?";
+}
+
+std::string CandidateResult::verdictText() const {
+    return verdict_detail.empty() ? verdictName(verdict) : std::string(verdictName(verdict)) + ": " + verdict_detail;
+}
+
+void DiagnosisOptions::validate() const {
+    auto need = [](bool ok, const char* field, double v, const char* rule) {
+        if (!ok) throw Error(std::string("diagnosis options: ") + field + " = " + std::to_string(v) + "; expected " + rule);
+    };
+    auto share = [&](double v, const char* field) { need(v >= 0 && v <= 1, field, v, "a share in [0, 1]"); };
+    auto positive = [&](double v, const char* field) { need(v > 0 && std::isfinite(v), field, v, "a finite number > 0"); };
+    need(refit_count >= 0, "refit_count", refit_count, "a count >= 0");
+    need(max_effects >= 0, "max_effects", max_effects, "a count >= 0");
+    need(learned_law_places >= 0, "learned_law_places", learned_law_places, "a count >= 0");
+    share(min_share, "min_share");
+    share(min_error_drop, "min_error_drop");
+    share(confounded_survival, "confounded_survival");
+    share(lookalike_cosine, "lookalike_cosine");
+    share(challenge_share_margin, "challenge_share_margin");
+    share(challenge_half_share, "challenge_half_share");
+    share(describe_share, "describe_share");
+    share(evidence_share, "evidence_share");
+    share(learned_law_min_r2, "learned_law_min_r2");
+    need(min_delta_ic >= 0 && std::isfinite(min_delta_ic), "min_delta_ic", min_delta_ic, "a finite number >= 0");
+    positive(noise_multiple, "noise_multiple");
+    need(noise_confidence_z >= 0 && std::isfinite(noise_confidence_z), "noise_confidence_z", noise_confidence_z, "a finite number >= 0");
+    positive(challenge_share_ratio, "challenge_share_ratio");
+    positive(challenge_floor_multiple, "challenge_floor_multiple");
+    positive(replace_cost_ratio, "replace_cost_ratio");
+}
 
 std::vector<std::string> defaultBaseParameters() {
     return {"tibia_compliance_spring.K0",          "heel_pad.stiffness",       "ball_of_foot_skin.stiffness",
@@ -413,6 +497,7 @@ Diagnosis diagnose(const ModelDescription& model, const std::vector<calibrate::M
     auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
     auto say = [&](const std::string& s) { if (o.progress) o.progress(s); };
     if (tests.empty()) throw Error("diagnose: no measured tests");
+    o.validate();
     Diagnosis d;
 
     std::vector<calibrate::CalibrationParameter> base = calibrate::makeParameters(model, o.base_parameters, {}, "base parameters");
@@ -435,8 +520,20 @@ Diagnosis diagnose(const ModelDescription& model, const std::vector<calibrate::M
     for (const ChannelNoise& n : d.noise)
         for (double v : n.variance) d.noise_floor += 0.5 * v;
     auto multiple = [&](double cost) { return d.noise_floor > 0 ? cost / d.noise_floor : kNaN; };
-    say("noise floor " + std::to_string(d.noise_floor) + " (cost of noise alone); base cost " + fixed(multiple(cost_base), 1) +
-        " times it");
+    {  // how far above the floor noise alone reaches, with these channels and this floor estimate
+        double var = 0;
+        for (const ChannelNoise& n : d.noise) {
+            double f = 0;
+            for (double v : n.variance) f += 0.5 * v;
+            if (n.effective_samples > 0) var += f * f * 2 / n.effective_samples;
+            if (n.bins > 0) var += f * f * 1.44 * 1.44 / n.bins;
+        }
+        d.floor_ratio_sd = d.noise_floor > 0 ? std::sqrt(var) / d.noise_floor : 0;
+        d.noise_threshold = std::max(o.noise_multiple, 1 + o.noise_confidence_z * d.floor_ratio_sd);
+    }
+    const double at_floor = d.noise_threshold;
+    say("noise floor " + std::to_string(d.noise_floor) + " (cost of noise alone; noise alone reaches " +
+        fixed(d.noise_threshold, 2) + " times it); base cost " + fixed(multiple(cost_base), 1) + " times it");
 
     std::vector<compare::Comparison> step_reports{compareStep(base_blocks, startValues(base), o.fit.threads)};
     d.steps.push_back({"base", cost_base, step_reports.back().iso_total, multiple(cost_base), elapsed()});
@@ -458,9 +555,12 @@ Diagnosis diagnose(const ModelDescription& model, const std::vector<calibrate::M
     std::map<std::string, CandidateResult> last;
     std::vector<CandidateResult> final_screening;  // the families (and named) screened at the final base
     bool at_final_base = false;
+    int learned_count = 0;  // learned laws accepted so far (their names stay unique)
+    std::vector<LocatedDiscrepancy> located;  // the locator's last run, on located_test at the then base
+    std::string located_test;
 
     for (int round = 1; round <= o.max_effects; ++round) {
-        if (cost_base <= o.noise_multiple * d.noise_floor) {
+        if (cost_base <= at_floor * d.noise_floor) {
             say("at the noise floor (" + fixed(multiple(cost_base), 2) + " times it): nothing more to find");
             at_final_base = true;
             break;
@@ -483,7 +583,7 @@ Diagnosis diagnose(const ModelDescription& model, const std::vector<calibrate::M
         };
         auto bestShare = [](const std::vector<CandidateResult>& g) {
             for (const auto& c : g)
-                if (!c.unseen && !c.unphysical_sign && !c.confounded && c.verdict.empty()) return c.explained_share;
+                if (!c.unseen && !c.unphysical_sign && !c.confounded && c.verdict == Verdict::kPending) return c.explained_share;
             return 0.0;
         };
         std::vector<CandidateResult> gn, gf;
@@ -491,7 +591,7 @@ Diagnosis diagnose(const ModelDescription& model, const std::vector<calibrate::M
         const int wn = named.empty() ? -1 : r.refit(gn = screenGroup(named, "catalogue"), fit_n, say);
         int wf = -1;
         // A catalogue winner that takes the cost to the floor leaves nothing for a family to claim.
-        const bool winner_at_floor = wn >= 0 && fit_n.cost_after <= o.noise_multiple * d.noise_floor;
+        const bool winner_at_floor = wn >= 0 && fit_n.cost_after <= at_floor * d.noise_floor;
         if (!generic.empty() && !winner_at_floor) {
             gf = screenGroup(generic, "families");
             const double sn = wn >= 0 ? gn[std::size_t(wn)].explained_share : 0, sf = bestShare(gf);
@@ -499,23 +599,54 @@ Diagnosis diagnose(const ModelDescription& model, const std::vector<calibrate::M
             // or when the winner leaves the cost well above the floor and the family explains
             // at least half as much (a shifted stop is not Coulomb friction because both
             // offset the moment while the joint turns one way); its refit cost then decides.
-            const bool winner_short = wn >= 0 && fit_n.cost_after > 2 * o.noise_multiple * d.noise_floor;
-            const bool challenge = wn < 0 || (sf > 1.5 * sn && sf > sn + 0.1) || (winner_short && sf >= 0.5 * sn);
+            const bool winner_short = wn >= 0 && fit_n.cost_after > o.challenge_floor_multiple * at_floor * d.noise_floor;
+            const bool challenge = wn < 0 || (sf > o.challenge_share_ratio * sn && sf > sn + o.challenge_share_margin) ||
+                                   (winner_short && sf >= o.challenge_half_share * sn);
             wf = r.refit(gf, fit_f, say, challenge ? -1 : 0);
-            if (wn >= 0 && wf >= 0 && !(fit_f.cost_after < 0.7 * fit_n.cost_after)) {  // the catalogue's stays
+            if (wn >= 0 && wf >= 0 && !(fit_f.cost_after < o.replace_cost_ratio * fit_n.cost_after)) {  // the catalogue's stays
                 gf[std::size_t(wf)].accepted = false;
-                gf[std::size_t(wf)].verdict = "passed, but the catalogue's " + gn[std::size_t(wn)].effect.name + " comes first";
+                gf[std::size_t(wf)].verdict = Verdict::kOutranked;
+                gf[std::size_t(wf)].verdict_detail = "the catalogue's " + gn[std::size_t(wn)].effect.name + " comes first";
                 wf = -1;
             } else if (wf >= 0 && wn >= 0) {
                 gn[std::size_t(wn)].accepted = false;
-                gn[std::size_t(wn)].verdict = "passed, but family " + gf[std::size_t(wf)].effect.name + " explains far more";
+                gn[std::size_t(wn)].verdict = Verdict::kOutranked;
+                gn[std::size_t(wn)].verdict_detail = "family " + gf[std::size_t(wf)].effect.name + " explains far more";
+            }
+        }
+        // Nothing of either list passed: learn a law where the locator finds the missing
+        // force (the worst test's free joints), as a model entry screened and refitted the
+        // same way (discrepancy_locator.h, learnedLawEffect).
+        std::vector<CandidateEffect> learned;
+        std::vector<CandidateResult> gl;
+        calibrate::CalibrationResult fit_l;
+        int wl = -1;
+        if (wn < 0 && wf < 0 && o.locate && o.learn_laws) {
+            ResidualDescription worst;
+            locateWorst(base_blocks, r0, d.noise, worst);
+            say("learning a law: locating the missing force in " + worst.test);
+            located_test = worst.test;
+            located = locateIn(worst.test, base_blocks, r0, fit, startValues(base), d.noise, model, table, o.fit.threads, d.simulations);
+            const std::string tag = learned_count ? "_" + std::to_string(learned_count + 1) : "";
+            for (std::size_t k = 0; k < located.size() && int(learned.size()) < o.learned_law_places; ++k)
+                if (auto e = learnedLawEffect(located[k], model, tag, o.learned_law_min_r2)) learned.push_back(*e);
+            if (!learned.empty()) {
+                std::vector<const CandidateEffect*> group;
+                for (const auto& e : learned) group.push_back(&e);
+                wl = r.refit(gl = screenGroup(group, "learned laws"), fit_l, say);
             }
         }
         for (const auto& c : gn) last[c.effect.name] = c;
         for (const auto& c : gf) last[c.effect.name] = c;
+        for (const auto& c : gl) last[c.effect.name] = c;
         screened = gn;
         screened.insert(screened.end(), gf.begin(), gf.end());
-        if (wf >= 0) {
+        screened.insert(screened.end(), gl.begin(), gl.end());
+        if (wl >= 0) {
+            winner = int(gn.size() + gf.size()) + wl;
+            winner_fit = fit_l;
+            ++learned_count;
+        } else if (wf >= 0) {
             winner = int(gn.size()) + wf;
             winner_fit = fit_f;
         } else if (wn >= 0) {
@@ -530,6 +661,7 @@ Diagnosis diagnose(const ModelDescription& model, const std::vector<calibrate::M
         }
 
         // Accept and continue with the effect as part of the base.
+        located_test.clear();  // the base changes: the locator's last run no longer describes it
         const CandidateResult& win = screened[std::size_t(winner)];
         d.accepted.push_back(win.effect.name);
         d.accepted_effects.push_back(win.effect);
@@ -571,7 +703,8 @@ Diagnosis diagnose(const ModelDescription& model, const std::vector<calibrate::M
                 r.erase(std::remove_if(r.begin(), r.end(), [](const Excitation& x) { return x.visibility <= 1; }), r.end());
                 if (r.size() > 3) r.resize(3);
                 c->excited_by = r;
-                c->verdict = "not seen: these tests do not excite it; " +
+                c->verdict = Verdict::kNotSeen;
+                c->verdict_detail = "these tests do not excite it; " +
                              (r.empty() ? std::string("no scenario given would (none shows it above 1 % noise)")
                                         : r.front().scenario + " would (" + fixed(r.front().visibility, 1) + " times 1 % noise in " +
                                               r.front().channel + ")");
@@ -590,24 +723,25 @@ Diagnosis diagnose(const ModelDescription& model, const std::vector<calibrate::M
     locateWorst(base_blocks, r0, d.noise, rk);
     const std::string size = rk.test + " " + rk.channel + ", t = " + fixed(1e3 * rk.window_start, 1) + "-" +
                              fixed(1e3 * rk.window_end, 1) + " ms, " + fixed(rk.window_multiple, 1) + " times its noise";
-    if (rk.floor_multiple <= o.noise_multiple) {
+    if (rk.floor_multiple <= at_floor) {
         rk.kind = "noise";
         rk.where = "at the noise floor (cost " + fixed(rk.floor_multiple, 2) + " times it); largest in " + size;
     } else {
         const CandidateResult* best = nullptr;
         if (at_final_base)
             for (const auto& c : final_screening)
-                if (!c.accepted && !c.unseen && c.verdict.rfind("could not", 0) != 0 && (!best || c.explained_share > best->explained_share))
+                if (!c.accepted && !c.unseen && c.verdict != Verdict::kCouldNotScreen && c.verdict != Verdict::kCouldNotRefit &&
+                    (!best || c.explained_share > best->explained_share))
                     best = &c;
-        if (best && best->explained_share >= 0.3) {
+        if (best && best->explained_share >= o.describe_share) {
             rk.kind = best->effect.kind + "-like";
             rk.where = best->effect.where + (best->unphysical_sign ? " (like " + best->effect.name + ", with a sign its bounds forbid)"
-                                                                   : " (like " + best->effect.name + ", not accepted: " + best->verdict + ")") +
+                                                                   : " (like " + best->effect.name + ", not accepted: " + best->verdictText() + ")") +
                        "; systematic, " + fixed(rk.floor_multiple, 1) + " times the noise floor, largest in " + size;
             rk.share = best->explained_share;
         } else {
             rk.kind = "systematic, not described";
-            rk.where = "no candidate or family explains 30 % of it" + std::string(at_final_base ? "" : " (not screened at the final base)") +
+            rk.where = "no candidate or family explains " + fixed(100 * o.describe_share, 0) + " % of it" + std::string(at_final_base ? "" : " (not screened at the final base)") +
                        "; " + fixed(rk.floor_multiple, 1) + " times the noise floor, largest in " + size;
             rk.share = best ? best->explained_share : 0;
         }
@@ -615,27 +749,13 @@ Diagnosis diagnose(const ModelDescription& model, const std::vector<calibrate::M
 
     // Without a list: a generalized force on each free joint of the worst test, and its law.
     if (o.locate && rk.kind != "noise") {
-        int off = 0;
-        for (const auto& b : base_blocks) {
-            if (b->name() == rk.test) {
-                say("locating the discrepancy in " + rk.test + " (a force on each free joint)");
-                const std::vector<double> seg(r0.begin() + off, r0.begin() + off + b->size());
-                double noise = 0;
-                for (const ChannelNoise& n : d.noise)
-                    if (n.test == rk.test)
-                        for (double v : n.variance) noise += v;
-                std::vector<std::vector<double>> jb(base.size());  // this test's rows of the base Jacobian
-                const Eigen::Map<const Eigen::MatrixXd> J(fit.jacobian_si.data(), Eigen::Index(r0.size()), Eigen::Index(base.size()));
-                for (std::size_t c = 0; c < base.size(); ++c)
-                    for (int i = 0; i < b->size(); ++i) jb[c].push_back(J(off + i, Eigen::Index(c)));
-                LocatorOptions locator;
-                locator.threads = o.fit.threads;
-                d.located = locateDiscrepancy(*b, model, startValues(base), seg, noise, jb, table, locator, &d.simulations);
-                break;
-            }
-            off += b->size();
+        if (at_final_base && located_test == rk.test) {
+            d.located = located;  // the last round's, at this very base
+        } else {
+            say("locating the discrepancy in " + rk.test + " (a force on each free joint)");
+            d.located = locateIn(rk.test, base_blocks, r0, fit, startValues(base), d.noise, model, table, o.fit.threads, d.simulations);
         }
-        if (!d.located.empty() && d.located.front().explained_share >= 0.3) {
+        if (!d.located.empty() && d.located.front().explained_share >= o.describe_share) {
             const LocatedDiscrepancy& l = d.located.front();
             std::string law;
             for (const LawTerm& t : l.law) {

@@ -54,7 +54,7 @@ compare::ReportTable roundTable(const DiagnosisRound& r) {
                           fixed(100 * c.explained_share, 1), fixed(c.survival, 2),
                           c.refitted ? num(c.delta_ic) : "\u2013", strength,
                           c.refitted ? num(c.error_after_refit, 5) : "\u2013", c.accepted ? "yes" : "no",
-                          joined(c.lookalikes), c.verdict.empty() ? "\u2013" : c.verdict});
+                          joined(c.lookalikes), c.verdict == Verdict::kPending ? "\u2013" : c.verdictText()});
         t.marked.push_back(c.accepted);
     }
     return t;

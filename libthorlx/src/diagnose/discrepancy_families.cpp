@@ -157,6 +157,16 @@ std::vector<CandidateEffect> discrepancyFamilies(const ModelDescription& model,
             "impactor (test set-up)");
         add("setup", "impactor_speed", "the impact speed off", deviation("speed"), "speed_error", 0.05, -1, 1, "offset",
             "impactor (test set-up)");
+        // The same errors as fractions of each test's own mass and speed: one value for
+        // tests with different impactors (a scale read 2 % high weighs every mass 2 % high).
+        auto fraction = [&](const std::string& what) {
+            return element("impactor_scale_error", "family_impactor_" + what + "_fraction", {},
+                           {siParameter("mass_fraction", 0, "1"), siParameter("speed_fraction", 0, "1")});
+        };
+        add("setup", "impactor_mass_fraction", "the impactor's mass off by the same fraction in every test",
+            fraction("mass"), "mass_fraction", 0.01, -0.5, 1, "inertia", "impactor (test set-up)");
+        add("setup", "impactor_speed_fraction", "the impact speed off by the same fraction in every test",
+            fraction("speed"), "speed_fraction", 0.01, -0.3, 0.3, "offset", "impactor (test set-up)");
     }
 
     // Instruments: gain and offset of every measured channel, cross-talk within a transducer.

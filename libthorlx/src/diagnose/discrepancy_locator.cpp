@@ -7,6 +7,7 @@
 
 #include <Eigen/Dense>
 
+#include "sim/element_types.h"
 #include "thorlx/compare/channel_matching.h"
 #include "thorlx/parallel.h"
 
@@ -16,38 +17,50 @@ namespace {
 
 struct Features {
     std::vector<std::string> names;
+    std::vector<bool> dissipative;  // a force along -phi takes energy out: its beta must be <= 0
     Eigen::MatrixXd X;  // one row per pulse centre
+    double slip_velocity = 0;  // of the sign feature, tanh(u / slip_velocity)
 };
 
-// The joint's state at the pulse centres, from its simulated angle (or displacement) channel.
-bool stateFeatures(const compare::CrashTestComparison& tc, const std::string& quantity, const std::vector<ChannelSpec>& rows,
-                   const std::vector<double>& centres, Features& out) {
-    const compare::ChannelComparison* ch = nullptr;
-    for (const auto& c : tc.channels) {
-        auto row = std::find_if(rows.begin(), rows.end(), [&](const ChannelSpec& r) {
-            return compare::matchKey(r.iso_code) == compare::matchKey(c.sim_code);
-        });
-        if (row != rows.end() && row->quantity == quantity) ch = &c;
-    }
-    if (!ch || ch->sim.size() < 3) return false;
-    auto at = [&](double t) {
-        const double x = (t - ch->t0) / ch->dt;
-        const std::size_t i = std::size_t(std::clamp(x, 0.0, double(ch->sim.size() - 2)));
-        const double f = std::clamp(x - double(i), 0.0, 1.0);
-        return (1 - f) * ch->sim[i] + f * ch->sim[i + 1];
+// The joint's state at the pulse centres, from the base run's own q and u (the
+// simulation's clock, unfiltered: the law acts on the state, not on a reading).
+bool stateFeatures(const calibrate::CrashTestResidual& block, const std::vector<double>& values, const JointDescription& j,
+                   const std::vector<ChannelSpec>& rows, const std::vector<double>& centres, Features& out) {
+    const bool rev = j.type == JointType::Revolute;
+    auto codeOf = [&](const std::string& quantity) {
+        for (const ChannelSpec& r : rows)
+            if (r.quantity == quantity) return r.iso_code;
+        return std::string();
+    };
+    const std::string qc = codeOf(j.name + (rev ? ".angle" : ".displacement")),
+                      uc = codeOf(j.name + (rev ? ".angular_velocity" : ".velocity"));
+    if (qc.empty() || uc.empty()) return false;
+    const RunResult run = block.simulateAt(values, {qc, uc});
+    const Channel *qch = run.channels.find(qc), *uch = run.channels.find(uc);
+    const std::size_t n = run.channels.sampleCount();
+    if (!qch || !uch || n < 2) return false;
+    const double t0 = run.channels.timeAt(0), dt = run.channels.timeAt(1) - t0;
+    auto at = [&](const std::vector<double>& x, double t) {
+        const double f0 = std::clamp((t - t0) / dt, 0.0, double(n - 1));
+        const std::size_t i = std::min(std::size_t(f0), n - 2);
+        const double f = std::clamp(f0 - double(i), 0.0, 1.0);
+        return (1 - f) * x[i] + f * x[i + 1];
     };
     const std::size_t m = centres.size();
     Eigen::VectorXd q(m), u(m);
     for (std::size_t k = 0; k < m; ++k) {
-        q[Eigen::Index(k)] = at(centres[k]);
-        u[Eigen::Index(k)] = (at(centres[k] + ch->dt) - at(centres[k] - ch->dt)) / (2 * ch->dt);
+        q[Eigen::Index(k)] = at(qch->values, centres[k]);
+        u[Eigen::Index(k)] = at(uch->values, centres[k]);
     }
     const double umax = std::max(u.cwiseAbs().maxCoeff(), 1e-12);
-    out.names = {"q", "dq/dt", "sign(dq/dt)", "q|q|", "q^3", "1"};
-    out.X.resize(Eigen::Index(m), 6);
+    out.slip_velocity = 0.05 * umax;
+    out.names = {"q", "dq/dt", "sign(dq/dt)", "q|q|", "q^3", "1", "dq/dt|dq/dt|", "|q| dq/dt"};
+    out.dissipative = {false, true, true, false, false, false, true, true};
+    out.X.resize(Eigen::Index(m), Eigen::Index(out.names.size()));
     for (std::size_t k = 0; k < m; ++k) {
         const Eigen::Index i = Eigen::Index(k);
-        out.X.row(i) << q[i], u[i], std::tanh(u[i] / (0.05 * umax)), q[i] * std::abs(q[i]), q[i] * q[i] * q[i], 1.0;
+        out.X.row(i) << q[i], u[i], std::tanh(u[i] / out.slip_velocity), q[i] * std::abs(q[i]), q[i] * q[i] * q[i], 1.0,
+            u[i] * std::abs(u[i]), std::abs(q[i]) * u[i];
     }
     return true;
 }
@@ -56,7 +69,7 @@ bool stateFeatures(const compare::CrashTestComparison& tc, const std::string& qu
 // added while it removes at least 2 % of it (the state features are collinear, q, q|q|
 // and q^3 nearly so for a one-signed q: thresholding a full fit lets them cancel each
 // other). Returns the coefficients (0: not selected).
-Eigen::VectorXd sparseFit(const Eigen::MatrixXd& X, const Eigen::VectorXd& y) {
+Eigen::VectorXd sparseFit(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, const std::vector<bool>& dissipative) {
     const Eigen::Index p = X.cols();
     std::vector<Eigen::Index> active;
     Eigen::VectorXd beta = Eigen::VectorXd::Zero(p);
@@ -77,7 +90,12 @@ Eigen::VectorXd sparseFit(const Eigen::MatrixXd& X, const Eigen::VectorXd& y) {
             trial.push_back(j);
             Eigen::VectorXd b;
             const double c = fit(trial, b);
-            if (c < best_cost) { best_cost = c; best = j; }
+            // A dissipative term only with the sign that takes energy out (a force
+            // against the motion): a law that feeds the leg energy is not physics.
+            bool physical = true;
+            for (std::size_t t = 0; t < trial.size(); ++t)
+                if (dissipative[std::size_t(trial[t])] && b[Eigen::Index(t)] > 0) physical = false;
+            if (physical && c < best_cost) { best_cost = c; best = j; }
         }
         if (best < 0 || cost - best_cost < 0.02 * total) break;
         active.push_back(best);
@@ -92,7 +110,7 @@ Eigen::VectorXd sparseFit(const Eigen::MatrixXd& X, const Eigen::VectorXd& y) {
 }
 
 std::string kindOf(const std::string& feature) {
-    if (feature == "dq/dt") return "damping-like";
+    if (feature == "dq/dt" || feature == "dq/dt|dq/dt|" || feature == "|q| dq/dt") return "damping-like";
     if (feature == "sign(dq/dt)") return "friction-like";
     if (feature == "1") return "offset-like";
     return "stiffness-like";
@@ -112,14 +130,17 @@ std::vector<LocatedDiscrepancy> locateDiscrepancy(const calibrate::CrashTestResi
     std::vector<double> centres;
     for (double t = 0; t <= sc.duration + 1e-12; t += o.pulse_spacing) centres.push_back(t);
     const std::size_t m = centres.size();
-    const compare::CrashTestComparison base = block.compareAt(values);
-    if (simulations) ++*simulations;
 
     for (const JointDescription& j : model.joints) {
         if (j.type == JointType::Fixed || sc.leg.locked_joints.count(j.name)) continue;
         const bool rev = j.type == JointType::Revolute;
         Features feats;
-        if (!stateFeatures(base, j.name + (rev ? ".angle" : ".displacement"), rows, centres, feats)) continue;
+        try {
+            if (!stateFeatures(block, values, j, rows, centres, feats)) continue;
+        } catch (const std::exception&) {
+            continue;
+        }
+        if (simulations) ++*simulations;
         const double a = rev ? 1.0 : 200.0;  // N m or N: a pulse small against the leg's loads
         // One column of G per pulse, the runs spread over the threads.
         Eigen::MatrixXd G(n, Eigen::Index(m));
@@ -190,7 +211,8 @@ std::vector<LocatedDiscrepancy> locateDiscrepancy(const calibrate::CrashTestResi
         // by G phi beta, so beta is the sparse least squares of -r0 on the columns G phi_k.
         const Eigen::MatrixXd A = G * feats.X;
         const Eigen::VectorXd y = -r0;
-        const Eigen::VectorXd beta = sparseFit(A, y);
+        const Eigen::VectorXd beta = sparseFit(A, y, feats.dissipative);
+        ld.slip_velocity = feats.slip_velocity;
         ld.law_r2 = r0.squaredNorm() > 0 ? 1 - (y - A * beta).squaredNorm() / r0.squaredNorm() : 0;
         // Intervals: a moving-block bootstrap of the residual's samples (5 ms blocks: the
         // residual is correlated over the filter's time scale).
@@ -206,7 +228,7 @@ std::vector<LocatedDiscrepancy> locateDiscrepancy(const calibrate::CrashTestResi
                 Ab.middleRows(k * block_len, block_len) = A.middleRows(from, block_len);
                 yb.segment(k * block_len, block_len) = y.segment(from, block_len);
             }
-            const Eigen::VectorXd bb = sparseFit(Ab, yb);
+            const Eigen::VectorXd bb = sparseFit(Ab, yb, feats.dissipative);
             for (Eigen::Index t = 0; t < bb.size(); ++t) boot[std::size_t(t)].push_back(bb[t]);
         }
         std::vector<std::pair<double, LawTerm>> terms;
@@ -225,6 +247,52 @@ std::vector<LocatedDiscrepancy> locateDiscrepancy(const calibrate::CrashTestResi
     }
     std::sort(out.begin(), out.end(), [](const auto& x, const auto& y) { return x.explained_share > y.explained_share; });
     return out;
+}
+
+std::optional<CandidateEffect> learnedLawEffect(const LocatedDiscrepancy& l, const ModelDescription& model,
+                                                const std::string& tag, double min_r2) {
+    const JointDescription* j = model.findJoint(l.joint);
+    if (!j || j->type == JointType::Fixed || l.law.empty() || !(l.law_r2 >= min_r2)) return std::nullopt;
+    const bool rev = j->type == JointType::Revolute;
+    ForceElementDescription fe;
+    fe.type = "learned_joint_law";
+    fe.name = "learned_" + l.joint + "_law" + tag;
+    fe.refs = {{"joint", l.joint}};
+    auto param = [&](const std::string& name, double value, const std::string& unit) {
+        Parameter p;
+        p.name = name;
+        p.value = p.file_value = value;
+        p.unit = p.dimension = unit;
+        p.source = "diagnosis: law learned from the residual of " + l.test + " (R^2 " + std::to_string(l.law_r2) + ")";
+        fe.params[name] = p;
+    };
+    param("scale", 0, "1");
+    param("slip_velocity", l.slip_velocity > 0 ? l.slip_velocity : (rev ? 0.05 : 0.005), rev ? "rad/s" : "m/s");
+    std::string law;
+    for (const sim::LearnedLawTerm& term : sim::learnedJointLawTerms()) {
+        double beta = 0;
+        for (const LawTerm& t : l.law)
+            if (t.feature == term.feature) beta = t.coefficient;
+        // The element writes a force against the motion with a positive coefficient (f = offset - k phi).
+        const double value = std::string(term.name) == "offset" ? beta : -beta;
+        const double lo = rev ? term.revolute_low : term.prismatic_low, hi = rev ? term.revolute_high : term.prismatic_high;
+        if (value < lo || value > hi) return std::nullopt;  // outside what the element may carry
+        param(term.name, value, rev ? term.revolute_unit : term.prismatic_unit);
+        if (value != 0) law += (law.empty() ? "" : ", ") + std::string(term.name) + " = " + std::to_string(value) + " " +
+                               (rev ? term.revolute_unit : term.prismatic_unit);
+    }
+    CandidateEffect e;
+    e.name = "learned_law:" + l.joint + tag;
+    e.family = "learned law";
+    e.description = "a generalized force on joint " + l.joint + " learned from the residual of " + l.test + " (" + law + ")";
+    e.strength = ParameterPath{fe.name, "scale"}.str();
+    e.probe = 1;
+    e.lower = 0;
+    e.upper = 5;
+    e.kind = l.kind.empty() ? "learned" : l.kind.substr(0, l.kind.rfind("-like"));
+    e.where = "joint " + l.joint;
+    e.adds.push_back(std::move(fe));
+    return e;
 }
 
 }  // namespace thorlx::diagnose

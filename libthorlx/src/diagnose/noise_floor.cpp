@@ -125,6 +125,19 @@ NoiseEstimate estimateNoise(const std::vector<double>& residual, double dt, int 
     e.band_low_hz = lo;
     e.band_high_hz = hi;
     e.bins = int(ratio.size());
+    e.effective_samples = double(n);
+    if (cfc > 0) {  // n / sum_k rho_k^2 with rho the filter's normalized autocorrelation
+        double r0 = 0, sum = 0;
+        for (double v : h) r0 += v * v;
+        for (std::size_t k = 0; k < h.size(); ++k) {
+            double rk = 0;
+            for (std::size_t i = 0; i + k < h.size(); ++i) rk += h[i] * h[i + k];
+            const double rho = rk / r0;
+            sum += (k == 0 ? 1 : 2) * rho * rho;
+            if (k > 0 && std::abs(rho) < 1e-6) break;
+        }
+        e.effective_samples = std::min(double(n), double(n) / sum);
+    }
     e.variance = processingGain(n, dt, cfc);
     for (double& v : e.variance) v *= white_var;
     return e;

@@ -9,5 +9,6 @@ list(APPEND THORLX_SOURCES
   src/forces/applied_joint_moment.cpp
   src/forces/joint_friction.cpp
   src/forces/joint_spring.cpp
+  src/forces/learned_joint_law.cpp
   src/forces/soft_stop_deviation.cpp
   src/forces/host_loads.cpp)

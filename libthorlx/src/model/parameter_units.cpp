@@ -32,6 +32,10 @@ const std::vector<Row>& table() {
         {"rad/s", 1.0, "rad/s"}, {"deg/s", kDeg, "rad/s"},
         {"N*m/rad", 1.0, "N*m/rad"}, {"N*m/deg", 1.0 / kDeg, "N*m/rad"},
         {"N*m*s/rad", 1.0, "N*m*s/rad"}, {"N*m*s/deg", 1.0 / kDeg, "N*m*s/rad"},
+        // The learned joint law's coefficients (thorlx/forces/learned_joint_law.h): SI only.
+        {"N*m/rad^2", 1.0, "N*m/rad^2"}, {"N*m/rad^3", 1.0, "N*m/rad^3"}, {"N/m^2", 1.0, "N/m^2"}, {"N/m^3", 1.0, "N/m^3"},
+        {"N*m*s/rad^2", 1.0, "N*m*s/rad^2"}, {"N*s/m^2", 1.0, "N*s/m^2"},
+        {"N*m*s^2/rad^2", 1.0, "N*m*s^2/rad^2"}, {"N*s^2/m^2", 1.0, "N*s^2/m^2"},
         {"Pa", 1.0, "Pa"}, {"MPa", 1e6, "Pa"},
         {"kg*m^2", 1.0, "kg*m^2"}, {"kg*mm^2", 1e-6, "kg*m^2"},
         {"J", 1.0, "J"},

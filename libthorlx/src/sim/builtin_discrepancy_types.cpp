@@ -12,6 +12,7 @@
 #include "sim/sensor_dynamics.h"
 #include "thorlx/forces/ankle_soft_stop.h"
 #include "thorlx/forces/joint_spring.h"
+#include "thorlx/forces/learned_joint_law.h"
 #include "thorlx/forces/soft_stop_deviation.h"
 #include "thorlx/leg.h"
 
@@ -192,6 +193,90 @@ ElementType impactorDeviation() {
     return t;
 }
 
+// The same set-up error as a fraction of each test's own value: a scale that was
+// read wrong, a launcher that overshoots by a proportion, the same in every test
+// whatever its impactor mass or speed (where impactor_deviation's kg and m/s would
+// need one value per test).
+ElementType impactorScaleError() {
+    ElementType t;
+    t.type = "impactor_scale_error";
+    t.description = "the impactor as it was, as fractions of the scenario's values: mass x (1 + mass_fraction), "
+                    "speed x (1 + speed_fraction)";
+    t.parameters = {{"mass_fraction", "1"}, {"speed_fraction", "1"}};
+    t.set_up = [](const ElementContext& c, LegConfiguration& config) {
+        const double fm = c.parameter("mass_fraction", -0.9, 10), fv = c.parameter("speed_fraction", -0.9, 10);
+        if (!config.impactor) return;
+        config.impactor->mass *= 1 + fm;  // at least a tenth of the mass and the speed remain
+        config.impactor->speed *= 1 + fv;
+    };
+    return t;
+}
+
+bool revoluteJointOf(const ElementContext& c) {
+    const std::string& name = c.element().ref("joint");
+    const JointDescription* j = c.model().findJoint(name);
+    if (!j) c.fail("joint '" + name + "' does not exist");
+    if (j->type == JointType::Fixed) c.fail("joint '" + name + "' is fixed: it has no coordinate to act on");
+    return j->type == JointType::Revolute;
+}
+
+}  // namespace
+
+const std::vector<LearnedLawTerm>& learnedJointLawTerms() {
+    // name, feature (as the locator names it), revolute and prismatic unit, range (revolute; prismatic),
+    // dissipative (its coefficient >= 0).
+    static const std::vector<LearnedLawTerm> terms = {
+        {"offset", "1", "N*m", "N", -100, 100, -1e4, 1e4, false},
+        {"k1", "q", "N*m/rad", "N/m", -1e4, 1e4, -1e8, 1e8, false},
+        {"k2", "q|q|", "N*m/rad^2", "N/m^2", -1e5, 1e5, -1e11, 1e11, false},
+        {"k3", "q^3", "N*m/rad^3", "N/m^3", -1e6, 1e6, -1e14, 1e14, false},
+        {"c1", "dq/dt", "N*m*s/rad", "N*s/m", 0, 100, 0, 1e5, true},
+        {"c2", "dq/dt|dq/dt|", "N*m*s^2/rad^2", "N*s^2/m^2", 0, 1e3, 0, 1e5, true},
+        {"c3", "|q| dq/dt", "N*m*s/rad^2", "N*s/m^2", 0, 1e4, 0, 1e8, true},
+        {"coulomb", "sign(dq/dt)", "N*m", "N", 0, 100, 0, 1e4, true},
+    };
+    return terms;
+}
+
+namespace {
+
+ElementType learnedJointLaw() {
+    ElementType t;
+    t.type = "learned_joint_law";
+    t.description = "a generalized force on a joint learned from the residual: scale x (offset - (k1 q + k2 q|q| + k3 q^3 + c1 u + "
+                    "c2 u|u| + c3 |q| u + coulomb tanh(u / slip_velocity))) (forces/learned_joint_law.h)";
+    t.attributes = {"joint"};
+    t.parameters_of = [](const ElementContext& c) -> std::vector<ElementParameterSpec> {
+        const bool rev = revoluteJointOf(c);
+        std::vector<ElementParameterSpec> out{{"scale", "1"}};
+        for (const LearnedLawTerm& term : learnedJointLawTerms()) out.push_back({term.name, rev ? term.revolute_unit : term.prismatic_unit});
+        out.push_back({"slip_velocity", rev ? "rad/s" : "m/s"});
+        return out;
+    };
+    t.build = [](const ElementBuildContext& c) -> ForceElement* {
+        const bool rev = c.joint("joint").type == JointType::Revolute;
+        std::map<std::string, double> v;
+        for (const LearnedLawTerm& term : learnedJointLawTerms())
+            v[term.name] = rev ? c.parameter(term.name, term.revolute_low, term.revolute_high)
+                               : c.parameter(term.name, term.prismatic_low, term.prismatic_high);
+        const double scale = c.parameter("scale", 0, 10);  // >= 0: the dissipative terms stay dissipative
+        LearnedJointLaw::Parameters p;
+        p.offset = scale * v["offset"];
+        p.k1 = scale * v["k1"];
+        p.k2 = scale * v["k2"];
+        p.k3 = scale * v["k3"];
+        p.c1 = scale * v["c1"];
+        p.c2 = scale * v["c2"];
+        p.c3 = scale * v["c3"];
+        p.coulomb = scale * v["coulomb"];
+        p.slip_velocity = c.parameter("slip_velocity", rev ? 1e-4 : 1e-6, rev ? 10 : 1);
+        const MobilizedBody* body = c.jointBody("joint");
+        if (!body || p.isZero()) return nullptr;  // zero strength (or a locked joint): no element
+        return new LearnedJointLaw(c.element().name, *body, p, c.options());
+    };
+    return t;
+}
+
 }  // namespace
 
 void addDiscrepancyTypes(ElementTypeRegistry& registry) {
@@ -203,6 +288,8 @@ void addDiscrepancyTypes(ElementTypeRegistry& registry) {
     registry.add(linkMassError());
     registry.add(contactDeviation());
     registry.add(impactorDeviation());
+    registry.add(impactorScaleError());
+    registry.add(learnedJointLaw());
 }
 
 }  // namespace thorlx::sim

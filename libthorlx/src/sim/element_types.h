@@ -5,6 +5,7 @@
 
 #include <map>
 #include <string>
+#include <vector>
 
 #include "thorlx/element_type.h"
 #include "thorlx/model_description.h"
@@ -20,6 +21,19 @@ void addMechanicsTypes(ElementTypeRegistry& registry);
 /// deviations, mass errors, the compliant fixture, the set-up's errors
 /// (builtin_discrepancy_types.cpp).
 void addDiscrepancyTypes(ElementTypeRegistry& registry);
+
+/// One term of the learned joint law (thorlx/forces/learned_joint_law.h): its
+/// parameter, the locator's feature it multiplies, its unit and range on a
+/// revolute and on a prismatic joint, and whether it dissipates (>= 0).
+struct LearnedLawTerm {
+    const char* name;
+    const char* feature;
+    const char* revolute_unit;
+    const char* prismatic_unit;
+    double revolute_low, revolute_high, prismatic_low, prismatic_high;
+    bool dissipative;
+};
+const std::vector<LearnedLawTerm>& learnedJointLawTerms();
 
 /// The library's own types, registered once.
 const ElementTypeRegistry& builtinElementTypes();

@@ -89,6 +89,10 @@ public:
     /// kept from the baseline but time zero): what evaluate() must equal bit for bit.
     bool evaluateByFullComparison(const std::vector<double>& values_si, double* residuals) const;
 
+    /// The test simulated at these values, recording only these channels (simulation
+    /// codes; all when empty), on the simulation's own clock. Throws when it fails.
+    RunResult simulateAt(const std::vector<double>& values_si, const std::vector<std::string>& only_channels) const;
+
 private:
     /// One channel of the residual: the measured side on the common base, processed once.
     struct PreparedChannel {
@@ -100,7 +104,6 @@ private:
         int offset = 0;              // into the residual vector
     };
     CrashTestResidual(const CrashTestResidual& layout, std::vector<CalibrationParameter> params, Scenario scenario);
-    RunResult simulateAt(const std::vector<double>& values_si, const std::vector<std::string>& only_channels) const;
     compare::CrashTestComparison run(const std::vector<double>& values_si, bool rate) const;
     ModelDescription model_;
     Scenario scenario_;

@@ -56,17 +56,67 @@ struct DiagnosisOptions {
     int max_effects = 3;
     bool families = true;                ///< fall back on the generic discrepancy families
     /// A cost within this multiple of the noise floor is at the floor: nothing more is
-    /// looked for, and what remains is called noise.
+    /// looked for, and what remains is called noise. The multiple used is the larger of this
+    /// and what noise alone can reach with these data, 1 + noise_confidence_z standard
+    /// deviations of cost / floor (Diagnosis::noise_threshold).
     double noise_multiple = 1.5;
+    double noise_confidence_z = 2.33;  ///< one-sided 99 %
     /// Scenarios to name when an effect cannot be seen in the tests given (the bundled
     /// ones, typically): ranked by how visible the effect is in each (observability.h).
     std::vector<Scenario> excitation_scenarios;
     /// When what remains is systematic: estimate the missing generalized force on every
     /// free joint of the test where it is largest, and its law (discrepancy_locator.h).
     bool locate = true;
+    /// When neither the catalogue nor the families pass: turn what the locator finds
+    /// into a learned law (a learned_joint_law entry, discrepancy_locator.h), screened,
+    /// refitted and accepted as a family is.
+    bool learn_laws = true;
+    /// The catalogue's winner against the families (a family is refitted to challenge it):
+    /// when the family's share is above `challenge_share_ratio` times the winner's and
+    /// `challenge_share_margin` above it, or when the winner leaves more than
+    /// `challenge_floor_multiple` times noise_multiple times the floor and the family
+    /// explains at least `challenge_half_share` of the winner's share. The family then
+    /// replaces the winner only when its refit leaves below `replace_cost_ratio` of the cost.
+    double challenge_share_ratio = 1.5;
+    double challenge_share_margin = 0.1;
+    double challenge_floor_multiple = 2;
+    double challenge_half_share = 0.5;
+    double replace_cost_ratio = 0.7;
+    /// What remains is described by the best candidate or located force when it explains
+    /// at least this share of it.
+    double describe_share = 0.3;
+    /// A test or channel is evidence for a candidate when it carries at least this share
+    /// of the residual the candidate explains.
+    double evidence_share = 0.05;
+    /// Learned laws: the places (best located first) turned into candidates, and the least
+    /// share of the test's residual a law must remove (R^2) to be one.
+    int learned_law_places = 2;
+    double learned_law_min_r2 = 0.5;
     calibrate::CalibrationOptions fit;   ///< for the base fit and the refits
     std::function<void(const std::string&)> progress;  ///< a line per step
+
+    /// Throws an Error naming the first field out of its range (shares in [0, 1], ratios
+    /// and multiples positive, counts >= 0).
+    void validate() const;
 };
+
+/// What a diagnosis concluded about a candidate (CandidateResult::verdict), with the
+/// particulars in CandidateResult::verdict_detail.
+enum class Verdict {
+    kPending,            ///< not judged yet: never left in a finished diagnosis
+    kAccepted,
+    kRejected,           ///< refitted, and failed an acceptance test (detail: which)
+    kNotSeen,            ///< the tests do not excite it (detail: the scenario that would)
+    kUnphysicalSign,     ///< the strength that cancels the residual lies outside its bounds
+    kConfounded,         ///< the base parameters absorb it
+    kExplainsTooLittle,  ///< below min_share, or not among the refit_count best
+    kCouldNotScreen,     ///< its run failed (detail: why)
+    kCouldNotRefit,      ///< its refit failed (detail: why)
+    kOutranked,          ///< passed, but another was taken (detail: which, and why)
+};
+
+/// The verdict's name as diagnosis.json writes it ("accepted", "not seen", ...).
+const char* verdictName(Verdict v);
 
 struct CandidateResult {
     CandidateEffect effect;
@@ -89,7 +139,10 @@ struct CandidateResult {
     std::string held_out_test;
     bool accepted = false;
     int round = 0;                    ///< the greedy round it was screened in (last)
-    std::string verdict;
+    Verdict verdict = Verdict::kPending;
+    std::string verdict_detail;
+    /// The verdict in words: its name, then the detail ("rejected: held-out test").
+    std::string verdictText() const;
     /// Where the evidence lies: the tests and channels carrying most of the
     /// explained residual, strongest first.
     std::vector<std::string> evidence_tests, evidence_channels;
@@ -114,6 +167,8 @@ struct ChannelNoise {
     double sigma = 0;           ///< standard deviation of the noise, channel units (SI)
     int samples = 0;
     double band_low_hz = 0, band_high_hz = 0;
+    int bins = 0;                  ///< periodogram bins the estimate rests on
+    double effective_samples = 0;  ///< independent samples its sum of squares is worth (noise_floor.h)
     /// The noise's variance at each sample (residual units squared), the filter's
     /// end effects included: what noise alone leaves, sample by sample.
     std::vector<double> variance;
@@ -147,6 +202,14 @@ struct Diagnosis {
     /// first; empty when what remains is noise or locate is off).
     std::vector<LocatedDiscrepancy> located;
     double noise_floor = 0;                   ///< the cost noise alone leaves (sum of n sigma^2 / 2)
+    /// The spread of cost / floor that noise alone gives, one standard deviation: the
+    /// noise's own chi-square spread (each channel's effective samples) and the floor's
+    /// estimation error (each channel's periodogram bins), sqrt(sum_c F_c^2 (2 / n_c +
+    /// 1.44^2 / b_c)) / F.
+    double floor_ratio_sd = 0;
+    /// What remains is called noise at or below this multiple of the floor: the larger of
+    /// noise_multiple and 1 + noise_confidence_z x floor_ratio_sd (a statistical statement).
+    double noise_threshold = 0;
     std::vector<CandidateResult> candidates;  ///< last screening of every candidate, best first
     /// Every greedy round's screening (the last one accepts nothing, unless the
     /// rounds ran out or the noise floor was reached).

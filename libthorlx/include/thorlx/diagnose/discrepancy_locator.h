@@ -15,7 +15,9 @@
 ///    reach. The share of |r0|^2 it explains says how much of the residual a
 ///    force on that mobility can account for at all.
 /// 2. What law: a force sum_k beta_k phi_k(t) of features of the joint's own
-///    state in the base run (q, dq/dt, sign of dq/dt, q|q|, q^3, a constant)
+///    state in the base run (q, dq/dt, sign of dq/dt, q|q|, q^3, a constant,
+///    dq/dt|dq/dt|, |q| dq/dt; a dissipative term only with the sign that takes
+///    energy out)
 ///    changes the residual by G phi beta; beta is the sparse least squares of
 ///    -r0 on those columns by forward selection (a term enters while it removes
 ///    at least 2 % of |r0|^2; q, q|q| and q^3 are nearly collinear for a
@@ -24,19 +26,26 @@
 ///    band. A moving-block bootstrap of the residual (5 ms blocks, 200 resamples)
 ///    gives each term's 90 % interval; law_r2 is the share of |r0|^2 the law removes.
 /// The joint with the largest share is where; its law says what (stiffness-,
-/// damping-, friction-like ...). It needs the joint's angle (or displacement)
-/// to be a measured channel of the test, for the features.
+/// damping-, friction-like ...). The features are read from the base run itself
+/// (the joint's q and u as the channel table names them), measured or not.
+/// 3. As a model entry (learnedLawEffect): the law as a learned_joint_law element
+///    (thorlx/forces/learned_joint_law.h) whose strength is its scale, 0 (no
+///    element) in the base, 1 the law as located: the diagnosis screens, refits and
+///    accepts it like a family, and the diagnosed model file carries it.
 
 #include <string>
 #include <vector>
 
+#include <optional>
+
 #include "thorlx/calibrate/crash_test_residual.h"
 #include "thorlx/channel_table.h"
+#include "thorlx/diagnose/candidate_effect.h"
 
 namespace thorlx::diagnose {
 
 struct LawTerm {
-    std::string feature;   ///< "q", "dq/dt", "sign(dq/dt)", "q|q|", "q^3", "1"
+    std::string feature;   ///< "q", "dq/dt", "sign(dq/dt)", "q|q|", "q^3", "1", "dq/dt|dq/dt|", "|q| dq/dt"
     double coefficient = 0;   ///< SI: generalized force per unit of the feature
     double low = 0, high = 0; ///< bootstrap 90 % interval
 };
@@ -48,6 +57,7 @@ struct LocatedDiscrepancy {
     std::vector<LawTerm> law;            ///< the sparse law, largest contribution first
     double law_r2 = 0;                   ///< share of the test's |r0|^2 the law removes
     std::string kind;                    ///< stiffness-, damping-, friction-, offset-like, or "" (no law)
+    double slip_velocity = 0;            ///< of the sign feature tanh(dq/dt / slip_velocity), rad/s or m/s
 };
 
 struct LocatorOptions {
@@ -70,5 +80,14 @@ std::vector<LocatedDiscrepancy> locateDiscrepancy(const calibrate::CrashTestResi
                                                   const std::vector<std::vector<double>>& nuisance_columns,
                                                   const ChannelTable& table, const LocatorOptions& options,
                                                   long* simulations = nullptr);
+
+/// The located law as a candidate a diagnosis can screen and refit: a
+/// learned_joint_law element on the joint with the law's coefficients (a force
+/// against the motion written with a positive coefficient) and its `scale` the
+/// strength (probe 1: the law as located; 0 ... 5). @p tag makes the names unique
+/// (a second law at one joint). None when the law is empty or explains too little
+/// (law_r2 below @p min_r2).
+std::optional<CandidateEffect> learnedLawEffect(const LocatedDiscrepancy& located, const ModelDescription& model,
+                                                const std::string& tag = "", double min_r2 = 0.5);
 
 }  // namespace thorlx::diagnose

@@ -39,7 +39,11 @@ struct NoiseEstimate {
     double sigma = 0;        ///< standard deviation of the noise as it is in the residual (its units)
     double white_sigma = 0;  ///< standard deviation before the filter (sigma_w)
     double band_low_hz = 0, band_high_hz = 0;  ///< the band the floor was read in
-    int bins = 0;            ///< periodogram bins in that band
+    int bins = 0;            ///< periodogram bins in that band (the estimate's spread: about 1.44 / sqrt(bins))
+    /// The number of independent samples the noise's sum of squares is worth: n / sum_k rho_k^2,
+    /// rho the filter's autocorrelation (n for unfiltered noise). Pure noise's sum of squares S
+    /// then has Var S = 2 E[S]^2 / effective_samples.
+    double effective_samples = 0;
     /// Variance of the noise at each sample, after the filter with its end padding
     /// (residual units squared); its sum is the expected sum of squares of pure noise.
     std::vector<double> variance;

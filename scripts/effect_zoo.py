@@ -1,0 +1,486 @@
+#!/usr/bin/env python3
+"""The effect zoo (docs/diagnose_confusion.md, "The effect zoo"): hidden effects drawn at
+random strengths from a dozen classes, none of them written as one of the diagnosis's own
+family elements, each diagnosed from scratch with the command-line tools a user has.
+
+Each case is made the way a lab's data would differ from the model, in one of three ways:
+  - the truth model is another model file: an effect plugin's element (the example
+    libthorlx_bushing_damper: a tabulated hardening spring, a damper, a compliant fixture)
+    or the URDF itself edited (a link's mass without its inertia, a tilted joint axis);
+  - the truth scenarios differ from the ones the diagnosis believes (the impactor heavier
+    or faster by the same fraction in every test);
+  - the measured files are post-processed (a channel delayed, low-passed, scaled, another
+    channel of its transducer mixed in; hum or drift added to every channel).
+thorlx-synth then writes the measurements (1 % noise, CFC 60, base parameters 2-5 % off),
+thorlx-diagnose diagnoses them with the bundled model, and the row records what it
+accepted, whether that is the hidden effect's kind and place, the strength, the final cost
+over the noise floor, the ISO/TS 18571 total before and after, and the wall time.
+
+usage: scripts/effect_zoo.py [--bin DIR] [--work DIR] [--only NAME[,NAME...]] [--seed N]
+                             [--markdown FILE] [--list]
+  --bin       where thorlx-synth and thorlx-diagnose are (default build/release/bin)
+  --work      scratch folder (default /tmp/thorlx_zoo); each case in WORK/<name>/
+  --only      run only these cases (comma-separated names; --list shows them)
+  --markdown  write the table there (default: print it)
+Exit status: 0 when every case ran (whatever the diagnosis concluded), 1 when one failed to run.
+"""
+import argparse
+import json
+import math
+import pathlib
+import random
+import re
+import shutil
+import subprocess
+import sys
+import time
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+MODEL = ROOT / "models" / "thorlx_left.urdf"
+SCENARIOS = ROOT / "data" / "scenarios"
+# The base a real dummy would have: three base parameters a few percent off (as the tests).
+BASE_OFF = ["tibia_compliance_spring.K0=1.03e6", "ankle_dorsi_soft_stop.moment_scale=0.98", "heel_pad.stiffness=0.95e6"]
+
+# ---------------------------------------------------------------- ISO-MME channel files
+
+
+def read_channel(path):
+    lines = path.read_text(encoding="latin-1").splitlines()
+    head, values = [], []
+    for ln in lines:
+        if ":" in ln and not values:
+            head.append(ln)
+        elif ln.strip():
+            values.append(float(ln))
+    fields = {k.strip(): v.strip() for k, v in (h.split(":", 1) for h in head)}
+    return head, fields, values
+
+
+def write_channel(path, head, values):
+    out = []
+    for h in head:
+        key = h.split(":", 1)[0]
+        if key.strip() in ("First global maximum value", "First global minimum value", "Time of maximum value",
+                           "Time of minimum value"):
+            continue  # recomputed by nobody: dropped rather than left stale
+        out.append(h)
+    path.write_text("\n".join(out + [repr(v) for v in values]) + "\n", encoding="latin-1")
+
+
+def channels(test_dir, code_re):
+    """The channel files of one measurement set whose channel code matches code_re."""
+    for p in sorted((test_dir / "Channel").glob("*.[0-9][0-9][0-9]")):
+        head, f, v = read_channel(p)
+        if re.search(code_re, f.get("Channel code", "")):
+            yield p, head, f, v
+
+
+def delayed(v, dt, tau):
+    """v(t - tau), linear between samples, the first value held before the record."""
+    out = []
+    for i in range(len(v)):
+        x = i - tau / dt
+        if x <= 0:
+            out.append(v[0])
+            continue
+        k = int(math.floor(x))
+        f = x - k
+        out.append(v[k] if k + 1 >= len(v) else (1 - f) * v[k] + f * v[k + 1])
+    return out
+
+
+def lowpassed(v, dt, T):
+    a = 1 - math.exp(-dt / T)
+    y, out = v[0], []
+    for x in v:
+        y += a * (x - y)
+        out.append(y)
+    return out
+
+
+def post(meas, tests, code_re, fn):
+    """Applies fn(values, dt, fields, test_dir) to every matching channel of every test."""
+    hit = 0
+    for t in tests:
+        for p, head, f, v in channels(meas / t, code_re):
+            write_channel(p, head, fn(v, float(f["Sampling interval"]), f, meas / t))
+            hit += 1
+    if not hit:
+        raise SystemExit(f"effect_zoo: no channel matches {code_re} in {tests}")
+
+
+def crosstalk(meas, tests, target_re, source_re, c):
+    for t in tests:
+        src = list(channels(meas / t, source_re))
+        if len(src) != 1:
+            raise SystemExit(f"effect_zoo: {source_re} matches {len(src)} channels in {t}")
+        sv = src[0][3]
+        for p, head, f, v in channels(meas / t, target_re):
+            write_channel(p, head, [x + c * y for x, y in zip(v, sv)])
+
+
+# ---------------------------------------------------------------- truth models and scenarios
+
+PLUGIN = '  <thorlx:plugin name="bushing" library="thorlx_bushing_damper" source="effect zoo: the hidden effect"/>\n'
+
+
+def model_with(extra="", edit=None):
+    s = MODEL.read_text()
+    if edit:
+        s = edit(s)
+    if extra:
+        s = s.replace("</robot>", PLUGIN + extra + "</robot>")
+    return s
+
+
+def damper(joint, c, unit):
+    return (f'  <thorlx:force type="bushing_damper" name="zoo_damper" joint="{joint}">\n'
+            f'    <thorlx:param name="damping" value="{c}" unit="{unit}" source="hidden"/>\n  </thorlx:force>\n')
+
+
+def hardening_spring(joint, f0, q0, qmax, unit_x, unit_f):
+    """A tabulated force-deflection curve stiffening exponentially: F = f0 sinh(q / q0)."""
+    xs = [qmax * k / 20 for k in range(-20, 21)]
+    pts = " ".join(f"{x:.6g},{f0 * math.sinh(x / q0):.6g}" for x in xs)
+    return (f'  <thorlx:force type="bushing_spring" name="zoo_spring" joint="{joint}">\n'
+            f'    <thorlx:param name="scale" value="1" unit="1" source="hidden"/>\n'
+            f'    <thorlx:curve name="force" x_unit="{unit_x}" y_unit="{unit_f}" points="{pts}" source="hidden"/>\n'
+            f'  </thorlx:force>\n')
+
+
+def fixture(axis, k):
+    return (f'  <thorlx:force type="knee_fixture" name="zoo_fixture" axis="{axis}">\n'
+            f'    <thorlx:param name="stiffness" value="{k}" unit="N/m" source="hidden"/>\n'
+            f'    <thorlx:param name="damping" value="{0.2 * 2 * math.sqrt(k * 4.3):.6g}" unit="N*s/m" source="hidden"/>\n'
+            f'  </thorlx:force>\n')
+
+
+def link_mass(link, factor):
+    """The link's mass times factor, its inertia as in the file (a heavier part, same shape)."""
+    def edit(s):
+        i = s.index(f'<link name="{link}">')
+        j = s.index("<mass value=\"", i)
+        k = s.index('"', j + len('<mass value="'))
+        m = float(s[j + len('<mass value="'):k])
+        return s[:j] + f'<mass value="{m * factor:.6g}' + s[k:]
+    return edit
+
+
+def tilted_axis(joint, angle_rad):
+    """The joint's axis turned by angle about the joint frame's x (or z for an x axis)."""
+    def edit(s):
+        i = s.index(f'<joint name="{joint}"')
+        j = s.index("<axis xyz=\"", i)
+        k = s.index('"', j + len('<axis xyz="'))
+        ax = [float(x) for x in s[j + len('<axis xyz="'):k].split()]
+        c, d = math.cos(angle_rad), math.sin(angle_rad)
+        if abs(ax[0]) > 0.5:   # x axis: turn about z
+            new = [c * ax[0], d * ax[0], ax[2]]
+        else:                  # y or z axis: turn about x
+            new = [ax[0], c * ax[1] - d * ax[2], d * ax[1] + c * ax[2]]
+        return s[:j] + '<axis xyz="' + " ".join(f"{x:.6g}" for x in new) + s[k:]
+    return edit
+
+
+def param_edit(element, name, value):
+    def edit(s):
+        i = s.index(f'name="{element}"')
+        j = s.index(f'<thorlx:param name="{name}" value="', i)
+        a = j + len(f'<thorlx:param name="{name}" value="')
+        k = s.index('"', a)
+        return s[:a] + f"{value}" + s[k:]
+    return edit
+
+
+def scenario_scaled(mass=1.0, speed=1.0):
+    def edit(sc):
+        if "impactor" in sc:
+            sc["impactor"]["mass_kg"] *= mass
+            sc["impactor"]["speed_m_s"] *= speed
+        return sc
+    return edit
+
+
+# ---------------------------------------------------------------- the cases
+
+BALL = ["ball3", "heel1", "achilles1"]
+HEEL = ["heel1", "heel2", "ball3"]
+
+
+def cases(rng):
+    u = lambda lo, hi: rng.uniform(lo, hi)
+    out = []
+
+    def case(name, cls, tests, place, kinds, strength=None, family=None, model=None, scen=None, postfn=None, note=""):
+        out.append(dict(name=name, cls=cls, tests=tests, place=place, kinds=kinds, strength=strength, family=family,
+                        model=model, scen=scen, post=postfn, note=note))
+
+    # Set-up errors, the same fraction in every test (tests with 5 and 8.3 kg impactors).
+    for i, tests in enumerate([BALL, ["ball2", "heel2", "achilles2"]]):
+        f = u(0.02, 0.05)
+        case(f"setup_mass_{i + 1}", "set-up", tests, "impactor", {"inertia"}, f, "setup:impactor_mass_fraction",
+             scen=scenario_scaled(mass=1 + f), note=f"impactor mass x {1 + f:.4f} in every test (scenario)")
+        f = u(0.015, 0.04)
+        case(f"setup_speed_{i + 1}", "set-up", tests, "impactor", {"offset"}, f, "setup:impactor_speed_fraction",
+             scen=scenario_scaled(speed=1 + f), note=f"impact speed x {1 + f:.4f} in every test (scenario)")
+    # Sensors, post-processed in the files.
+    tau = u(2e-4, 4e-4)
+    case("lag_foot_triax", "sensor lag", BALL, "foot_accelerometer", {"lag", "low-pass"}, tau, "sensor_lag",
+         postfn=lambda m, t, tau=tau: post(m, t, r"11FOOT..00THAC", lambda v, dt, f, d: delayed(v, dt, tau)),
+         note=f"all three foot accelerometer axes {1e3 * tau:.3f} ms late (files)")
+    tau = u(2e-4, 6e-4)
+    case("lag_lower_fz", "sensor lag", HEEL, "lower_load_cell.Fz", {"lag", "low-pass"}, tau, "sensor_lag",
+         postfn=lambda m, t, tau=tau: post(m, t, r"LOTHFOZ", lambda v, dt, f, d: delayed(v, dt, tau)),
+         note=f"lower load cell Fz {1e3 * tau:.3f} ms late (files)")
+    tau = u(3e-4, 8e-4)
+    case("lag_achilles", "sensor lag", ["achilles1", "achilles2", "ball3"], "achilles", {"lag", "low-pass"}, tau, "sensor_lag",
+         postfn=lambda m, t, tau=tau: post(m, t, r"ACHILE00THFOR", lambda v, dt, f, d: delayed(v, dt, tau)),
+         note=f"Achilles force {1e3 * tau:.3f} ms late (files)")
+    for name, code, place, tests in [("gain_lower_fz", r"LOTHFOZ", "lower_load_cell.Fz", HEEL),
+                                     ("gain_achilles", r"ACHILE00THFOR", "achilles", ["achilles1", "achilles3", "ball3"])]:
+        g = u(0.03, 0.08) * rng.choice([-1, 1])
+        case(name, "sensor gain", tests, place, {"gain"}, g, "sensor_gain",
+             postfn=lambda m, t, code=code, g=g: post(m, t, code, lambda v, dt, f, d: [(1 + g) * x for x in v]),
+             note=f"{place} read {100 * g:+.1f} % (files)")
+    for name, code, place, tests in [("lowpass_tibia_ax", r"MITHACX", "tibia_accelerometer.Ax", BALL),
+                                     ("lowpass_upper_fz", r"UPTHFOZ", "upper_load_cell.Fz", HEEL)]:
+        T = u(4e-4, 1e-3)
+        case(name, "sensor low-pass", tests, place, {"low-pass", "lag"}, T, "sensor_lowpass",
+             postfn=lambda m, t, code=code, T=T: post(m, t, code, lambda v, dt, f, d: lowpassed(v, dt, T)),
+             note=f"{place} through a first-order low-pass of {1e3 * T:.3f} ms (files)")
+    c = u(0.02, 0.05)
+    case("crosstalk_lower_my_fz", "cross-talk", BALL, "lower_load_cell.My", {"cross-talk"}, None, None,
+         postfn=lambda m, t, c=c: crosstalk(m, t, r"LOTHMOY", r"LOTHFOZ", c * 1e-1),
+         note=f"lower cell My picks up {0.1 * c:.4f} m x Fz (files)")
+    c = u(0.02, 0.05)
+    case("crosstalk_lower_fx_fz", "cross-talk", BALL, "lower_load_cell.Fx", {"cross-talk"}, c, None,
+         postfn=lambda m, t, c=c: crosstalk(m, t, r"LOTHFOX", r"LOTHFOZ", c),
+         note=f"lower cell Fx picks up {100 * c:.2f} % of Fz (files)")
+    # Joint laws written as the example plugin's elements.
+    c = u(100, 250)
+    case("damper_tibia_slider", "joint damping", HEEL, "joint tibia_slider", {"damping"}, c, "parallel_damping",
+         model=model_with(damper("tibia_slider", c, "N*s/m")), note=f"plugin bushing_damper {c:.0f} N s/m on the tibia slider")
+    c = u(0.3, 0.8)
+    case("damper_ankle_dorsi", "joint damping", ["ball1", "ball2", "ball3"], "joint ankle_dorsi", {"damping"}, c,
+         "parallel_damping", model=model_with(damper("ankle_dorsi", c, "N*m*s/rad")),
+         note=f"plugin bushing_damper {c:.2f} N m s/rad on the dorsi pin")
+    f0 = u(200, 400)
+    case("hardening_tibia_slider", "joint hardening", HEEL, "joint tibia_slider", {"stiffness", "learned"}, None, None,
+         model=model_with(hardening_spring("tibia_slider", f0, 1.5e-3, 0.01, "m", "N")),
+         note=f"plugin bushing_spring F = {f0:.0f} N sinh(q / 1.5 mm) on the tibia slider")
+    f0 = u(0.5, 1.5)
+    case("hardening_ankle_dorsi", "joint hardening", ["ball1", "ball2", "ball3"], "joint ankle_dorsi", {"stiffness", "learned"},
+         None, None, model=model_with(hardening_spring("ankle_dorsi", f0, 0.1, 0.8, "rad", "N*m")),
+         note=f"plugin bushing_spring M = {f0:.2f} N m sinh(q / 0.1 rad) on the dorsi pin")
+    # The fixture, the plugin's compliant knee (a spring-damper at the root).
+    for axis, tests in [("z", HEEL), ("x", ["ball3", "achilles1", "heel1"])]:
+        k = math.exp(u(math.log(3e5), math.log(1e6)))
+        case(f"fixture_{axis}", "fixture", tests, f"knee mount ({axis})", {"series stiffness"}, 1 / k, "series_compliance",
+             model=model_with(fixture(axis, k)), note=f"plugin knee_fixture along {axis}, {k / 1e3:.0f} N/mm")
+    # Structure: a heavier part with the file's inertia (the URDF edited).
+    for link, tests in [("foot", ["ball3", "heel1", "achilles1"]), ("lower_tibia", HEEL)]:
+        fct = 1 + u(0.05, 0.15)
+        case(f"mass_{link}", "structure", tests, f"link {link}", {"inertia"}, None, "mass_error",
+             model=model_with(edit=link_mass(link, fct)), note=f"URDF: {link} mass x {fct:.3f}, inertia as filed")
+    # Contact law: the heel pad's damping as built (the URDF value edited).
+    d = u(0.15, 0.3)
+    case("contact_heel_damping", "contact law", HEEL, "contact heel_pad", {"damping"}, None, "contact_damping",
+         model=model_with(edit=param_edit("heel_pad", "damping", f"{d:.4g}")), note=f"URDF: heel pad damping {d:.3f} s/m (0.1 filed)")
+    # Geometry: a revolute axis a few degrees off (the URDF edited).
+    for joint, tests in [("ankle_dorsi", ["ball1", "ball3", "achilles1"]), ("ankle_eversion", ["ball3", "heel1", "achilles1"])]:
+        a = math.radians(u(2, 5))
+        case(f"axis_{joint}", "geometry", tests, f"joint {joint}", {"stiffness", "learned", "damping", "offset", "friction"},
+             None, None, model=model_with(edit=tilted_axis(joint, a)), note=f"URDF: {joint} axis {math.degrees(a):.1f} deg off")
+    # Several at once.
+    g, c = u(0.03, 0.06), u(100, 200)
+    case("gain_and_damper", "several", HEEL, "lower_load_cell.Fz|joint tibia_slider", {"gain", "damping"}, None, None,
+         model=model_with(damper("tibia_slider", c, "N*s/m")),
+         postfn=lambda m, t, g=g: post(m, t, r"LOTHFOZ", lambda v, dt, f, d: [(1 + g) * x for x in v]),
+         note=f"lower Fz {100 * g:+.1f} % (files) and a {c:.0f} N s/m tibia damper (plugin)")
+    f, tau = u(0.02, 0.04), u(2e-4, 4e-4)
+    case("mass_fraction_and_lag", "several", BALL, "impactor|achilles", {"inertia", "lag", "low-pass"}, None, None,
+         scen=scenario_scaled(mass=1 + f),
+         postfn=lambda m, t, tau=tau: post(m, t, r"ACHILE00THFOR", lambda v, dt, f_, d: delayed(v, dt, tau)),
+         note=f"impactor mass x {1 + f:.3f} (scenarios) and the Achilles force {1e3 * tau:.2f} ms late (files)")
+    k, fct = math.exp(u(math.log(3e5), math.log(1e6))), 1 + u(0.05, 0.12)
+    case("fixture_and_foot_mass", "several", ["ball3", "heel1", "achilles1"], "knee mount (z)|link foot",
+         {"series stiffness", "inertia"}, None, None, model=model_with(fixture("z", k), edit=link_mass("foot", fct)),
+         note=f"knee fixture {k / 1e3:.0f} N/mm (plugin) and the foot x {fct:.3f} (URDF)")
+    # A second draw of the classes the zoo leans on most.
+    c = u(0.5, 1.0)
+    case("damper_ankle_eversion", "joint damping", ["ball3", "heel1", "achilles1"], "joint ankle_eversion", {"damping"}, c,
+         "parallel_damping", model=model_with(damper("ankle_eversion", c, "N*m*s/rad")),
+         note=f"plugin bushing_damper {c:.2f} N m s/rad on the eversion pin")
+    g = u(0.03, 0.08)
+    case("gain_tibia_ax", "sensor gain", BALL, "tibia_accelerometer.Ax", {"gain"}, g, "sensor_gain",
+         postfn=lambda m, t, g=g: post(m, t, r"MITHACX", lambda v, dt, f, d: [(1 + g) * x for x in v]),
+         note=f"tibia accelerometer Ax read {100 * g:+.1f} % (files)")
+    f = u(0.02, 0.05)
+    case("setup_mass_3", "set-up", ["heel1", "achilles3"], "impactor", {"inertia"}, f, "setup:impactor_mass_fraction",
+         scen=scenario_scaled(mass=1 + f), note=f"impactor mass x {1 + f:.4f} in every test (scenario)")
+    # Nulls: nothing hidden; other seeds, and noise that is not white.
+    for i, tests in enumerate([HEEL, BALL, ["achilles1", "achilles2", "ball2"]]):
+        out.append(dict(name=f"null_seed_{i + 1}", cls="null", tests=tests, place=None, kinds=set(), strength=None, family=None,
+                        model=None, scen=None, post=None, seed=100 + 17 * i, note="nothing hidden, white noise"))
+    hum = u(0.002, 0.005)
+    out.append(dict(name="null_hum", cls="null", tests=HEEL, place=None, kinds=set(), strength=None, family=None, model=None,
+                    scen=None, note=f"nothing hidden; 50 Hz hum of {100 * hum:.2f} % of each channel's peak added (files)",
+                    post=lambda m, t, hum=hum: post(m, t, r".", lambda v, dt, f, d: [
+                        x + hum * max(map(abs, v)) * math.sin(2 * math.pi * 50 * k * dt) for k, x in enumerate(v)])))
+    drift = u(0.003, 0.008)
+    out.append(dict(name="null_drift", cls="null", tests=BALL, place=None, kinds=set(), strength=None, family=None, model=None,
+                    scen=None, note=f"nothing hidden; a slow random walk of {100 * drift:.2f} % of peak added (files)",
+                    post=lambda m, t, drift=drift: post(m, t, r".", lambda v, dt, f, d: walk(v, drift, rng))))
+    return out
+
+
+def walk(v, size, rng):
+    peak = max(map(abs, v)) or 1
+    w, out, n = 0.0, [], len(v)
+    for x in v:
+        w += rng.gauss(0, size * peak / math.sqrt(n))
+        out.append(x + w)
+    return out
+
+
+# ---------------------------------------------------------------- running one case
+
+
+def run(cmd, log):
+    with open(log, "a") as f:
+        f.write("$ " + " ".join(map(str, cmd)) + "\n")
+        f.flush()
+        r = subprocess.run(list(map(str, cmd)), stdout=f, stderr=subprocess.STDOUT)
+    return r.returncode
+
+
+def matches(effect, case):
+    if case["place"] is None:
+        return False
+    places = case["place"].split("|")
+    return any(p in effect.get("where", "") or p in effect.get("effect", "") for p in places) and (
+        effect.get("kind") in case["kinds"] or effect.get("family") == "learned law")
+
+
+def run_case(c, bin_dir, work, seed):
+    d = work / c["name"]
+    shutil.rmtree(d, ignore_errors=True)
+    (d / "scenarios").mkdir(parents=True)
+    log = d / "log.txt"
+    truth = d / "truth.urdf"
+    truth.write_text(c["model"] if c["model"] else MODEL.read_text())
+    scen_files = []
+    for t in c["tests"]:
+        sc = json.loads((SCENARIOS / f"{t}.json").read_text())
+        if c["scen"]:
+            sc = c["scen"](sc)
+        sc["model"] = str(truth)
+        p = d / "scenarios" / f"{t}.json"
+        p.write_text(json.dumps(sc, indent=1))
+        scen_files.append(p)
+    meas = d / "measurements"
+    if run([bin_dir / "thorlx-synth", *scen_files, "--model", truth, *sum([["--set", s] for s in BASE_OFF], []),
+            "--noise", "0.01", "--cfc", "60", "--seed", c.get("seed", seed), "--out", meas], log):
+        return dict(ran=False, why="thorlx-synth failed (see " + str(log) + ")")
+    if c["post"]:
+        c["post"](meas, c["tests"])
+    t0 = time.time()
+    rc = run([bin_dir / "thorlx-diagnose", "--model", MODEL, "--measurements", *[meas / t for t in c["tests"]],
+              "--out", d / "diagnosis", "--threads", "2", "--no-excite"], log)
+    wall = time.time() - t0
+    jp = d / "diagnosis" / "diagnosis.json"
+    if rc not in (0, 1) or not jp.exists():
+        return dict(ran=False, why=f"thorlx-diagnose exit {rc} (see {log})")
+    j = json.loads(jp.read_text())
+    accepted = [e for e in j["candidates"] if e["accepted"]]
+    order = {n: i for i, n in enumerate(j["accepted"])}
+    accepted.sort(key=lambda e: order.get(e["effect"], 99))
+    right = (not accepted) if c["cls"] == "null" else any(matches(e, c) for e in accepted)
+    strength = None
+    if c["family"] and c["strength"] is not None:
+        for e in accepted:
+            if e.get("family") and c["family"] in e["effect"] or e["effect"].startswith(c["family"]):
+                strength = e["strength"]
+                break
+    steps = j["steps"]
+    return dict(ran=True, accepted=[e["effect"] for e in accepted], right=right, strength=strength,
+                floor=steps[-1]["floor_multiple"], iso_before=steps[0]["iso_total"], iso_after=steps[-1]["iso_total"],
+                base_floor=steps[0]["floor_multiple"], wall=wall, residual=j["residual_kind"]["kind"],
+                simulations=j["simulations"])
+
+
+def table(rows):
+    out = ["| case | class | hidden (how written) | accepted | named right | strength (true → fitted) | "
+           "floor × base → final | ISO before → after | wall s |", "|---|---|---|---|---|---|---|---|---|"]
+    for c, r in rows:
+        if not r["ran"]:
+            out.append(f"| {c['name']} | {c['cls']} | {c['note']} | did not run: {r['why']} | | | | | |")
+            continue
+        s = "—"
+        if c["strength"] is not None and r["strength"] is not None:
+            s = f"{c['strength']:.4g} → {r['strength']:.4g} ({100 * (r['strength'] - c['strength']) / c['strength']:+.0f} %)"
+        elif c["strength"] is not None:
+            s = f"{c['strength']:.4g} → (not the family)"
+        out.append(f"| {c['name']} | {c['cls']} | {c['note']} | {', '.join(r['accepted']) or 'nothing'} | "
+                   f"{'yes' if r['right'] else 'no'} | {s} | {r['base_floor']:.1f} → {r['floor']:.2f} | "
+                   f"{r['iso_before']:.3f} → {r['iso_after']:.3f} | {r['wall']:.0f} |")
+    ran = [(c, r) for c, r in rows if r["ran"]]
+    effects = [(c, r) for c, r in ran if c["cls"] != "null"]
+    nulls = [(c, r) for c, r in ran if c["cls"] == "null"]
+    named = sum(r["right"] for c, r in effects)
+    closed = sum(r["floor"] <= 1.5 for c, r in effects)
+    with_s = [(c, r) for c, r in effects if c["strength"] is not None and r["strength"] is not None]
+    within = sum(abs(r["strength"] - c["strength"]) <= 0.2 * abs(c["strength"]) for c, r in with_s)
+    out += ["", f"Hidden effects: {len(effects)} ran; named right (kind and place) {named} "
+                f"({100 * named / max(1, len(effects)):.0f} %); closed to at most 1.5 times the noise floor {closed} "
+                f"({100 * closed / max(1, len(effects)):.0f} %); strength within 20 % {within} of {len(with_s)} where the "
+                f"family found has the hidden effect's strength. Nulls: {sum(r['right'] for c, r in nulls)} of {len(nulls)} "
+                f"accept nothing. Wall time per diagnosis: at most {max([r['wall'] for c, r in ran] or [0]):.0f} s."]
+    return "\n".join(out)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--bin", default=str(ROOT / "build" / "release" / "bin"))
+    ap.add_argument("--work", default="/tmp/thorlx_zoo")
+    ap.add_argument("--only", default="")
+    ap.add_argument("--seed", type=int, default=24)
+    ap.add_argument("--markdown", default="")
+    ap.add_argument("--list", action="store_true")
+    a = ap.parse_args()
+    all_cases = cases(random.Random(a.seed))
+    if a.list:
+        for c in all_cases:
+            print(f"{c['name']:28s} {c['cls']:16s} {c['note']}")
+        return 0
+    chosen = all_cases
+    if a.only:
+        names = a.only.split(",")
+        unknown = [n for n in names if n not in {c["name"] for c in all_cases}]
+        if unknown:
+            sys.exit(f"effect_zoo: no case {', '.join(unknown)} (--list shows them)")
+        chosen = [c for c in all_cases if c["name"] in names]
+    bin_dir = pathlib.Path(a.bin)
+    for tool in ("thorlx-synth", "thorlx-diagnose"):
+        if not (bin_dir / tool).exists():
+            sys.exit(f"effect_zoo: {bin_dir / tool} not found (build first, or give --bin)")
+    work = pathlib.Path(a.work)
+    rows = []
+    for i, c in enumerate(chosen):
+        print(f"[{i + 1}/{len(chosen)}] {c['name']}: {c['note']}", flush=True)
+        r = run_case(c, bin_dir, work, a.seed + i)
+        rows.append((c, r))
+        print("   " + (f"accepted {', '.join(r['accepted']) or 'nothing'}; right {r['right']}; "
+                       f"{r['base_floor']:.1f} -> {r['floor']:.2f} x floor; {r['wall']:.0f} s" if r["ran"] else r["why"]),
+              flush=True)
+        (work / "rows.json").write_text(json.dumps([dict(name=c["name"], **r) for c, r in rows], indent=1, default=str))
+    md = table(rows)
+    if a.markdown:
+        pathlib.Path(a.markdown).write_text(md + "\n")
+    else:
+        print(md)
+    return 0 if all(r["ran"] for c, r in rows) else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
