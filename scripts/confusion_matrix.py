@@ -50,6 +50,10 @@ def main():
     out += ["", summary + ". Noise floor: the cost at the truth itself (every hidden value as in the truth); "
             "final / floor below 1 is the fit absorbing part of the noise with its extra parameter."]
     out += families(family_rows)
+    out += ["", "## The effect zoo", "",
+            "Hidden effects none of which is written as a family's element (a plugin, the URDF edited, the scenarios "
+            "or the measured files changed), diagnosed from scratch with the command-line tools: "
+            "[diagnose_zoo.md](diagnose_zoo.md), made by `scripts/effect_zoo.py --markdown docs/diagnose_zoo.md`."]
     print("\n".join(out))
 
 

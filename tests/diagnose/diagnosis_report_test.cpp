@@ -100,7 +100,7 @@ TEST(DiagnosisReport, OneCandidateTablePerRoundWithTheAcceptedMarked) {
     // Not refitted: no strength, no IC.
     EXPECT_EQ(r1.rows[5][5], "\u2013");
     EXPECT_EQ(r1.rows[5][4], "\u2013");
-    EXPECT_EQ(r1.rows[5][9], "explains too little");
+    EXPECT_EQ(r1.rows[5][9], "not refitted: explains too little");  // the verdict in words (Verdict::kExplainsTooLittle)
     const compare::ReportTable& r2 = s.tables[2];
     EXPECT_NE(r2.caption.find("Round 2: nothing passed"), std::string::npos);
     EXPECT_EQ(s.tables[3].rows.at(0).at(4), "0.75 dq/dt");

@@ -43,13 +43,13 @@ std::string hardeningModel() {
     std::string pts;
     for (int k = -20; k <= 20; ++k) {
         const double x = 0.01 * k / 20;
-        pts += (pts.empty() ? "" : " ") + std::to_string(x) + "," + std::to_string(kF0 * std::sinh(x / kQ0));
+        pts += "      <thorlx:point x=\"" + std::to_string(x) + "\" y=\"" + std::to_string(kF0 * std::sinh(x / kQ0)) + "\"/>\n";
     }
     const std::string extra =
         "  <thorlx:plugin name=\"bushing\" library=\"thorlx_bushing_damper\" source=\"hidden effect (test)\"/>\n"
         "  <thorlx:force type=\"bushing_spring\" name=\"hidden_bushing_spring\" joint=\"tibia_slider\">\n"
         "    <thorlx:param name=\"scale\" value=\"1\" unit=\"1\" source=\"hidden\"/>\n"
-        "    <thorlx:curve name=\"force\" x_unit=\"m\" y_unit=\"N\" points=\"" + pts + "\" source=\"hidden\"/>\n"
+        "    <thorlx:curve name=\"force\" x_unit=\"m\" y_unit=\"N\" source=\"hidden\">\n" + pts + "    </thorlx:curve>\n"
         "  </thorlx:force>\n";
     s.insert(s.rfind("</robot>"), extra);
     const fs::path p = scratch() / "hardening_truth.urdf";

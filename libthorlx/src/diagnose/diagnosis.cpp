@@ -62,6 +62,27 @@ calibrate::CalibrationParameter strengthParameter(const CandidateEffect& e, doub
     return p;
 }
 
+// The effect's own parameters in a refit: its strength, or (a learned law) its terms,
+// each from its located value times the screened strength, the element's strength set
+// to 1 in `e` so that they act as fitted.
+std::vector<calibrate::CalibrationParameter> effectParameters(CandidateEffect& e, double screened) {
+    if (e.refit_parameters.empty()) return {strengthParameter(e, screened)};
+    std::vector<calibrate::CalibrationParameter> out;
+    for (auto& fe : e.adds)
+        for (auto& [name, prm] : fe.params)
+            if (ParameterPath{fe.name, name}.str() == e.strength) prm.value = prm.file_value = 1;
+    for (const auto& rp : e.refit_parameters) {
+        calibrate::CalibrationParameter p;
+        p.path = rp.path;
+        p.lower = rp.lower;
+        p.upper = rp.upper;
+        p.start = std::clamp(rp.value * screened, rp.lower, rp.upper);
+        p.scale = std::max(std::abs(p.start), 1e-3 * std::max(std::abs(rp.lower), std::abs(rp.upper)));
+        out.push_back(p);
+    }
+    return out;
+}
+
 // The scenario with the effect's model option on and the elements it adds (families).
 Scenario withEffect(Scenario sc, const CandidateEffect& e) {
     applyEffect(sc.leg, e);
@@ -206,12 +227,14 @@ public:
             ++refitted;
             c.refitted = true;
             std::vector<calibrate::CalibrationParameter> params = base_;
-            params.push_back(strengthParameter(c.effect, c.strength != 0 ? c.strength : c.effect.probe));
+            const std::vector<calibrate::CalibrationParameter> own =
+                effectParameters(c.effect, c.strength != 0 ? c.strength : c.effect.probe);
+            params.insert(params.end(), own.begin(), own.end());
             const Blocks blocks = withParameters(params, c.effect);
             say("refitting with " + c.effect.name);
             calibrate::CalibrationResult rf;
             try {
-                rf = calibrate::fitParameters(params, view(blocks), withProgress(o_.fit, "  refit with " + c.effect.name, say));
+                rf = calibrate::fitParameters(params, view(blocks), withProgress(refitOptions(), "  refit with " + c.effect.name, say));
             } catch (const std::exception& ex) {  // e.g. the screening's strength is where the leg cannot run
                 c.verdict = Verdict::kCouldNotRefit;
                 c.verdict_detail = ex.what();
@@ -220,10 +243,19 @@ public:
             }
             d_.simulations += rf.evaluations;
             c.error_after_refit = rf.cost_after;
-            c.delta_ic = fit_.effective_samples * std::log(rf.cost_after / cost_base) + 2.0;
-            c.strength = rf.params.back().value;
-            c.strength_stderr = rf.params.back().stderr_si;
-            c.strength_identifiable = rf.params.back().identifiable;
+            c.delta_ic = fit_.effective_samples * std::log(rf.cost_after / cost_base) + 2.0 * double(own.size());
+            if (c.effect.refit_parameters.empty()) {
+                c.strength = rf.params.back().value;
+                c.strength_stderr = rf.params.back().stderr_si;
+                c.strength_identifiable = rf.params.back().identifiable;
+            } else {  // a learned law: its terms moved, its scale is 1
+                for (std::size_t k = base_.size(); k < rf.params.size(); ++k)
+                    for (auto& rp : c.effect.refit_parameters)
+                        if (rp.path == rf.params[k].parameter.path) rp.value = rf.params[k].value;
+                c.strength = 1;
+                c.strength_stderr = lawScaleStderr(rf, base_.size());
+                c.strength_identifiable = c.strength_stderr <= o_.fit.max_relative_stderr;
+            }
             c.held_out_improves = heldOutImproves(c, params, blocks);
             const bool drop = rf.cost_after < (1 - o_.min_error_drop) * cost_base;
             const bool ic = c.delta_ic < -o_.min_delta_ic;
@@ -256,6 +288,28 @@ public:
         return winner;
     }
 
+    // A learned law's terms are collinear on a one-signed state (q, q|q|, q^3), so each
+    // alone may be unidentifiable while the law is not: what the data identify is its
+    // scale, the direction of the fitted terms. Its standard error from the refit's
+    // Jacobian: the residual's sensitivity to the scale, J_s = sum_k J_k theta_k over the
+    // law's terms, orthogonal to the base parameters' columns; var = sigma^2 / |J_s|^2
+    // with sigma^2 = 2 cost / (n_eff - p).
+    double lawScaleStderr(const calibrate::CalibrationResult& rf, std::size_t first) const {
+        const Eigen::Index n = Eigen::Index(rf.residuals.size()), p = Eigen::Index(rf.params.size());
+        if (n == 0 || rf.jacobian_si.size() != std::size_t(n * p)) return kNaN;
+        const Eigen::Map<const Eigen::MatrixXd> J(rf.jacobian_si.data(), n, p);
+        Eigen::VectorXd js = Eigen::VectorXd::Zero(n);
+        for (Eigen::Index k = Eigen::Index(first); k < p; ++k) js += J.col(k) * rf.params[std::size_t(k)].value;
+        if (first > 0) {
+            Eigen::HouseholderQR<Eigen::MatrixXd> qr(J.leftCols(Eigen::Index(first)));
+            const Eigen::MatrixXd Q = qr.householderQ() * Eigen::MatrixXd::Identity(n, Eigen::Index(first));
+            js -= Q * (Q.transpose() * js);
+        }
+        const double dof = rf.effective_samples - double(p);
+        if (!(dof > 0) || !(js.squaredNorm() > 0)) return kNaN;
+        return std::sqrt(2 * rf.cost_after / dof / js.squaredNorm());
+    }
+
     // The base blocks with the effect on at this strength parameter list.
     Blocks withParameters(const std::vector<calibrate::CalibrationParameter>& params, const CandidateEffect& e) const {
         Blocks out;
@@ -264,6 +318,14 @@ public:
     }
 
 private:
+    // A refit decides a verdict: it stops once an iteration lowers the cost by less than
+    // refit_function_tolerance of it (the base fit keeps the fit's own tolerance).
+    calibrate::CalibrationOptions refitOptions() const {
+        calibrate::CalibrationOptions f = o_.fit;
+        f.function_tolerance = std::max(f.function_tolerance, o_.refit_function_tolerance);
+        return f;
+    }
+
     Blocks with(const CandidateEffect& e) const {
         std::vector<calibrate::CalibrationParameter> params = base_;
         params.push_back(strengthParameter(e, e.probe));
@@ -309,24 +371,26 @@ private:
         for (std::size_t k = 0; k < blocks.size(); ++k)
             if (blocks[k]->name() == c.held_out_test) h = k;
         Blocks others;
-        const std::vector<calibrate::CalibrationParameter> strength_only{params.back()};
+        const std::vector<calibrate::CalibrationParameter> strength_only(params.begin() + long(base_.size()), params.end());
         for (std::size_t k = 0; k < blocks.size(); ++k)
             if (k != h) {
                 Scenario sc = blocks[k]->scenario();
                 for (const auto& b : base_) sc.leg.parameters[b.path] = b.start;
                 others.push_back(blocks[k]->withParameters(strength_only, sc));
             }
-        calibrate::CalibrationOptions ho = o_.fit;
+        calibrate::CalibrationOptions ho = refitOptions();
         ho.progress = nullptr;
-        // Central differences: this one-parameter fit (the base held where it absorbed
+        // Central differences: this fit of the effect alone (the base held where it absorbed
         // part of the effect) ends in a flat valley, often without converging; the
         // verdict rests on where it ends, and forward steps end it elsewhere.
         ho.iteration_differences = calibrate::Differences::kCentral;
         const calibrate::CalibrationResult hf = calibrate::fitParameters(strength_only, view(others), ho);
         d_.simulations += hf.evaluations;
         std::vector<double> vb = values_, vh = values_;
-        vb.push_back(0.0);
-        vh.push_back(hf.params.back().value);
+        for (const auto& fp : hf.params) {
+            vb.push_back(0.0);
+            vh.push_back(fp.value);
+        }
         Blocks one;
         one.push_back(blocks[h]->withParameters(params, blocks[h]->scenario()));
         return halfSquares(stacked(one, vh, d_.simulations, o_.fit.threads)) <
@@ -478,6 +542,8 @@ void DiagnosisOptions::validate() const {
     share(describe_share, "describe_share");
     share(evidence_share, "evidence_share");
     share(learned_law_min_r2, "learned_law_min_r2");
+    need(refit_function_tolerance > 0 && refit_function_tolerance < 1, "refit_function_tolerance", refit_function_tolerance,
+         "a number in (0, 1)");
     need(min_delta_ic >= 0 && std::isfinite(min_delta_ic), "min_delta_ic", min_delta_ic, "a finite number >= 0");
     positive(noise_multiple, "noise_multiple");
     need(noise_confidence_z >= 0 && std::isfinite(noise_confidence_z), "noise_confidence_z", noise_confidence_z, "a finite number >= 0");
@@ -614,14 +680,19 @@ Diagnosis diagnose(const ModelDescription& model, const std::vector<calibrate::M
                 gn[std::size_t(wn)].verdict_detail = "family " + gf[std::size_t(wf)].effect.name + " explains far more";
             }
         }
-        // Nothing of either list passed: learn a law where the locator finds the missing
-        // force (the worst test's free joints), as a model entry screened and refitted the
-        // same way (discrepancy_locator.h, learnedLawEffect).
+        // When nothing of either list passes, or what passes leaves the cost above the
+        // floor: learn a law where the locator finds the missing force (the worst test's
+        // free joints), as a model entry screened and refitted the same way
+        // (discrepancy_locator.h, learnedLawEffect). It replaces the lists' winner only
+        // when its refit leaves below replace_cost_ratio of that winner's cost (a free law
+        // is a weaker claim than a named form: it must earn its place by far).
         std::vector<CandidateEffect> learned;
         std::vector<CandidateResult> gl;
         calibrate::CalibrationResult fit_l;
         int wl = -1;
-        if (wn < 0 && wf < 0 && o.locate && o.learn_laws) {
+        const double list_cost = wf >= 0 ? fit_f.cost_after : wn >= 0 ? fit_n.cost_after : kNaN;
+        const bool list_short = !(list_cost <= at_floor * d.noise_floor);  // NaN (no winner): short
+        if (list_short && o.locate && o.learn_laws) {
             ResidualDescription worst;
             locateWorst(base_blocks, r0, d.noise, worst);
             say("learning a law: locating the missing force in " + worst.test);
@@ -629,11 +700,30 @@ Diagnosis diagnose(const ModelDescription& model, const std::vector<calibrate::M
             located = locateIn(worst.test, base_blocks, r0, fit, startValues(base), d.noise, model, table, o.fit.threads, d.simulations);
             const std::string tag = learned_count ? "_" + std::to_string(learned_count + 1) : "";
             for (std::size_t k = 0; k < located.size() && int(learned.size()) < o.learned_law_places; ++k)
-                if (auto e = learnedLawEffect(located[k], model, tag, o.learned_law_min_r2)) learned.push_back(*e);
+                if (auto e = learnedLawEffect(located[k], model, tag, o.learned_law_min_r2)) {
+                    say("  " + located[k].joint + ": a force there explains " + fixed(100 * located[k].explained_share, 0) +
+                        " %, its law " + fixed(100 * located[k].law_r2, 0) + " % (" + e->description + ")");
+                    learned.push_back(*e);
+                }
             if (!learned.empty()) {
                 std::vector<const CandidateEffect*> group;
                 for (const auto& e : learned) group.push_back(&e);
                 wl = r.refit(gl = screenGroup(group, "learned laws"), fit_l, say);
+            }
+            if (wl >= 0 && std::isfinite(list_cost) && !(fit_l.cost_after < o.replace_cost_ratio * list_cost)) {
+                const std::string& list_winner = wf >= 0 ? gf[std::size_t(wf)].effect.name : gn[std::size_t(wn)].effect.name;
+                gl[std::size_t(wl)].accepted = false;
+                gl[std::size_t(wl)].verdict = Verdict::kOutranked;
+                gl[std::size_t(wl)].verdict_detail = list_winner + " leaves nearly as little (a named form comes first)";
+                wl = -1;
+            } else if (wl >= 0) {
+                for (auto* g : {&gn, &gf})
+                    for (auto& c : *g)
+                        if (c.accepted) {
+                            c.accepted = false;
+                            c.verdict = Verdict::kOutranked;
+                            c.verdict_detail = "the learned law " + gl[std::size_t(wl)].effect.name + " explains far more";
+                        }
             }
         }
         for (const auto& c : gn) last[c.effect.name] = c;
@@ -666,9 +756,12 @@ Diagnosis diagnose(const ModelDescription& model, const std::vector<calibrate::M
         d.accepted.push_back(win.effect.name);
         d.accepted_effects.push_back(win.effect);
         say("accepted " + win.effect.name + " (strength " + std::to_string(win.strength) + ")");
-        base.push_back(strengthParameter(win.effect, win.strength));
+        CandidateEffect entered = win.effect;  // a learned law: its strength (scale) set to 1 here
+        const std::vector<calibrate::CalibrationParameter> own = effectParameters(entered, win.strength);
+        base.insert(base.end(), own.begin(), own.end());
         for (std::size_t i = 0; i < base.size(); ++i) base[i].start = winner_fit.params[i].value;
-        base_blocks = r.withParameters(base, win.effect);
+        d.accepted_effects.back() = entered;
+        base_blocks = r.withParameters(base, entered);
         fit = winner_fit;
         r0 = fit.residuals;
         cost_base = halfSquares(r0);
@@ -681,12 +774,11 @@ Diagnosis diagnose(const ModelDescription& model, const std::vector<calibrate::M
         drop(named);
         drop(generic);
     }
-    for (std::size_t i = 0; i < d.accepted_effects.size(); ++i)  // the fitted strengths into the entries
-        for (auto& fe : d.accepted_effects[i].adds)
+    for (auto& e : d.accepted_effects)  // the fitted strengths (a learned law's terms) into the entries
+        for (auto& fe : e.adds)
             for (auto& [name, p] : fe.params)
-                if (ParameterPath{fe.name, name}.str() == d.accepted_effects[i].strength)
-                    for (const auto& fp : d.final_parameters)
-                        if (fp.parameter.path == d.accepted_effects[i].strength) p.value = p.file_value = fp.value;
+                for (const auto& fp : d.final_parameters)
+                    if (fp.parameter.path == ParameterPath{fe.name, name}.str()) p.value = p.file_value = fp.value;
 
     // Observability: for what the tests cannot see, the scenarios that would show it.
     if (!o.excitation_scenarios.empty()) {

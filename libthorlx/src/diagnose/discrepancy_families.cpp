@@ -80,7 +80,7 @@ std::vector<CandidateEffect> discrepancyFamilies(const ModelDescription& model,
         add("parallel_stiffness", j.name, "a spring in parallel with " + where,
             element("joint_spring", "family_" + j.name + "_stiffness", {{"joint", j.name}},
                     {siParameter("stiffness", 0, k), siParameter("damping", 0, c)}),
-            "stiffness", rev ? 5.0 : 5e4, rev ? -200.0 : -2e6, rev ? 2000.0 : 2e7, "stiffness", where);
+            "stiffness", rev ? 5.0 : 5e4, 0.0, rev ? 2000.0 : 2e7, "stiffness", where);  // joint_spring refuses k < 0
         add("parallel_damping", j.name, "a damper in parallel with " + where,
             element("joint_spring", "family_" + j.name + "_damping", {{"joint", j.name}},
                     {siParameter("stiffness", 0, k), siParameter("damping", 0, c)}),

@@ -81,7 +81,11 @@ Eigen::VectorXd sparseFit(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, co
         b = A.colPivHouseholderQr().solve(y);
         return (y - A * b).squaredNorm();
     };
-    while (Eigen::Index(active.size()) < p) {
+    // At most three terms: with a one-signed q, q, q|q| and q^3 are nearly collinear, and
+    // more of them fit the regression's linear range with coefficients that cancel, a law
+    // that then extrapolates badly once the force it adds moves the joint.
+    const Eigen::Index max_terms = std::min<Eigen::Index>(p, 3);
+    while (Eigen::Index(active.size()) < max_terms) {
         Eigen::Index best = -1;
         double best_cost = cost;
         for (Eigen::Index j = 0; j < p; ++j) {
@@ -269,6 +273,7 @@ std::optional<CandidateEffect> learnedLawEffect(const LocatedDiscrepancy& l, con
     param("scale", 0, "1");
     param("slip_velocity", l.slip_velocity > 0 ? l.slip_velocity : (rev ? 0.05 : 0.005), rev ? "rad/s" : "m/s");
     std::string law;
+    std::vector<CandidateEffect::RefitParameter> refit;
     for (const sim::LearnedLawTerm& term : sim::learnedJointLawTerms()) {
         double beta = 0;
         for (const LawTerm& t : l.law)
@@ -278,6 +283,7 @@ std::optional<CandidateEffect> learnedLawEffect(const LocatedDiscrepancy& l, con
         const double lo = rev ? term.revolute_low : term.prismatic_low, hi = rev ? term.revolute_high : term.prismatic_high;
         if (value < lo || value > hi) return std::nullopt;  // outside what the element may carry
         param(term.name, value, rev ? term.revolute_unit : term.prismatic_unit);
+        if (value != 0) refit.push_back({ParameterPath{fe.name, term.name}.str(), value, lo, hi});
         if (value != 0) law += (law.empty() ? "" : ", ") + std::string(term.name) + " = " + std::to_string(value) + " " +
                                (rev ? term.revolute_unit : term.prismatic_unit);
     }
@@ -286,12 +292,15 @@ std::optional<CandidateEffect> learnedLawEffect(const LocatedDiscrepancy& l, con
     e.family = "learned law";
     e.description = "a generalized force on joint " + l.joint + " learned from the residual of " + l.test + " (" + law + ")";
     e.strength = ParameterPath{fe.name, "scale"}.str();
-    e.probe = 1;
+    // Screened at a tenth of the law (a secant in the linear range the law was regressed
+    // in); the strength that cancels the residual is then near 1 when the law is right.
+    e.probe = 0.1;
     e.lower = 0;
     e.upper = 5;
     e.kind = l.kind.empty() ? "learned" : l.kind.substr(0, l.kind.rfind("-like"));
     e.where = "joint " + l.joint;
     e.adds.push_back(std::move(fe));
+    e.refit_parameters = std::move(refit);  // the refit moves each term, the scale held at 1
     return e;
 }
 

@@ -30,6 +30,15 @@ struct CandidateEffect {
     /// whose parameter the model file already has).
     std::string family;
     std::vector<ForceElementDescription> adds;
+    /// Parameters refitted in place of the strength (empty: the strength alone): a
+    /// learned law's coefficients, which the refit moves independently, its scale (the
+    /// strength, screened) then held at 1. Each starts at value times the screened
+    /// strength, within [lower, upper] (SI).
+    struct RefitParameter {
+        std::string path;
+        double value = 0, lower = 0, upper = 0;
+    };
+    std::vector<RefitParameter> refit_parameters;
 };
 
 /// The leg configuration with the effect present: its model option on and the

@@ -92,6 +92,9 @@ struct DiagnosisOptions {
     /// share of the test's residual a law must remove (R^2) to be one.
     int learned_law_places = 2;
     double learned_law_min_r2 = 0.5;
+    /// A candidate's refit stops once an iteration lowers the cost by less than this
+    /// fraction of it (its verdict does not need more); the base fit uses fit's own.
+    double refit_function_tolerance = 1e-4;
     calibrate::CalibrationOptions fit;   ///< for the base fit and the refits
     std::function<void(const std::string&)> progress;  ///< a line per step
 

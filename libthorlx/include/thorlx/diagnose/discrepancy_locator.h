@@ -19,7 +19,7 @@
 ///    dq/dt|dq/dt|, |q| dq/dt; a dissipative term only with the sign that takes
 ///    energy out)
 ///    changes the residual by G phi beta; beta is the sparse least squares of
-///    -r0 on those columns by forward selection (a term enters while it removes
+///    -r0 on those columns by forward selection (at most three terms; a term enters while it removes
 ///    at least 2 % of |r0|^2; q, q|q| and q^3 are nearly collinear for a
 ///    one-signed q, so a thresholded full fit lets them cancel): regressed through the model's response, not on
 ///    the estimate of f, which the J211 filter leaves ill-determined above its
@@ -84,7 +84,8 @@ std::vector<LocatedDiscrepancy> locateDiscrepancy(const calibrate::CrashTestResi
 /// The located law as a candidate a diagnosis can screen and refit: a
 /// learned_joint_law element on the joint with the law's coefficients (a force
 /// against the motion written with a positive coefficient) and its `scale` the
-/// strength (probe 1: the law as located; 0 ... 5). @p tag makes the names unique
+/// strength (1: the law as located; probe 0.1, a secant in the range the law was
+/// regressed in; 0 ... 5). @p tag makes the names unique
 /// (a second law at one joint). None when the law is empty or explains too little
 /// (law_r2 below @p min_r2).
 std::optional<CandidateEffect> learnedLawEffect(const LocatedDiscrepancy& located, const ModelDescription& model,
