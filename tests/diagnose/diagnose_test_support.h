@@ -36,6 +36,7 @@ struct HiddenCase {
     /// Elements only the truth has (effects no model entry describes), at their hidden strength, SI.
     std::vector<ForceElementDescription> truth_elements;
     bool families = true;  ///< the diagnosis may fall back on the generic families
+    bool learn_laws = true;  ///< and learn a law where the locator finds the missing force
     double min_error_drop = diagnose::DiagnosisOptions().min_error_drop;
 };
 
@@ -162,6 +163,7 @@ inline diagnose::Diagnosis runHiddenCase(const HiddenCase& c, const std::string&
     o.fit.max_iterations = 12;
     o.max_effects = c.max_effects;
     o.families = c.families;
+    o.learn_laws = c.learn_laws;
     o.min_error_drop = c.min_error_drop;
     if (noise_floor) *noise_floor = noiseFloorCost(c, believed, tests, table);
     const diagnose::Diagnosis d = diagnose::diagnose(believed, tests, diagnose::catalogueFor(believed), table, o);

@@ -88,11 +88,13 @@ TEST(DiagnoseEffectPlugin, AcceptsThePluginEffectOnceItIsACandidate) {
     EXPECT_LT(d.steps.back().cost, 0.5 * d.steps.front().cost);
 }
 
-// Without the families, the locator finds where and what from the residual alone: a
-// missing force on the tibia slider proportional to its rate (f = -c dq/dt).
+// Without the families (and without learning a law from it), the locator finds where
+// and what from the residual alone: a missing force on the tibia slider proportional to
+// its rate (f = -c dq/dt).
 TEST(DiagnoseEffectPlugin, LocatesTheMissingForceAndItsLawWithoutAList) {
     HiddenCase c = bushingCase();
     c.families = false;
+    c.learn_laws = false;
     const diagnose::Diagnosis d = runHiddenCase(c, "plugin_located");
     ASSERT_FALSE(d.located.empty()) << d.residual_kind.kind << " at " << d.residual_kind.where;
     const diagnose::LocatedDiscrepancy& l = d.located.front();
@@ -105,4 +107,29 @@ TEST(DiagnoseEffectPlugin, LocatesTheMissingForceAndItsLawWithoutAList) {
     EXPECT_LT(l.law.front().low, l.law.front().coefficient);
     EXPECT_GT(l.law.front().high, l.law.front().coefficient);
     EXPECT_NE(d.residual_kind.where.find("joint tibia_slider"), std::string::npos) << d.residual_kind.where;
+}
+
+// Without the families, the law the locator finds becomes the model entry: a
+// learned_joint_law on the tibia slider, damping-like, its c1 the hidden 150 N s/m,
+// refitted with the base, and the cost at the noise floor.
+TEST(DiagnoseEffectPlugin, LearnsTheLawWithoutAListAndReachesTheFloor) {
+    HiddenCase c = bushingCase();
+    c.families = false;
+    const diagnose::Diagnosis d = runHiddenCase(c, "plugin_learned");
+    ASSERT_EQ(d.accepted.size(), 1u) << d.residual_kind.kind << " at " << d.residual_kind.where;
+    const diagnose::CandidateEffect& e = d.accepted_effects.front();
+    EXPECT_EQ(e.family, "learned law");
+    EXPECT_EQ(e.where, "joint tibia_slider");
+    EXPECT_EQ(e.kind, "damping");
+    ASSERT_EQ(e.adds.size(), 1u);
+    const ForceElementDescription& fe = e.adds.front();
+    EXPECT_EQ(fe.type, "learned_joint_law");
+    EXPECT_EQ(fe.params.at("scale").value, 1.0);
+    EXPECT_NEAR(fe.params.at("c1").value, kHiddenDamping, 0.2 * kHiddenDamping);
+    EXPECT_LE(d.steps.back().floor_multiple, 1.5);
+    EXPECT_EQ(d.residual_kind.kind, "noise");
+    EXPECT_GT(d.steps.back().iso_total, d.steps.front().iso_total);
+    std::printf("learned: c1 = %.1f N s/m (hidden %.0f), %.1f -> %.2f times the floor, ISO %.4f -> %.4f, %.0f s\n",
+                fe.params.at("c1").value, kHiddenDamping, d.steps.front().floor_multiple, d.steps.back().floor_multiple,
+                d.steps.front().iso_total, d.steps.back().iso_total, d.wall_s);
 }

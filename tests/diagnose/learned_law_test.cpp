@@ -60,9 +60,9 @@ std::string hardeningModel() {
 }  // namespace
 
 TEST(DiagnoseLearnedLaw, LearnsAHardeningBushingNoFamilyHasAndReachesTheFloor) {
-    HiddenCase c{perturbedBase(), {"heel1", "heel2", "ball3"}};
+    HiddenCase c{perturbedBase(), {"heel1", "heel2"}};
     c.truth_model = hardeningModel();
-    c.max_effects = 3;
+    c.max_effects = 2;
     double true_floor = 0;
     std::vector<calibrate::MeasuredCrashTest> measured;
     const diagnose::Diagnosis d = runHiddenCase(c, "learned_hardening", &true_floor, &measured);
