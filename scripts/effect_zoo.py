@@ -17,12 +17,13 @@ accepted, whether that is the hidden effect's kind and place, the strength, the 
 over the noise floor, the ISO/TS 18571 total before and after, and the wall time.
 
 usage: scripts/effect_zoo.py [--bin DIR] [--work DIR] [--only NAME[,NAME...]] [--seed N]
-                             [--max-effects N] [--markdown FILE] [--list]
+                             [--max-effects N] [--markdown FILE] [--list] [--retable]
   --bin       where thorlx-synth and thorlx-diagnose are (default build/release/apps)
   --work      scratch folder (default /tmp/thorlx_zoo); each case in WORK/<name>/
   --only      run only these cases (comma-separated names; --list shows them)
   --max-effects  thorlx-diagnose's --max-effects (default 2: one hidden effect, or two at once)
   --markdown  write the table there (default: print it)
+  --retable   rebuild the table from WORK's finished cases, running nothing
 Exit status: 0 when every case ran (whatever the diagnosis concluded), 1 when one failed to run.
 """
 import argparse
@@ -358,11 +359,13 @@ def run(cmd, log):
 
 
 def matches(effect, case):
+    """The accepted effect is of the hidden kind at its place (a catalogue effect names its place
+    in words, "ankle dorsi axis": compared with underscores)."""
     if case["place"] is None:
         return False
-    places = case["place"].split("|")
-    return any(p in effect.get("where", "") or p in effect.get("effect", "") for p in places) and (
-        effect.get("kind") in case["kinds"] or effect.get("family") == "learned law")
+    where = effect.get("where", "") + " " + effect.get("where", "").replace(" ", "_") + " " + effect.get("effect", "")
+    places = [p.replace("joint ", "") for p in case["place"].split("|")]
+    return any(p in where for p in places) and (effect.get("kind") in case["kinds"] or effect.get("family") == "learned law")
 
 
 def run_case(c, bin_dir, work, seed, max_effects):
@@ -391,10 +394,14 @@ def run_case(c, bin_dir, work, seed, max_effects):
     rc = run([bin_dir / "thorlx-diagnose", "--model", MODEL, "--measurements", *[meas / t for t in c["tests"]],
               "--out", d / "diagnosis", "--threads", "2", "--no-excite", "--max-effects", max_effects], log)
     wall = time.time() - t0
-    jp = d / "diagnosis" / "diagnosis.json"
-    if rc not in (0, 1) or not jp.exists():
+    if rc not in (0, 1) or not (d / "diagnosis" / "diagnosis.json").exists():
         return dict(ran=False, why=f"thorlx-diagnose exit {rc} (see {log})")
-    j = json.loads(jp.read_text())
+    return judge(c, d, wall)
+
+
+def judge(c, d, wall):
+    """The row of case c from its diagnosis.json in folder d."""
+    j = json.loads((d / "diagnosis" / "diagnosis.json").read_text())
     accepted = [e for e in j["candidates"] if e["accepted"]]
     order = {n: i for i, n in enumerate(j["accepted"])}
     accepted.sort(key=lambda e: order.get(e["effect"], 99))
@@ -451,6 +458,8 @@ def main():
     ap.add_argument("--markdown", default="")
     ap.add_argument("--list", action="store_true")
     ap.add_argument("--max-effects", type=int, default=2)
+    ap.add_argument("--retable", action="store_true",
+                    help="rebuild the table from WORK's finished cases (their diagnosis.json and wall times) without running")
     a = ap.parse_args()
     all_cases = cases(random.Random(a.seed))
     if a.list:
@@ -469,6 +478,14 @@ def main():
         if not (bin_dir / tool).exists():
             sys.exit(f"effect_zoo: {bin_dir / tool} not found (build first, or give --bin)")
     work = pathlib.Path(a.work)
+    if a.retable:
+        walls = {r["name"]: r.get("wall", 0) for r in json.loads((work / "rows.json").read_text())}
+        rows = [(c, judge(c, work / c["name"], walls[c["name"]])) for c in chosen
+                if c["name"] in walls and (work / c["name"] / "diagnosis" / "diagnosis.json").exists()]
+        if a.markdown:
+            write_markdown(a, rows, len(all_cases))
+        print(table(rows))
+        return 0
     rows = []
     for i, c in enumerate(chosen):
         print(f"[{i + 1}/{len(chosen)}] {c['name']}: {c['note']}", flush=True)
@@ -477,7 +494,11 @@ def main():
         print("   " + (f"accepted {', '.join(r['accepted']) or 'nothing'}; right {r['right']}; "
                        f"{r['base_floor']:.1f} -> {r['floor']:.2f} x floor; {r['wall']:.0f} s" if r["ran"] else r["why"]),
               flush=True)
-        (work / "rows.json").write_text(json.dumps([dict(name=c["name"], **r) for c, r in rows], indent=1, default=str))
+        # Kept beside the rows of earlier runs into the same WORK (other cases), for --retable.
+        earlier = json.loads((work / "rows.json").read_text()) if (work / "rows.json").exists() else []
+        mine = {c["name"] for c, _ in rows}
+        (work / "rows.json").write_text(json.dumps([r for r in earlier if r["name"] not in mine] +
+                                                   [dict(name=c["name"], **r) for c, r in rows], indent=1, default=str))
         if a.markdown:  # after every case: a long run stopped early still leaves its table
             write_markdown(a, rows, len(all_cases))
     md = table(rows)
