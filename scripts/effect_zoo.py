@@ -158,13 +158,19 @@ def fixture(axis, k):
 
 
 def link_mass(link, factor):
-    """The link's mass times factor, its inertia as in the file (a heavier part, same shape)."""
+    """The link's mass times factor, its inertia as in the file (a heavier part, same shape):
+    the added mass a component of its own in the link's parts list, as a lab would book a
+    bracket the drawing lacks (the model file checks the mass against the parts' sum)."""
     def edit(s):
         i = s.index(f'<link name="{link}">')
         j = s.index("<mass value=\"", i)
         k = s.index('"', j + len('<mass value="'))
         m = float(s[j + len('<mass value="'):k])
-        return s[:j] + f'<mass value="{m * factor:.6g}' + s[k:]
+        s = s[:j] + f'<mass value="{m * factor:.6g}' + s[k:]
+        a = s.index(f'<thorlx:link name="{link}"')
+        b = s.index(">", a) + 1
+        return (s[:b] + f'\n    <thorlx:component name="zoo_added_mass" mass="{m * (factor - 1):.6g}" unit="kg" '
+                f'source="hidden effect"/>' + s[b:])
     return edit
 
 
@@ -185,8 +191,9 @@ def tilted_axis(joint, angle_rad):
 
 
 def param_edit(element, name, value):
+    """A parameter of the force element `element` as built (not of a site or link of that name)."""
     def edit(s):
-        i = s.index(f'name="{element}"')
+        i = re.search(r'<thorlx:force [^>]*name="' + re.escape(element) + '"', s).start()
         j = s.index(f'<thorlx:param name="{name}" value="', i)
         a = j + len(f'<thorlx:param name="{name}" value="')
         k = s.index('"', a)

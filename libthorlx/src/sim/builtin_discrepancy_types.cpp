@@ -212,14 +212,6 @@ ElementType impactorScaleError() {
     return t;
 }
 
-bool revoluteJointOf(const ElementContext& c) {
-    const std::string& name = c.element().ref("joint");
-    const JointDescription* j = c.model().findJoint(name);
-    if (!j) c.fail("joint '" + name + "' does not exist");
-    if (j->type == JointType::Fixed) c.fail("joint '" + name + "' is fixed: it has no coordinate to act on");
-    return j->type == JointType::Revolute;
-}
-
 }  // namespace
 
 const std::vector<LearnedLawTerm>& learnedJointLawTerms() {
@@ -247,7 +239,7 @@ ElementType learnedJointLaw() {
                     "c2 u|u| + c3 |q| u + coulomb tanh(u / slip_velocity))) (forces/learned_joint_law.h)";
     t.attributes = {"joint"};
     t.parameters_of = [](const ElementContext& c) -> std::vector<ElementParameterSpec> {
-        const bool rev = revoluteJointOf(c);
+        const bool rev = revoluteJoint(c);
         std::vector<ElementParameterSpec> out{{"scale", "1"}};
         for (const LearnedLawTerm& term : learnedJointLawTerms()) out.push_back({term.name, rev ? term.revolute_unit : term.prismatic_unit});
         out.push_back({"slip_velocity", rev ? "rad/s" : "m/s"});

@@ -20,6 +20,14 @@ namespace thorlx::sim {
 
 using namespace SimTK;
 
+bool revoluteJoint(const ElementContext& c) {
+    const std::string& name = c.element().ref("joint");
+    const JointDescription* j = c.model().findJoint(name);
+    if (!j) c.fail("joint '" + name + "' does not exist");
+    if (j->type == JointType::Fixed) c.fail("joint '" + name + "' is fixed: it has no coordinate to act on");
+    return j->type == JointType::Revolute;
+}
+
 namespace {
 
 /// A stop's or canister's law: non-decreasing, and through (0, 0), its stress-free state.
@@ -41,14 +49,6 @@ const MobilizedBody* jointOfKind(const ElementBuildContext& c, JointType type) {
     if (j.type != type)
         c.fail("joint '" + j.name + "' must be " + (type == JointType::Revolute ? "revolute" : "prismatic"));
     return c.jointBody("joint");
-}
-
-bool revoluteJoint(const ElementContext& c) {
-    const std::string& name = c.element().ref("joint");
-    const JointDescription* j = c.model().findJoint(name);
-    if (!j) c.fail("joint '" + name + "' does not exist");
-    if (j->type == JointType::Fixed) c.fail("joint '" + name + "' is fixed: it has no coordinate to act on");
-    return j->type == JointType::Revolute;
 }
 
 ElementType tibiaComplianceSpring() {

@@ -22,6 +22,10 @@ void addMechanicsTypes(ElementTypeRegistry& registry);
 /// (builtin_discrepancy_types.cpp).
 void addDiscrepancyTypes(ElementTypeRegistry& registry);
 
+/// Whether the joint the element's attribute `joint` names is revolute (false:
+/// prismatic); fails naming the element when it does not exist or is fixed.
+bool revoluteJoint(const ElementContext& c);
+
 /// One term of the learned joint law (thorlx/forces/learned_joint_law.h): its
 /// parameter, the locator's feature it multiplies, its unit and range on a
 /// revolute and on a prismatic joint, and whether it dissipates (>= 0).
