@@ -166,10 +166,11 @@ def link_mass(link, factor):
         j = s.index("<mass value=\"", i)
         k = s.index('"', j + len('<mass value="'))
         m = float(s[j + len('<mass value="'):k])
-        s = s[:j] + f'<mass value="{m * factor:.6g}' + s[k:]
+        added = round(m * (factor - 1), 6)  # the file's mass is the parts' sum, to the digit
+        s = s[:j] + f'<mass value="{m + added!r}' + s[k:]
         a = s.index(f'<thorlx:link name="{link}"')
         b = s.index(">", a) + 1
-        return (s[:b] + f'\n    <thorlx:component name="zoo_added_mass" mass="{m * (factor - 1):.6g}" unit="kg" '
+        return (s[:b] + f'\n    <thorlx:component name="zoo_added_mass" mass="{added!r}" unit="kg" '
                 f'source="hidden effect"/>' + s[b:])
     return edit
 
@@ -234,27 +235,28 @@ def cases(rng):
              scen=scenario_scaled(speed=1 + f), note=f"impact speed x {1 + f:.4f} in every test (scenario)")
     # Sensors, post-processed in the files.
     tau = u(2e-4, 4e-4)
-    case("lag_foot_triax", "sensor lag", BALL, "foot_accelerometer", {"lag", "low-pass"}, tau, "sensor_lag",
+    case("lag_foot_triax", "sensor lag", BALL, "foot_accelerometer", {"lag"}, tau, "sensor_lag",
          postfn=lambda m, t, tau=tau: post(m, t, r"11FOOT..00THAC", lambda v, dt, f, d: delayed(v, dt, tau)),
          note=f"all three foot accelerometer axes {1e3 * tau:.3f} ms late (files)")
     tau = u(2e-4, 6e-4)
-    case("lag_lower_fz", "sensor lag", HEEL, "lower_load_cell.Fz", {"lag", "low-pass"}, tau, "sensor_lag",
+    case("lag_lower_fz", "sensor lag", HEEL, "lower_load_cell.Fz", {"lag"}, tau, "sensor_lag",
          postfn=lambda m, t, tau=tau: post(m, t, r"LOTHFOZ", lambda v, dt, f, d: delayed(v, dt, tau)),
          note=f"lower load cell Fz {1e3 * tau:.3f} ms late (files)")
     tau = u(3e-4, 8e-4)
-    case("lag_achilles", "sensor lag", ["achilles1", "achilles2", "ball3"], "achilles", {"lag", "low-pass"}, tau, "sensor_lag",
+    case("lag_achilles", "sensor lag", ["achilles1", "achilles2", "ball3"], "achilles", {"lag"}, tau, "sensor_lag",
          postfn=lambda m, t, tau=tau: post(m, t, r"ACHILE00THFOR", lambda v, dt, f, d: delayed(v, dt, tau)),
          note=f"Achilles force {1e3 * tau:.3f} ms late (files)")
-    for name, code, place, tests in [("gain_lower_fz", r"LOTHFOZ", "lower_load_cell.Fz", HEEL),
+    # (A place may have several names: the catalogue's lower_cell_gain says "lower tibia load cell Fz".)
+    for name, code, place, tests in [("gain_lower_fz", r"LOTHFOZ", "lower_load_cell.Fz|lower tibia load cell Fz", HEEL),
                                      ("gain_achilles", r"ACHILE00THFOR", "achilles", ["achilles1", "achilles3", "ball3"])]:
         g = u(0.03, 0.08) * rng.choice([-1, 1])
         case(name, "sensor gain", tests, place, {"gain"}, g, "sensor_gain",
              postfn=lambda m, t, code=code, g=g: post(m, t, code, lambda v, dt, f, d: [(1 + g) * x for x in v]),
-             note=f"{place} read {100 * g:+.1f} % (files)")
+             note=f"{place.split('|')[0]} read {100 * g:+.1f} % (files)")
     for name, code, place, tests in [("lowpass_tibia_ax", r"MITHACX", "tibia_accelerometer.Ax", BALL),
                                      ("lowpass_upper_fz", r"UPTHFOZ", "upper_load_cell.Fz", HEEL)]:
         T = u(4e-4, 1e-3)
-        case(name, "sensor low-pass", tests, place, {"low-pass", "lag"}, T, "sensor_lowpass",
+        case(name, "sensor low-pass", tests, place, {"low-pass"}, T, "sensor_lowpass",
              postfn=lambda m, t, code=code, T=T: post(m, t, code, lambda v, dt, f, d: lowpassed(v, dt, T)),
              note=f"{place} through a first-order low-pass of {1e3 * T:.3f} ms (files)")
     c = u(0.02, 0.05)
@@ -309,7 +311,7 @@ def cases(rng):
          postfn=lambda m, t, g=g: post(m, t, r"LOTHFOZ", lambda v, dt, f, d: [(1 + g) * x for x in v]),
          note=f"lower Fz {100 * g:+.1f} % (files) and a {c:.0f} N s/m tibia damper (plugin)")
     f, tau = u(0.02, 0.04), u(2e-4, 4e-4)
-    case("mass_fraction_and_lag", "several", BALL, "impactor|achilles", {"inertia", "lag", "low-pass"}, None, None,
+    case("mass_fraction_and_lag", "several", BALL, "impactor|achilles", {"inertia", "lag"}, None, None,
          scen=scenario_scaled(mass=1 + f),
          postfn=lambda m, t, tau=tau: post(m, t, r"ACHILE00THFOR", lambda v, dt, f_, d: delayed(v, dt, tau)),
          note=f"impactor mass x {1 + f:.3f} (scenarios) and the Achilles force {1e3 * tau:.2f} ms late (files)")
