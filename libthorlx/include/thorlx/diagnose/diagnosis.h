@@ -20,9 +20,14 @@
 ///      the same way; an accepted effect or family becomes part of the base
 ///      (a nuisance term for the next round), so an uncatalogued effect cannot
 ///      mask a catalogue one; repeat until nothing passes or the cost is at the
-///      noise floor.
-/// What remains is called noise only at the floor (cost within noise_multiple
-/// of it); above, it is "systematic": described by the family or candidate
+///      noise floor;
+///   6. when neither list passes, or what passes leaves the cost above the floor: a
+///      law learned where the locator finds the missing force (a learned_joint_law
+///      entry, discrepancy_locator.h), refitted term by term and accepted the same way;
+///      it replaces the lists' winner only when it leaves far less (replace_cost_ratio).
+/// What remains is called noise only at the floor (cost within the noise threshold
+/// of it: noise_multiple, or what noise alone reaches with these data, the larger);
+/// above, it is "systematic": described by the family or candidate
 /// that explains most of it, or, when none explains 30 %, as systematic and
 /// not described, with its test, channel, time window and size in noise units.
 #include <memory>
