@@ -55,7 +55,7 @@ bool stateFeatures(const calibrate::CrashTestResidual& block, const std::vector<
     const double umax = std::max(u.cwiseAbs().maxCoeff(), 1e-12);
     out.slip_velocity = 0.05 * umax;
     out.names = {"q", "dq/dt", "sign(dq/dt)", "q|q|", "q^3", "1", "dq/dt|dq/dt|", "|q| dq/dt"};
-    out.dissipative = {false, true, true, false, false, false, true, true};
+    for (const std::string& f : out.names) out.dissipative.push_back(sim::learnedLawFeatureDissipates(f));
     out.X.resize(Eigen::Index(m), Eigen::Index(out.names.size()));
     for (std::size_t k = 0; k < m; ++k) {
         const Eigen::Index i = Eigen::Index(k);

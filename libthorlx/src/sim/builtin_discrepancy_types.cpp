@@ -215,19 +215,25 @@ ElementType impactorScaleError() {
 }  // namespace
 
 const std::vector<LearnedLawTerm>& learnedJointLawTerms() {
-    // name, feature (as the locator names it), revolute and prismatic unit, range (revolute; prismatic),
+    // name, the element's field, feature (as the locator names it), revolute and prismatic unit, range (revolute; prismatic),
     // dissipative (its coefficient >= 0).
     static const std::vector<LearnedLawTerm> terms = {
-        {"offset", "1", "N*m", "N", -100, 100, -1e4, 1e4, false},
-        {"k1", "q", "N*m/rad", "N/m", -1e4, 1e4, -1e8, 1e8, false},
-        {"k2", "q|q|", "N*m/rad^2", "N/m^2", -1e5, 1e5, -1e11, 1e11, false},
-        {"k3", "q^3", "N*m/rad^3", "N/m^3", -1e6, 1e6, -1e14, 1e14, false},
-        {"c1", "dq/dt", "N*m*s/rad", "N*s/m", 0, 100, 0, 1e5, true},
-        {"c2", "dq/dt|dq/dt|", "N*m*s^2/rad^2", "N*s^2/m^2", 0, 1e3, 0, 1e5, true},
-        {"c3", "|q| dq/dt", "N*m*s/rad^2", "N*s/m^2", 0, 1e4, 0, 1e8, true},
-        {"coulomb", "sign(dq/dt)", "N*m", "N", 0, 100, 0, 1e4, true},
+        {"offset", &LearnedJointLaw::Parameters::offset, "1", "N*m", "N", -100, 100, -1e4, 1e4, false},
+        {"k1", &LearnedJointLaw::Parameters::k1, "q", "N*m/rad", "N/m", -1e4, 1e4, -1e8, 1e8, false},
+        {"k2", &LearnedJointLaw::Parameters::k2, "q|q|", "N*m/rad^2", "N/m^2", -1e5, 1e5, -1e11, 1e11, false},
+        {"k3", &LearnedJointLaw::Parameters::k3, "q^3", "N*m/rad^3", "N/m^3", -1e6, 1e6, -1e14, 1e14, false},
+        {"c1", &LearnedJointLaw::Parameters::c1, "dq/dt", "N*m*s/rad", "N*s/m", 0, 100, 0, 1e5, true},
+        {"c2", &LearnedJointLaw::Parameters::c2, "dq/dt|dq/dt|", "N*m*s^2/rad^2", "N*s^2/m^2", 0, 1e3, 0, 1e5, true},
+        {"c3", &LearnedJointLaw::Parameters::c3, "|q| dq/dt", "N*m*s/rad^2", "N*s/m^2", 0, 1e4, 0, 1e8, true},
+        {"coulomb", &LearnedJointLaw::Parameters::coulomb, "sign(dq/dt)", "N*m", "N", 0, 100, 0, 1e4, true},
     };
     return terms;
+}
+
+bool learnedLawFeatureDissipates(const std::string& feature) {
+    for (const LearnedLawTerm& term : learnedJointLawTerms())
+        if (feature == term.feature) return term.dissipative;
+    return false;
 }
 
 namespace {
@@ -247,20 +253,11 @@ ElementType learnedJointLaw() {
     };
     t.build = [](const ElementBuildContext& c) -> ForceElement* {
         const bool rev = c.joint("joint").type == JointType::Revolute;
-        std::map<std::string, double> v;
-        for (const LearnedLawTerm& term : learnedJointLawTerms())
-            v[term.name] = rev ? c.parameter(term.name, term.revolute_low, term.revolute_high)
-                               : c.parameter(term.name, term.prismatic_low, term.prismatic_high);
         const double scale = c.parameter("scale", 0, 10);  // >= 0: the dissipative terms stay dissipative
         LearnedJointLaw::Parameters p;
-        p.offset = scale * v["offset"];
-        p.k1 = scale * v["k1"];
-        p.k2 = scale * v["k2"];
-        p.k3 = scale * v["k3"];
-        p.c1 = scale * v["c1"];
-        p.c2 = scale * v["c2"];
-        p.c3 = scale * v["c3"];
-        p.coulomb = scale * v["coulomb"];
+        for (const LearnedLawTerm& term : learnedJointLawTerms())
+            p.*term.field = scale * (rev ? c.parameter(term.name, term.revolute_low, term.revolute_high)
+                                         : c.parameter(term.name, term.prismatic_low, term.prismatic_high));
         p.slip_velocity = c.parameter("slip_velocity", rev ? 1e-4 : 1e-6, rev ? 10 : 1);
         const MobilizedBody* body = c.jointBody("joint");
         if (!body || p.isZero()) return nullptr;  // zero strength (or a locked joint): no element

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "thorlx/element_type.h"
+#include "thorlx/forces/learned_joint_law.h"
 #include "thorlx/model_description.h"
 
 namespace thorlx::sim {
@@ -31,6 +32,7 @@ bool revoluteJoint(const ElementContext& c);
 /// revolute and on a prismatic joint, and whether it dissipates (>= 0).
 struct LearnedLawTerm {
     const char* name;
+    double LearnedJointLaw::Parameters::*field;  ///< where the element keeps its coefficient
     const char* feature;
     const char* revolute_unit;
     const char* prismatic_unit;
@@ -38,6 +40,8 @@ struct LearnedLawTerm {
     bool dissipative;
 };
 const std::vector<LearnedLawTerm>& learnedJointLawTerms();
+/// Whether the learned law's feature (the locator's name, e.g. "dq/dt") is a dissipative term.
+bool learnedLawFeatureDissipates(const std::string& feature);
 
 /// The library's own types, registered once.
 const ElementTypeRegistry& builtinElementTypes();
