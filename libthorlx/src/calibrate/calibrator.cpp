@@ -20,9 +20,10 @@ const double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // The latest evaluations of one block. With bounds, Ceres' trust region searches along
 // the projected step and evaluates the Jacobian at the point it accepts (centre and one
-// perturbation per parameter); then the minimizer evaluates the Jacobian there again,
-// and the final central Jacobian starts where the iterations stopped. Each repeat is a
-// copy of a residual already computed, not a simulation: the block is deterministic.
+// perturbation per parameter); then the minimizer evaluates the Jacobian there again; a
+// forward Jacobian at the optimum is the last accepted point's, and a central one starts
+// from its centre. Each repeat is a copy of a residual already computed, not a
+// simulation: the block is deterministic.
 // A block is evaluated by one thread at a time; the mutex only guards the ring.
 struct RecentEvaluations {
     struct Entry {
@@ -168,9 +169,10 @@ CalibrationResult fitParameters(const std::vector<CalibrationParameter>& params,
     std::vector<RecentEvaluations> recent(blocks.size());
     for (RecentEvaluations& r : recent) r.ring.resize(2 * (std::size_t(p) + 1));  // two Jacobians' points
     // Two problems over the same x: the iterations differentiate forward (p + 1
-    // simulations per test and Jacobian) or centrally (2p + 1), as chosen; the Jacobian
-    // at the optimum, which the standard errors and a diagnosis's projections rest on,
-    // is always central.
+    // simulations per test and Jacobian) or centrally (2p + 1), as chosen, and so does
+    // the Jacobian at the optimum, which the standard errors and a diagnosis's
+    // projections rest on (forward there only when the iterations are forward: then
+    // every point it needs is among the recent evaluations).
     auto makeProblem = [&](auto method_tag, ceres::Problem& problem) {
         constexpr ceres::NumericDiffMethodType method = decltype(method_tag)::value;
         ceres::NumericDiffOptions nd;
@@ -198,6 +200,8 @@ CalibrationResult fitParameters(const std::vector<CalibrationParameter>& params,
     makeProblem(Central{}, central_problem);
     const bool forward = o.iteration_differences == Differences::kForward;
     if (forward) makeProblem(Forward{}, forward_problem);
+    ceres::Problem& optimum_problem =
+        forward && o.optimum_differences == Differences::kForward ? forward_problem : central_problem;
     ceres::Problem& problem = forward ? forward_problem : central_problem;
 
     CalibrationResult res;
@@ -215,6 +219,10 @@ CalibrationResult fitParameters(const std::vector<CalibrationParameter>& params,
     so.num_threads = o.threads;
     so.max_num_iterations = o.max_iterations;
     so.function_tolerance = o.function_tolerance;
+    // The projected line search keeps its cubic interpolation, which evaluates the Jacobian
+    // at each trial point. Quadratic needs only the cost there, but a step that ends on a
+    // bound then passes, and the minimizer's Jacobian fails there (a difference step past
+    // a bound the element refuses: Diagnose.FindsAHiddenAchillesHysteresis failed so).
     so.minimizer_progress_to_stdout = false;
     so.logging_type = ceres::SILENT;
     Progress cb(o, t0, &res.stopped, &x, &shift, &params);
@@ -234,7 +242,7 @@ CalibrationResult fitParameters(const std::vector<CalibrationParameter>& params,
     double cost1 = 0;
     std::vector<double> r;
     ceres::CRSMatrix jac;
-    const bool ok = central_problem.Evaluate(eo, &cost1, &r, nullptr, &jac);
+    const bool ok = optimum_problem.Evaluate(eo, &cost1, &r, nullptr, &jac);
     const int n = int(r.size());
     Eigen::MatrixXd J = Eigen::MatrixXd::Zero(n, p);
     if (ok)

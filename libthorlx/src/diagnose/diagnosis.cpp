@@ -149,6 +149,14 @@ std::vector<MeasuredQuantity> measuredQuantities(const Blocks& blocks, const Cha
     return out;
 }
 
+// A fit serves a verdict: it stops once an iteration lowers the cost by less than
+// fit_function_tolerance of it.
+calibrate::CalibrationOptions fitOptions(const DiagnosisOptions& o) {
+    calibrate::CalibrationOptions f = o.fit;
+    f.function_tolerance = std::max(f.function_tolerance, o.fit_function_tolerance);
+    return f;
+}
+
 // A fit's options that report each iteration through `say` (unless the caller set
 // their own progress): a diagnosis is long, and its user sees every step of it.
 calibrate::CalibrationOptions withProgress(calibrate::CalibrationOptions f, const std::string& label,
@@ -318,13 +326,7 @@ public:
     }
 
 private:
-    // A refit decides a verdict: it stops once an iteration lowers the cost by less than
-    // refit_function_tolerance of it (the base fit keeps the fit's own tolerance).
-    calibrate::CalibrationOptions refitOptions() const {
-        calibrate::CalibrationOptions f = o_.fit;
-        f.function_tolerance = std::max(f.function_tolerance, o_.refit_function_tolerance);
-        return f;
-    }
+    calibrate::CalibrationOptions refitOptions() const { return fitOptions(o_); }
 
     Blocks with(const CandidateEffect& e) const {
         std::vector<calibrate::CalibrationParameter> params = base_;
@@ -542,7 +544,7 @@ void DiagnosisOptions::validate() const {
     share(describe_share, "describe_share");
     share(evidence_share, "evidence_share");
     share(learned_law_min_r2, "learned_law_min_r2");
-    need(refit_function_tolerance > 0 && refit_function_tolerance < 1, "refit_function_tolerance", refit_function_tolerance,
+    need(fit_function_tolerance > 0 && fit_function_tolerance < 1, "fit_function_tolerance", fit_function_tolerance,
          "a number in (0, 1)");
     need(min_delta_ic >= 0 && std::isfinite(min_delta_ic), "min_delta_ic", min_delta_ic, "a finite number >= 0");
     positive(noise_multiple, "noise_multiple");
@@ -574,7 +576,7 @@ Diagnosis diagnose(const ModelDescription& model, const std::vector<calibrate::M
     Blocks base_blocks;
     for (const auto& t : tests)
         base_blocks.push_back(std::make_unique<calibrate::CrashTestResidual>(model, t.scenario, t.measurement, base, table));
-    calibrate::CalibrationResult fit = calibrate::fitParameters(base, view(base_blocks), withProgress(o.fit, "  base fit", say));
+    calibrate::CalibrationResult fit = calibrate::fitParameters(base, view(base_blocks), withProgress(fitOptions(o), "  base fit", say));
     d.simulations += fit.evaluations + long(tests.size());
     d.effective_samples = fit.effective_samples;
     std::vector<double> r0 = fit.residuals;

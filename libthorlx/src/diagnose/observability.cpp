@@ -4,13 +4,16 @@
 #include <cmath>
 #include <map>
 
-#include "thorlx/calibrate/crash_test_residual.h"
 
 #include "thorlx/leg.h"
 #include "thorlx/parallel.h"
 #include "thorlx/synthetic_measurement.h"
 
 namespace thorlx::diagnose {
+
+namespace {
+const double kRankingAccuracy = 1e-6;
+}
 
 ExcitationRanker::ExcitationRanker(const ModelDescription& model, std::vector<Scenario> scenarios, const ChannelTable& table,
                                    int threads)
@@ -39,9 +42,13 @@ RunResult ExcitationRanker::run(const Scenario& sc, const CandidateEffect* e) co
         RunOptions o;
         o.duration = sc.duration;
         o.output_rate = sc.output_rate;
-        // The residual's fixed step: an added element (and the state it brings) must not
-        // move an adaptive integrator's steps, which would show as a difference of its own.
-        o.solver = calibrate::CrashTestResidualOptions().solver;
+        // The scenario's own integrator at an accuracy of at least 1e-6: an added element
+        // (and the state it brings) moves an adaptive integrator's steps, a difference of
+        // its own, but one of about the accuracy, a thousandth of the 1 % a visibility of
+        // 1 means. The residual's fixed 0.1 ms step would cost 30,000 steps for the 3 s
+        // of cert_inversion_eversion, 7 times the adaptive run (docs/model.md#speed).
+        o.solver = sc.solver;
+        if (!(o.solver.fixed_step > 0)) o.solver.accuracy = std::min(o.solver.accuracy, kRankingAccuracy);
         o.check_energy = false;
         return simulate(leg, table_, o);
     } catch (const std::exception& ex) {  // the effect does not apply here (a fixture on a moving knee ...)

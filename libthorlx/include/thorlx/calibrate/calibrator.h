@@ -7,7 +7,7 @@
 /// the scaled parameters x = value / scale (x = 1 + value / scale for a parameter
 /// starting at 0, so that the relative difference step is relative_step x scale,
 /// not sqrt(eps)) (forward in the iterations, central at
-/// the optimum: CalibrationOptions::iteration_differences). Simulations in the
+/// the optimum unless CalibrationOptions::optimum_differences says forward). Simulations in the
 /// loop must be smooth in the parameters: use a fixed integrator step (or an
 /// accuracy far tighter than the difference step).
 ///
@@ -64,10 +64,15 @@ struct CalibrationOptions {
     double loss_scale = 1.0;
     double relative_step = 1e-3;         ///< difference step on x (x ~ 1)
     /// The iterations' Jacobians. Forward halves the simulations per iteration and leads
-    /// Levenberg-Marquardt to the same optimum (the cost, not the Jacobian, defines it);
-    /// the Jacobian at the optimum (standard errors, CalibrationResult::jacobian_si) is
-    /// always central.
+    /// Levenberg-Marquardt to the same optimum (the cost, not the Jacobian, defines it).
     Differences iteration_differences = Differences::kForward;
+    /// The Jacobian at the optimum (standard errors, CalibrationResult::jacobian_si).
+    /// Central (2p + 1 new simulations a test) for a calibration's reported errors;
+    /// forward when the iterations are forward too costs nothing new: it is the Jacobian
+    /// the last accepted iteration computed, read back from the blocks' recent
+    /// evaluations, with a first-order error of about relative_step in each column
+    /// (a diagnosis's choice: its errors need two digits, its projections one).
+    Differences optimum_differences = Differences::kCentral;
     double function_tolerance = 1e-7;
     double collinearity_limit = 20;
     double max_relative_stderr = 0.5;

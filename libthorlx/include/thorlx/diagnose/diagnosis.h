@@ -97,10 +97,17 @@ struct DiagnosisOptions {
     /// share of the test's residual a law must remove (R^2) to be one.
     int learned_law_places = 2;
     double learned_law_min_r2 = 0.5;
-    /// A candidate's refit stops once an iteration lowers the cost by less than this
-    /// fraction of it (its verdict does not need more); the base fit uses fit's own.
-    double refit_function_tolerance = 1e-4;
-    calibrate::CalibrationOptions fit;   ///< for the base fit and the refits
+    /// The base fit and each candidate's refit stop once an iteration lowers the cost by
+    /// less than this fraction of it (fit.function_tolerance when that is looser): a
+    /// verdict does not need more, and the noise floor is a hundred times coarser.
+    double fit_function_tolerance = 1e-4;
+    /// For the base fit and the refits. The Jacobian at each optimum is forward
+    /// (CalibrationOptions::optimum_differences): the last iteration's, no new simulations.
+    calibrate::CalibrationOptions fit = [] {
+        calibrate::CalibrationOptions f;
+        f.optimum_differences = calibrate::Differences::kForward;
+        return f;
+    }();
     std::function<void(const std::string&)> progress;  ///< a line per step
 
     /// Throws an Error naming the first field out of its range (shares in [0, 1], ratios
