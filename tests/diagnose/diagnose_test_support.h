@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <sstream>
 #include <stdexcept>
@@ -18,6 +19,7 @@
 #include "thorlx/diagnose/diagnosis.h"
 #include "thorlx/error.h"
 #include "thorlx/io/iso_mme.h"
+#include "thorlx/signal/cfc_filter.h"
 #include "thorlx/simulation.h"
 #include "thorlx/synthetic_measurement.h"
 
@@ -38,6 +40,12 @@ struct HiddenCase {
     bool families = true;  ///< the diagnosis may fall back on the generic families
     bool learn_laws = true;  ///< and learn a law where the locator finds the missing force
     double min_error_drop = diagnose::DiagnosisOptions().min_error_drop;
+    /// What the instruments did to the readings (a late amplifier, an analogue filter),
+    /// written into the data, not into any model: applied to each test's noisy readings
+    /// before the lab's CFC filter, where an instrument's dynamics act (a lag of the
+    /// filtered record is another thing where the impact begins within the filter's
+    /// start-up: 6 times the floor for a 0.33 ms lag of the foot accelerometer).
+    std::function<void(ChannelSet&)> post_process;
 };
 
 /// A force element in SI, for truth_elements.
@@ -154,7 +162,18 @@ inline diagnose::Diagnosis runHiddenCase(const HiddenCase& c, const std::string&
         so.seed = seed++;
         io::IsoMmeHeader h;
         h.test_number = name;
-        io::writeIsoMme(synthesizeMeasurement(r.channels, so), (dir / name).string(), h);
+        const double cfc = so.cfc;
+        if (c.post_process) so.cfc = 0;
+        ChannelSet noisy = synthesizeMeasurement(r.channels, so);
+        if (c.post_process) {
+            c.post_process(noisy);
+            for (Channel& m : noisy.channels) {  // then the lab's filter, as synthesizeMeasurement applies it
+                m.values = signal::filterCfc(m.values, noisy.dt, cfc);
+                m.iso_code[15] = signal::cfcClassLetter(cfc);
+                m.cfc = int(cfc);
+            }
+        }
+        io::writeIsoMme(noisy, (dir / name).string(), h);
         sc.model_file = c.believed_model;
         tests.push_back({sc, compare::readMeasurementSet((dir / name).string())});
     }

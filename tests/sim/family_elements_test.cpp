@@ -121,6 +121,31 @@ TEST(FamilyElements, CrossTalkAddsTheSourceReading) {
     for (std::size_t i = 0; i < my0.size(); i += 50) EXPECT_NEAR(my1[i], my0[i] + 0.01 * fz[i], 1e-9 * (1 + std::abs(fz[i])));
 }
 
+// A transducer's lag: each of its channels late by the lag (5 samples), each with
+// a filter of its own; every other channel untouched, bit for bit.
+TEST(FamilyElements, ATransducerLagDelaysEachOfItsChannelsAndNothingElse) {
+    const Scenario sc = bundledScenario("heel1");
+    ForceElementDescription fe = family(families(), "sensor_lag:lower_load_cell").adds.front();
+    EXPECT_EQ(fe.refs.at("quantity"), "lower_load_cell");
+    fe.params.at("lag").value = 5e-4;
+    const RunResult base = runWith(sc, {}), r = runWith(sc, {fe});
+    int late = 0;
+    for (std::size_t k = 0; k < base.channels.channels.size(); ++k) {
+        const Channel& b = base.channels.channels[k];
+        const Channel& c = r.channels.channels[k];
+        if (b.iso_code.find("LOTHFO") == std::string::npos && b.iso_code.find("LOTHMO") == std::string::npos) {
+            if (b.iso_code.find("ENRG") == std::string::npos) EXPECT_EQ(c.values, b.values) << b.iso_code;
+            continue;
+        }
+        ++late;
+        double peak = 0;
+        for (double v : b.values) peak = std::max(peak, std::abs(v));
+        for (std::size_t i = 0; i < b.values.size(); ++i)  // 5e-4 / 1e-4 is 5 to within an ulp
+            EXPECT_NEAR(c.values[i], b.values[i < 5 ? 0 : i - 5], 1e-9 * peak) << b.iso_code << " sample " << i;
+    }
+    EXPECT_EQ(late, 5) << "Fx, Fy, Fz, Mx, My of the lower cell";
+}
+
 TEST(FamilyElements, BadEntriesAreRefusedByName) {
     const Scenario sc = bundledScenario("heel1");
     const auto fs = families();
@@ -147,6 +172,10 @@ TEST(FamilyElements, BadEntriesAreRefusedByName) {
     ct.refs["source"] = "lower_load_cell.My";
     ct.params.at("coefficient").value = 0.01;
     expectError(ct, "cannot pick itself up");
+    ForceElementDescription lag = family(fs, "sensor_lag:lower_load_cell").adds.front();
+    lag.refs["quantity"] = "lower_cell";
+    lag.params.at("lag").value = 1e-4;
+    expectError(lag, "'lower_cell' is neither a quantity nor a transducer of this model");
     // A compliant fixture on a test that moves the knee.
     Scenario sled = bundledScenario("sled_deceleration");
     mount.refs["axis"] = "x";

@@ -1,6 +1,7 @@
 #include "thorlx/diagnose/discrepancy_families.h"
 
 #include <algorithm>
+#include <map>
 #include <cmath>
 
 #include "model/parameter_units.h"
@@ -167,6 +168,26 @@ std::vector<CandidateEffect> discrepancyFamilies(const ModelDescription& model,
             fraction("mass"), "mass_fraction", 0.01, -0.5, 1, "inertia", "impactor (test set-up)");
         add("setup", "impactor_speed_fraction", "the impact speed off by the same fraction in every test",
             fraction("speed"), "speed_fraction", 0.01, -0.3, 0.3, "offset", "impactor (test set-up)");
+    }
+
+    // A transducer's own dynamics on all its channels at once (a triaxial accelerometer's
+    // lag is one lag of its three axes, its low-pass one low-pass): one parameter where
+    // the per-channel families below need one for each axis, and so look worse by the
+    // information criterion even when they reach the same cost.
+    std::map<std::string, int> channels_of;
+    for (const MeasuredQuantity& m : measured)
+        if (m.quantity.find("_from_") == std::string::npos && m.quantity.find('.') != std::string::npos)
+            ++channels_of[transducer(m.quantity)];
+    for (const auto& [tr, count] : channels_of) {
+        if (count < 2) continue;
+        const std::string where = "transducer " + tr + " (every channel)";
+        auto dynamics = [&](const std::string& what) {
+            return element("sensor_dynamics", "family_" + tr + "_" + what, {{"quantity", tr}},
+                           {siParameter("lag", 0, "s"), siParameter("time_constant", 0, "s")});
+        };
+        add("sensor_lag", tr, "a lag of every channel of " + tr, dynamics("lag"), "lag", 1e-4, 0, 0.01, "lag", where);
+        add("sensor_lowpass", tr, "an extra low-pass on every channel of " + tr, dynamics("lowpass"), "time_constant",
+            2e-4, 0, 0.02, "low-pass", where);
     }
 
     // Instruments: gain and offset of every measured channel, cross-talk within a transducer.

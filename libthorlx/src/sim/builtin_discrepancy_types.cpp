@@ -76,7 +76,8 @@ ElementType sensorCrossTalk() {
 ElementType sensorDynamics() {
     ElementType t;
     t.type = "sensor_dynamics";
-    t.description = "an instrument's own dynamics: a pure lag, then a first-order low-pass (sim/sensor_dynamics.h)";
+    t.description = "an instrument's own dynamics, on one quantity or on every quantity of a transducer (quantity=\"foot_accelerometer\"): "
+                    "a pure lag, then a first-order low-pass (sim/sensor_dynamics.h)";
     t.parameters = {{"lag", "s"}, {"time_constant", "s"}};
     t.attributes = {"quantity"};
     t.build = [](const ElementBuildContext& c) -> ForceElement* {

@@ -348,10 +348,24 @@ std::vector<std::pair<std::string, std::function<double(double, double)>>> Leg::
     for (const Impl::TypedElement& te : impl_->typed_elements) {
         if (!te.type->reading) continue;
         sim::LegElementContext context(*impl_, *te.element);
-        ReadingFilter f = context.guarded(*te.type, "reading", [&] { return te.type->reading(context, sample_interval); });
-        if (impl_->quantityIndex(te.element->ref("quantity")) < 0)
-            impl_->checkQuantityName(context, te.element->ref("quantity"), "quantity");
-        if (f) out.push_back({te.element->ref("quantity"), std::move(f)});
+        // A quantity, or a transducer (the part before the dot): each of its quantities
+        // gets a filter of its own (a reading filter keeps the state of one channel).
+        const std::string& q = te.element->ref("quantity");
+        std::vector<std::string> targets;
+        if (impl_->quantityIndex(q) >= 0) targets.push_back(q);
+        else
+            for (const std::string& n : impl_->quantity_names)
+                if (n.size() > q.size() + 1 && n.compare(0, q.size(), q) == 0 && n[q.size()] == '.') targets.push_back(n);
+        if (targets.empty() && q.find('.') == std::string::npos)
+            context.fail("attribute 'quantity': '" + q + "' is neither a quantity nor a transducer of this model (expected "
+                         "<site>.Ax, <load cell>_load_cell.Fz ... or a transducer for all its channels: foot_accelerometer, "
+                         "lower_load_cell ...)");
+        if (targets.empty()) impl_->checkQuantityName(context, q, "quantity");
+        for (const std::string& target : targets) {
+            ReadingFilter f = context.guarded(*te.type, "reading", [&] { return te.type->reading(context, sample_interval); });
+            if (!f) break;  // zero strength: the readings themselves
+            out.push_back({target, std::move(f)});
+        }
     }
     return out;
 }

@@ -6,6 +6,8 @@
 // constant T (exact for a quantity held between samples:
 // y_i = y_{i-1} + (1 - exp(-dt / T)) (x_i - y_{i-1}), y_0 = x_0). Causal, sample
 // by sample on the output grid, so a live stream shows what the record holds.
+// The element's `quantity` names one quantity (foot_accelerometer.Ax) or a transducer
+// (foot_accelerometer: each of its quantities, with a filter of its own).
 // tau = T = 0 is the reading itself, bit for bit.
 
 #include <vector>
