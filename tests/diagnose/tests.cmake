@@ -4,6 +4,8 @@ thorlx_add_test(test_diagnose_hidden_effects diagnose/diagnose_test.cpp LABEL di
 # A hidden effect written as a plugin (libthorlx_bushing_damper), outside the catalogue.
 thorlx_add_test(test_diagnose_plugin_effect diagnose/effect_plugin_diagnosis_test.cpp LABEL diagnosis)
 add_dependencies(test_diagnose_plugin_effect thorlx_bushing_damper)
+# Every generic family reads its own element with its sign (issue 24, item 4).
+thorlx_add_test(test_diagnose_family_signs diagnose/family_sign_test.cpp LABEL diagnosis)
 # Hidden effects written into the measured files (a triaxial accelerometer's lag).
 thorlx_add_test(test_diagnose_reading_effect diagnose/reading_effect_diagnosis_test.cpp LABEL diagnosis)
 # A hidden effect no family has the form of (the plugin's hardening bushing spring): a law learned (about 4 min).
