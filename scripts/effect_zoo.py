@@ -91,6 +91,48 @@ def delayed(v, dt, tau):
     return out
 
 
+def cfc_filtered(x, dt, cfc):
+    """SAE J211 CFC filter as libthorlx applies it (signal/cfc_filter.cpp): a two-pole
+    Butterworth pass forward and backward over the record with point-reflection pads."""
+    wa = math.tan(2 * math.pi * cfc * 2.0775 * dt / 2)
+    d = 1 + math.sqrt(2) * wa + wa * wa
+    a0 = wa * wa / d
+    a1, a2 = 2 * a0, a0
+    b1 = -2 * (wa * wa - 1) / d
+    b2 = (-1 + math.sqrt(2) * wa - wa * wa) / d
+    n = len(x)
+    tau = math.sqrt(2) / (2 * math.pi * 2.0775 * cfc)
+    p = int(min(max(math.ceil(max(0.010, 10 * tau) / dt - 1e-9), 1), n - 1)) if n > 1 else 0
+    w = [2 * x[0] - x[k] for k in range(p, 0, -1)] + list(x) + [2 * x[-1] - x[n - 1 - k] for k in range(1, p + 1)]
+
+    def one_pass(w):
+        x1 = x2 = y1 = y2 = w[0]
+        out = []
+        for xi in w:
+            yi = a0 * xi + a1 * x1 + a2 * x2 + b1 * y1 + b2 * y2
+            x2, x1, y2, y1 = x1, xi, y1, yi
+            out.append(yi)
+        return out
+
+    w = one_pass(one_pass(w)[::-1])[::-1]
+    return w[p:p + n]
+
+
+def filter_all(meas, tests, cfc=60):
+    """The lab's filter over every channel of unfiltered (CFC 0) measurement sets."""
+    letter = {60: "D", 180: "C", 600: "B", 1000: "A"}[cfc]
+    for t in tests:
+        for path, head, f, v in channels(meas / t, r"."):
+            head = [re.sub(r"(:\s*\w{15})0\s*$", lambda m: m.group(1) + letter, h)
+                    if h.split(":", 1)[0].strip() in ("Channel code", "Laboratory channel code") else
+                    (h.split(":", 1)[0] + ":" + str(cfc) if h.split(":", 1)[0].strip() == "Channel frequency class" else h)
+                    for h in head]
+            write_channel(path, head, cfc_filtered(v, float(f["Sampling interval"]), cfc))
+        for chn in (meas / t / "Channel").glob("*.chn"):  # the channel list names the codes too
+            chn.write_bytes(re.sub(rb"(:\s*\w{15})0( / )", lambda m: m.group(1) + letter.encode() + m.group(2),
+                                   chn.read_bytes()))
+
+
 def lowpassed(v, dt, T):
     a = 1 - math.exp(-dt / T)
     y, out = v[0], []
@@ -221,9 +263,15 @@ def cases(rng):
     u = lambda lo, hi: rng.uniform(lo, hi)
     out = []
 
-    def case(name, cls, tests, place, kinds, strength=None, family=None, model=None, scen=None, postfn=None, note=""):
+    # instrument=True: postfn is what an instrument did to its reading (a late amplifier, an
+    # analogue filter), applied to the noisy readings before the lab's CFC 60 filter, where
+    # it acts. (A lag of the filtered record is another thing where the record begins at the
+    # impact, inside the filter's start-up: the model's lag at the truth then leaves 6 times
+    # the floor, tests/diagnose/reading_effect_diagnosis_test.cpp.)
+    def case(name, cls, tests, place, kinds, strength=None, family=None, model=None, scen=None, postfn=None, note="",
+             instrument=False):
         out.append(dict(name=name, cls=cls, tests=tests, place=place, kinds=kinds, strength=strength, family=family,
-                        model=model, scen=scen, post=postfn, note=note))
+                        model=model, scen=scen, post=postfn, note=note, instrument=instrument))
 
     # Set-up errors, the same fraction in every test (tests with 5 and 8.3 kg impactors).
     for i, tests in enumerate([BALL, ["ball2", "heel2", "achilles2"]]):
@@ -237,15 +285,15 @@ def cases(rng):
     tau = u(2e-4, 4e-4)
     case("lag_foot_triax", "sensor lag", BALL, "foot_accelerometer", {"lag"}, tau, "sensor_lag",
          postfn=lambda m, t, tau=tau: post(m, t, r"11FOOT..00THAC", lambda v, dt, f, d: delayed(v, dt, tau)),
-         note=f"all three foot accelerometer axes {1e3 * tau:.3f} ms late (files)")
+         note=f"all three foot accelerometer axes {1e3 * tau:.3f} ms late (readings, before the filter)", instrument=True)
     tau = u(2e-4, 6e-4)
     case("lag_lower_fz", "sensor lag", HEEL, "lower_load_cell.Fz", {"lag"}, tau, "sensor_lag",
          postfn=lambda m, t, tau=tau: post(m, t, r"LOTHFOZ", lambda v, dt, f, d: delayed(v, dt, tau)),
-         note=f"lower load cell Fz {1e3 * tau:.3f} ms late (files)")
+         note=f"lower load cell Fz {1e3 * tau:.3f} ms late (readings, before the filter)", instrument=True)
     tau = u(3e-4, 8e-4)
     case("lag_achilles", "sensor lag", ["achilles1", "achilles2", "ball3"], "achilles", {"lag"}, tau, "sensor_lag",
          postfn=lambda m, t, tau=tau: post(m, t, r"ACHILE00THFOR", lambda v, dt, f, d: delayed(v, dt, tau)),
-         note=f"Achilles force {1e3 * tau:.3f} ms late (files)")
+         note=f"Achilles force {1e3 * tau:.3f} ms late (readings, before the filter)", instrument=True)
     # (A place may have several names: the catalogue's lower_cell_gain says "lower tibia load cell Fz".)
     for name, code, place, tests in [("gain_lower_fz", r"LOTHFOZ", "lower_load_cell.Fz|lower tibia load cell Fz", HEEL),
                                      ("gain_achilles", r"ACHILE00THFOR", "achilles", ["achilles1", "achilles3", "ball3"])]:
@@ -258,7 +306,8 @@ def cases(rng):
         T = u(4e-4, 1e-3)
         case(name, "sensor low-pass", tests, place, {"low-pass"}, T, "sensor_lowpass",
              postfn=lambda m, t, code=code, T=T: post(m, t, code, lambda v, dt, f, d: lowpassed(v, dt, T)),
-             note=f"{place} through a first-order low-pass of {1e3 * T:.3f} ms (files)")
+             note=f"{place} through a first-order low-pass of {1e3 * T:.3f} ms (readings, before the filter)",
+             instrument=True)
     c = u(0.02, 0.05)
     case("crosstalk_lower_my_fz", "cross-talk", BALL, "lower_load_cell.My", {"cross-talk"}, None, None,
          postfn=lambda m, t, c=c: crosstalk(m, t, r"LOTHMOY", r"LOTHFOZ", c * 1e-1),
@@ -395,10 +444,13 @@ def run_case(c, bin_dir, work, seed, max_effects):
         scen_files.append(p)
     meas = d / "measurements"
     if run([bin_dir / "thorlx-synth", *scen_files, "--model", truth, *sum([["--set", s] for s in BASE_OFF], []),
-            "--noise", "0.01", "--cfc", "60", "--seed", c.get("seed", seed), "--out", meas], log):
+            "--noise", "0.01", "--cfc", "0" if c.get("instrument") else "60", "--seed", c.get("seed", seed),
+            "--out", meas], log):
         return dict(ran=False, why="thorlx-synth failed (see " + str(log) + ")")
     if c["post"]:
         c["post"](meas, c["tests"])
+    if c.get("instrument"):
+        filter_all(meas, c["tests"])
     t0 = time.time()
     rc = run([bin_dir / "thorlx-diagnose", "--model", MODEL, "--measurements", *[meas / t for t in c["tests"]],
               "--out", d / "diagnosis", "--threads", "2", "--no-excite", "--max-effects", max_effects], log)
