@@ -351,7 +351,7 @@ def cases(rng):
     # Geometry: a revolute axis a few degrees off (the URDF edited).
     for joint, tests in [("ankle_dorsi", ["ball1", "ball3", "achilles1"]), ("ankle_eversion", ["ball3", "heel1", "achilles1"])]:
         a = math.radians(u(2, 5))
-        case(f"axis_{joint}", "geometry", tests, f"joint {joint}", {"stiffness", "learned", "damping", "offset", "friction"},
+        case(f"axis_{joint}", "geometry", tests, f"joint {joint}", {"axis", "stiffness", "learned", "damping", "offset", "friction"},
              None, None, model=model_with(edit=tilted_axis(joint, a)), note=f"URDF: {joint} axis {math.degrees(a):.1f} deg off")
     # Several at once.
     g, c = u(0.03, 0.06), u(100, 200)

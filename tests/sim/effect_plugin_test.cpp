@@ -150,7 +150,7 @@ TEST(EffectPlugin, MistakesAreErrorsNamingTheFileAndLine) {
          "unknown force element type (expected tibia_compliance_spring, ankle_soft_stop, achilles_cable, pad_contact, "
          "tibia_skin, joint_friction, joint_spring, sensor_calibration, sensor_cross_talk, sensor_dynamics, "
          "soft_stop_deviation, mount_compliance, link_mass_error, contact_deviation, impactor_deviation, impactor_scale_error, "
-         "learned_joint_law, "
+         "joint_axis_tilt, learned_joint_law, "
          "amplifier_saturation, bushing_damper, bushing_spring, knee_fixture "
          "from the file's plugins)"},
         {damperBlock(-5), "outside its valid range"},

@@ -86,6 +86,35 @@ TEST(FamilyElements, EveryFamilyAtItsProbeChangesSomethingAndKeepsTheBalance) {
     }
 }
 
+// A joint's axis as built (joint_axis_tilt): at zero the axis as drawn, bit for bit; a
+// degree off, the dorsi pin turns about another line and the balance still closes.
+static ForceElementDescription axisTilt(const std::string& joint, double a, double b) {
+    ForceElementDescription fe;
+    fe.type = "joint_axis_tilt";
+    fe.name = "tilt";
+    fe.refs["joint"] = joint;
+    for (const auto& [n, v] : {std::pair<const char*, double>{"tilt_a", a}, {"tilt_b", b}}) {
+        Parameter p;
+        p.name = n;
+        p.value = p.file_value = v;
+        p.unit = p.dimension = "rad";
+        p.source = "test";
+        fe.params[n] = p;
+    }
+    return fe;
+}
+
+TEST(FamilyElements, AnAxisTiltAtZeroIsTheAxisAsDrawnAndTurnedKeepsTheBalance) {
+    const Scenario ball = bundledScenario("ball3");
+    const RunResult base = runWith(ball, {}, 0.02);
+    EXPECT_TRUE(bitIdentical(base, runWith(ball, {axisTilt("ankle_dorsi", 0, 0)}, 0.02)));
+    for (const auto& [a, b] : {std::pair<double, double>{0.02, 0}, {0, 0.02}}) {
+        const RunResult r = runWith(ball, {axisTilt("ankle_dorsi", a, b)}, 0.02);
+        EXPECT_FALSE(bitIdentical(base, r)) << a << " " << b;
+        EXPECT_LT(r.energy_error, 1e-3) << a << " " << b;
+    }
+}
+
 TEST(FamilyElements, FreePlayLeavesTheStopSilentInsideTheBand) {
     // The quasi-static eversion test: within +-free play the stop's elastic moment is gone.
     const Scenario sc = bundledScenario("cert_inversion_eversion");
@@ -176,6 +205,8 @@ TEST(FamilyElements, BadEntriesAreRefusedByName) {
     lag.refs["quantity"] = "lower_cell";
     lag.params.at("lag").value = 1e-4;
     expectError(lag, "'lower_cell' is neither a quantity nor a transducer of this model");
+    expectError(axisTilt("lower_load_cell", 0.01, 0), "'lower_load_cell' is not a revolute or prismatic joint");
+    expectError(axisTilt("ankle_dorsi", 0, 0.7), "tilt_b");
     // A compliant fixture on a test that moves the knee.
     Scenario sled = bundledScenario("sled_deceleration");
     mount.refs["axis"] = "x";

@@ -12,6 +12,8 @@
 ///   mass_scale  a link's mass and inertia factor (while the bodies are merged)
 ///   root_axis   a degree of freedom at the root: the knee mount slides along
 ///               this Ground axis instead of being welded (a compliant fixture)
+///   joint_axis  a rotation of a moving joint's axis in its joint frame (the axis
+///               as built, a few degrees off its drawing)
 ///   build       the force element, or none (nullptr)
 ///   sensor_law  a linear instrument error on the reading of a quantity
 ///   reading     a causal filter of the recorded reading of a quantity, per run
@@ -138,6 +140,9 @@ struct ElementType {
     /// set it, and only while the knee is mounted on Ground; `build` then acts on
     /// rootBody() (a spring, a damper, a stop).
     std::function<SimTK::Vec3(const ElementContext&)> root_axis;
+    /// The rotation of a moving joint's axis, in the joint frame (identity: as drawn);
+    /// rotations of several elements compose, in model-file order.
+    std::function<SimTK::Rotation(const ElementContext&, const JointDescription& joint)> joint_axis;
     /// A linear instrument error on the quantity its attribute "quantity" names.
     std::function<SensorLaw(const ElementContext&)> sensor_law;
 };

@@ -93,6 +93,10 @@ std::vector<CandidateEffect> discrepancyFamilies(const ModelDescription& model,
             "coulomb", rev ? 0.5 : 20, 0, rev ? 50.0 : 2000.0, "friction", where);
     }
 
+    // (A joint's axis as built, joint_axis_tilt, is no family: the screening's linear
+    // read-out of it is wrong, its sign turned for the dorsi axis's e2 at twice the probe
+    // (FamilySigns); see docs/diagnose.md, "Signs".)
+
     // Series compliance of the knee fixture: a stiff spring (10 MN/m at the probe)
     // between Ground and the knee clevis along each axis, lightly damped.
     if (o.knee_mount_welded)

@@ -194,6 +194,46 @@ ElementType impactorDeviation() {
     return t;
 }
 
+// The two axes perpendicular to a joint's axis the tilts turn about: e1 the coordinate
+// axis of the joint frame least aligned with it (the first of a tie), made perpendicular;
+// e2 = axis x e1. (A y axis: e1 = x, e2 = -z; an x axis: e1 = y, e2 = z.)
+void tiltAxes(const UnitVec3& axis, UnitVec3& e1, UnitVec3& e2) {
+    int k = 0;
+    for (int i = 1; i < 3; ++i)
+        if (std::abs(axis[i]) < std::abs(axis[k])) k = i;
+    Vec3 ref(0);
+    ref[k] = 1;
+    e1 = UnitVec3(ref - (~ref * Vec3(axis)) * Vec3(axis));
+    e2 = UnitVec3(Vec3(axis) % Vec3(e1));
+}
+
+ElementType jointAxisTilt() {
+    ElementType t;
+    t.type = "joint_axis_tilt";
+    t.description = "a moving joint's axis as built: turned by tilt_a about e1, then tilt_b about e2, the two axes "
+                    "perpendicular to it in the joint frame (e1: the frame's coordinate axis least aligned with the axis, "
+                    "made perpendicular; e2 = axis x e1)";
+    t.parameters = {{"tilt_a", "rad"}, {"tilt_b", "rad"}};
+    t.attributes = {"joint"};
+    t.joint_axis = [](const ElementContext& c, const JointDescription& j) -> Rotation {
+        if (c.element().ref("joint") != j.name) return Rotation();
+        const double a = c.parameter("tilt_a", -0.5, 0.5), b = c.parameter("tilt_b", -0.5, 0.5);
+        if (a == 0 && b == 0) return Rotation();  // zero strength: the axis as drawn
+        UnitVec3 e1, e2;
+        tiltAxes(j.axis, e1, e2);
+        return Rotation(a, e1) * Rotation(b, e2);
+    };
+    t.build = [](const ElementBuildContext& c) -> ForceElement* {
+        c.parameter("tilt_a", -0.5, 0.5);
+        c.parameter("tilt_b", -0.5, 0.5);
+        const JointDescription* j = c.model().findJoint(c.element().ref("joint"));
+        if (!j || j->type == JointType::Fixed)
+            c.fail("attribute 'joint': '" + c.element().ref("joint") + "' is not a revolute or prismatic joint of this model");
+        return nullptr;
+    };
+    return t;
+}
+
 // The same set-up error as a fraction of each test's own value: a scale that was
 // read wrong, a launcher that overshoots by a proportion, the same in every test
 // whatever its impactor mass or speed (where impactor_deviation's kg and m/s would
@@ -279,6 +319,7 @@ void addDiscrepancyTypes(ElementTypeRegistry& registry) {
     registry.add(contactDeviation());
     registry.add(impactorDeviation());
     registry.add(impactorScaleError());
+    registry.add(jointAxisTilt());
     registry.add(learnedJointLaw());
 }
 

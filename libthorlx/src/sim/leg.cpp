@@ -108,6 +108,21 @@ void Leg::Impl::buildBodies() {
         root_axis = UnitVec3(axis);
         root_dof = te.element;
     }
+    // A moving joint's axis as built: its elements' joint_axis rotations (none: as drawn, bit for bit).
+    for (JointDescription& j : model.joints) {
+        if (j.type == JointType::Fixed) continue;
+        Rotation R;
+        bool turned = false;
+        for (const TypedElement& te : typed_elements)
+            if (te.type->joint_axis) {
+                sim::LegElementContext context(*this, *te.element);
+                const Rotation r = context.guarded(*te.type, "joint_axis", [&] { return te.type->joint_axis(context, j); });
+                if ((r.asMat33() - Mat33(1)).norm() == 0) continue;
+                R = R * r;
+                turned = true;
+            }
+        if (turned) j.axis = UnitVec3(R * Vec3(j.axis));
+    }
     // A link's mass and inertia factor: the product of its elements' mass_scale hooks.
     auto massScale = [&](const std::string& link) {
         double s = 1;
