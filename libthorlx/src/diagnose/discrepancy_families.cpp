@@ -1,8 +1,8 @@
 #include "thorlx/diagnose/discrepancy_families.h"
 
 #include <algorithm>
-#include <map>
 #include <cmath>
+#include <map>
 
 #include "model/parameter_units.h"
 
