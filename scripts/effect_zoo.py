@@ -363,7 +363,8 @@ def cases(rng):
     case("mass_fraction_and_lag", "several", BALL, "impactor|achilles", {"inertia", "lag"}, None, None,
          scen=scenario_scaled(mass=1 + f),
          postfn=lambda m, t, tau=tau: post(m, t, r"ACHILE00THFOR", lambda v, dt, f_, d: delayed(v, dt, tau)),
-         note=f"impactor mass x {1 + f:.3f} (scenarios) and the Achilles force {1e3 * tau:.2f} ms late (files)")
+         note=f"impactor mass x {1 + f:.3f} (scenarios) and the Achilles force {1e3 * tau:.2f} ms late (readings, before the filter)",
+         instrument=True)
     k, fct = math.exp(u(math.log(3e5), math.log(1e6))), 1 + u(0.05, 0.12)
     case("fixture_and_foot_mass", "several", ["ball3", "heel1", "achilles1"], "knee mount (z)|link foot",
          {"series stiffness", "inertia"}, None, None, model=model_with(fixture("z", k), edit=link_mass("foot", fct)),
