@@ -182,8 +182,9 @@ std::vector<CandidateEffect> discrepancyFamilies(const ModelDescription& model,
     for (const MeasuredQuantity& m : measured)
         if (m.quantity.find("_from_") == std::string::npos && m.quantity.find('.') != std::string::npos)
             ++channels_of[transducer(m.quantity)];
-    for (const auto& [tr, count] : channels_of) {
-        if (count < 2) continue;
+    for (const auto& entry : channels_of) {
+        const std::string& tr = entry.first;  // a name, not a structured binding: a lambda below captures it (clang 14)
+        if (entry.second < 2) continue;
         const std::string where = "transducer " + tr + " (every channel)";
         auto dynamics = [&](const std::string& what) {
             return element("sensor_dynamics", "family_" + tr + "_" + what, {{"quantity", tr}},
