@@ -9,7 +9,9 @@ thorlx_add_test(test_diagnose_family_signs diagnose/family_sign_test.cpp LABEL d
 # Hidden effects written into the measured files (a triaxial accelerometer's lag).
 thorlx_add_test(test_diagnose_reading_effect diagnose/reading_effect_diagnosis_test.cpp LABEL diagnosis)
 # A hidden effect no family has the form of (the plugin's hardening bushing spring): a law learned (about 4 min).
-thorlx_add_test(test_diagnose_learned_law diagnose/learned_law_test.cpp LABEL diagnosis)
+# About 5 min here: a benchmark (label long, scripts/diagnose_benchmark.sh), not CI; the
+# plugin-law case (DiagnoseEffectPlugin.LearnsTheLawWithoutAListAndReachesTheFloor) keeps CI on the learned-law path.
+thorlx_add_test(test_diagnose_learned_law diagnose/learned_law_test.cpp LABEL long)
 add_dependencies(test_diagnose_learned_law thorlx_bushing_damper)
 # One hidden-effect case per catalogue effect, and the hidden effects outside the
 # catalogue found by the generic families; each case writes its row of a confusion
