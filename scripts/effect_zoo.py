@@ -153,14 +153,37 @@ def post(meas, tests, code_re, fn):
         raise SystemExit(f"effect_zoo: no channel matches {code_re} in {tests}")
 
 
+# The lab's dorsi moment is derived from its lower-cell readings, M = -My - Fx H (H the
+# model file's lower_cell_to_dorsi_axis_z): what an instrument adds to My or Fx reaches M
+# too. (thorlx-synth wrote M from the true My and Fx, with noise of its own.)
+DERIVED = r"ANKL..00THMOY"
+
+
+def lower_cell_h():
+    """H in m, from the model file (its value and unit)."""
+    m = re.search(r'name="lower_cell_to_dorsi_axis_z" value="([^"]+)" unit="(mm|m)"', MODEL.read_text())
+    if not m:
+        raise SystemExit(f"effect_zoo: {MODEL} has no lower_cell_to_dorsi_axis_z in mm or m")
+    return float(m.group(1)) * (1e-3 if m.group(2) == "mm" else 1)
+
+
 def crosstalk(meas, tests, target_re, source_re, c):
     for t in tests:
         src = list(channels(meas / t, source_re))
         if len(src) != 1:
             raise SystemExit(f"effect_zoo: {source_re} matches {len(src)} channels in {t}")
         sv = src[0][3]
-        for p, head, f, v in channels(meas / t, target_re):
+        hit = list(channels(meas / t, target_re))
+        for p, head, f, v in hit:
             write_channel(p, head, [x + c * y for x, y in zip(v, sv)])
+        # the derived moment's share of the added term: -1 for My, -H for Fx
+        share = {"MOY": -1.0, "FOX": -lower_cell_h()}
+        for p, head, f, v in hit:
+            code = f.get("Channel code", "")
+            k = next((share[key] for key in share if "LOTH" + key in code), 0.0)
+            if k:
+                for q, qhead, qf, qv in channels(meas / t, DERIVED):
+                    write_channel(q, qhead, [m + k * c * y for m, y in zip(qv, sv)])
 
 
 # ---------------------------------------------------------------- truth models and scenarios
@@ -394,6 +417,30 @@ def cases(rng):
     out.append(dict(name="null_drift", cls="null", tests=BALL, place=None, kinds=set(), strength=None, family=None, model=None,
                     scen=None, note=f"nothing hidden; a slow random walk of {100 * drift:.2f} % of peak added (files)",
                     post=lambda m, t, drift=drift: post(m, t, r".", lambda v, dt, f, d: walk(v, drift, rng))))
+    # Three draws above change nothing these tests show: with the knee mount welded the
+    # lower tibia only slides along its axis, so the tibia accelerometer's Ax reads
+    # gravity alone, a constant the comparison does not rate; and no impact test turns
+    # the eversion pin. They stay as cases of their own kind ("unseen": right when
+    # nothing is accepted), and three draws where the tests do see them take their
+    # places among the hidden effects (drawn last, so every draw above is as before).
+    for c in out:
+        if c["name"] in ("lowpass_tibia_ax", "gain_tibia_ax", "damper_ankle_eversion"):
+            c["cls"] = "unseen"
+            c["note"] += "; unseen: " + ("the eversion pin does not turn in these tests" if "eversion" in c["name"]
+                                         else "tibia Ax is constant (gravity) with the knee welded")
+    g = u(0.03, 0.08) * rng.choice([-1, 1])
+    case("gain_upper_my", "sensor gain", BALL, "upper_load_cell.My", {"gain"}, g, "sensor_gain",
+         postfn=lambda m, t, g=g: post(m, t, r"UPTHMOY", lambda v, dt, f, d: [(1 + g) * x for x in v]),
+         note=f"upper load cell My read {100 * g:+.1f} % (files)")
+    T = u(4e-4, 1e-3)
+    case("lowpass_foot_az", "sensor low-pass", BALL, "foot_accelerometer.Az", {"low-pass"}, T, "sensor_lowpass",
+         postfn=lambda m, t, T=T: post(m, t, r"FOOT..00THACZ", lambda v, dt, f, d: lowpassed(v, dt, T)),
+         note=f"foot accelerometer Az through a first-order low-pass of {1e3 * T:.3f} ms (readings, before the filter)",
+         instrument=True)
+    fct = 1 + u(0.15, 0.4)
+    case("contact_ball_stiffness", "contact law", ["ball1", "ball2", "ball3"], "contact ball_of_foot_skin", {"stiffness"},
+         None, "contact_stiffness", model=model_with(edit=param_edit("ball_of_foot_skin", "stiffness", f"{5e6 * fct:.4g}")),
+         note=f"URDF: ball-of-foot skin stiffness x {fct:.3f} (5e6 N/m^1.5 filed)")
     return out
 
 
@@ -467,7 +514,7 @@ def judge(c, d, wall):
     accepted = [e for e in j["candidates"] if e["accepted"]]
     order = {n: i for i, n in enumerate(j["accepted"])}
     accepted.sort(key=lambda e: order.get(e["effect"], 99))
-    right = (not accepted) if c["cls"] == "null" else any(matches(e, c) for e in accepted)
+    right = (not accepted) if c["cls"] in ("null", "unseen") else any(matches(e, c) for e in accepted)
     strength = None
     if c["family"] and c["strength"] is not None:
         for e in accepted:
@@ -497,8 +544,9 @@ def table(rows):
                    f"{'yes' if r['right'] else 'no'} | {s} | {r['base_floor']:.1f} → {r['floor']:.2f} | "
                    f"{r['iso_before']:.3f} → {r['iso_after']:.3f} | {r['wall']:.0f} |")
     ran = [(c, r) for c, r in rows if r["ran"]]
-    effects = [(c, r) for c, r in ran if c["cls"] != "null"]
+    effects = [(c, r) for c, r in ran if c["cls"] not in ("null", "unseen")]
     nulls = [(c, r) for c, r in ran if c["cls"] == "null"]
+    unseen = [(c, r) for c, r in ran if c["cls"] == "unseen"]
     named = sum(r["right"] for c, r in effects)
     closed = sum(r["floor"] <= 1.5 for c, r in effects)
     with_s = [(c, r) for c, r in effects if c["strength"] is not None and r["strength"] is not None]
@@ -507,7 +555,8 @@ def table(rows):
                 f"({100 * named / max(1, len(effects)):.0f} %); closed to at most 1.5 times the noise floor {closed} "
                 f"({100 * closed / max(1, len(effects)):.0f} %); strength within 20 % {within} of {len(with_s)} where the "
                 f"family found has the hidden effect's strength. Nulls: {sum(r['right'] for c, r in nulls)} of {len(nulls)} "
-                f"accept nothing. Wall time per diagnosis: at most {max([r['wall'] for c, r in ran] or [0]):.0f} s."]
+                f"accept nothing; effects these tests do not show: {sum(r['right'] for c, r in unseen)} of {len(unseen)} accept "
+                f"nothing. Wall time per diagnosis: at most {max([r['wall'] for c, r in ran] or [0]):.0f} s."]
     return "\n".join(out)
 
 
