@@ -77,15 +77,16 @@ py::dict runScenario(const std::string& scenario_path, const std::string& model_
                      const std::string& scenario_origin, const std::string& model_origin) {
     thorlx::RunResult r;
     thorlx::ChannelSet ti;
-    std::string name;
+    std::string name, ti_note;
     {
         py::gil_scoped_release release;  // nothing below touches Python
         const thorlx::Scenario sc = prepared(scenario_path, model_path, parameters);
         name = sc.name;
         r = thorlx::runScenario(sc, channelTable());
         if (r.completed)
-            ti = out.empty() ? thorlx::compare::tibiaIndexChannels(r.channels)
+            ti = out.empty() ? thorlx::compare::runTibiaIndex(r.channels, ti_note)
                              : thorlx::writeRunOutputs(sc, r, out, {"thorlx.run (Python)", scenario_origin, model_origin});
+        if (r.completed && ti.channels.empty()) thorlx::compare::runTibiaIndex(r.channels, ti_note);  // the reason, if any
     }
     const std::size_t n_ch = r.channels.channels.size(), n = r.channels.sampleCount();
     std::vector<double> block(n_ch * n);  // C order: one row a channel
@@ -120,6 +121,7 @@ py::dict runScenario(const std::string& scenario_path, const std::string& model_
     d["steps"] = r.steps;
     d["wall_s"] = r.wall_s;
     d["tibia_index"] = tibia;
+    d["tibia_index_note"] = ti_note;
     return d;
 }
 

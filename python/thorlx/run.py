@@ -38,6 +38,8 @@ class Result:
         self.steps: int = raw["steps"]
         self.wall_s: float = raw["wall_s"]
         self.tibia_index: dict[str, float] = dict(raw["tibia_index"])  # code -> max TI (CFC 600)
+        # why there is none although the run has load cells ("" otherwise): sampled too slowly for CFC 600
+        self.tibia_index_note: str = raw["tibia_index_note"]
 
     def channel(self, code: str) -> np.ndarray:
         """The channel with ISO code ``code`` (any filter character if the exact code is absent)."""

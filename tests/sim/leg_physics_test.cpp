@@ -1,11 +1,18 @@
 // The leg against the physics and the public figures it must reproduce.
 
+#include <unistd.h>
+
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 
 #include <gtest/gtest.h>
 
 #include "sim_test_support.h"
+#include "thorlx/compare/injury_criteria.h"
 #include "thorlx/forces/tabulated_curve.h"
+#include "thorlx/run_outputs.h"
 
 using namespace thorlx;
 using namespace thorlx::test;
@@ -120,6 +127,32 @@ TEST(Certification, InversionEversionAnglesInsideTheCorridors) {
         EXPECT_GE(a23, 29.3);
         EXPECT_LE(a23, 35.9);
     }
+}
+
+// The certification test records at 1 kHz: too slow for the CFC 600 loads the Tibia
+// Index is defined on. Its outputs are written in full, without the index, and the
+// summary says why (it failed after simulating before, issue 26).
+TEST(Certification, InversionEversionWritesItsOutputsWithoutATibiaIndexAndSaysWhy) {
+    const Scenario sc = bundledScenario("cert_inversion_eversion");
+    const RunResult r = runScenario(sc, bundledTable());
+    ASSERT_TRUE(r.completed) << r.failure;
+    const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("thorlx_cert_outputs_" + std::to_string(::getpid()));
+    std::filesystem::remove_all(dir);
+    const ChannelSet ti = writeRunOutputs(sc, r, dir.string(), {"leg_physics_test", "", ""});
+    EXPECT_TRUE(ti.channels.empty());
+    EXPECT_TRUE(std::filesystem::exists(dir / "iso-mme"));
+    EXPECT_FALSE(std::filesystem::exists(dir / "criteria"));
+    std::ifstream in(dir / "summary.json");
+    const std::string summary((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_NE(summary.find("\"tibia_index_note\": \"no Tibia Index: the run is sampled every 1 ms (1000 Hz), too slow for the CFC 600"),
+              std::string::npos) << summary.substr(0, 400);
+    std::filesystem::remove_all(dir);
+    // A run sampled fast enough has its index and no note.
+    std::string note = "unset";
+    const RunResult b = runScenario(bundledScenario("ball1"), bundledTable());
+    ASSERT_TRUE(b.completed) << b.failure;
+    EXPECT_FALSE(compare::runTibiaIndex(b.channels, note).channels.empty());
+    EXPECT_EQ(note, "");
 }
 
 // ---- statics: each soft-stop curve reproduced by a slow quasi-static run ----

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <cstdio>
 
 #include "thorlx/compare/processing.h"
 #include "thorlx/error.h"
@@ -79,6 +80,24 @@ ChannelSet tibiaIndexChannels(const ChannelSet& run, double cfc, const TibiaInde
                                 tibiaIndex(filtered(fz), filtered(mx), filtered(my), limits)});
     }
     return out;
+}
+
+ChannelSet runTibiaIndex(const ChannelSet& run, std::string& note) {
+    note.clear();
+    if (run.channels.empty() || signal::cfcSupported(run.dt, 600)) return tibiaIndexChannels(run, 600);
+    ChannelSet none;
+    none.test_name = run.test_name;
+    none.t0 = run.t0;
+    none.dt = run.dt;
+    for (const TibiaCell& tc : tibiaCells())
+        if (byKey(run.channels, tc.keys[0], [](const Channel& c) -> const std::string& { return c.iso_code; })) {
+            char rate[64];
+            std::snprintf(rate, sizeof rate, "%g ms (%g Hz)", run.dt * 1e3, 1 / run.dt);
+            note = std::string("no Tibia Index: the run is sampled every ") + rate +
+                   ", too slow for the CFC 600 loads it is defined on (SAE J211: above 2493 Hz); raise output_rate_hz";
+            break;
+        }
+    return none;
 }
 
 namespace {

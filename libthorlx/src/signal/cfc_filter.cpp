@@ -48,6 +48,10 @@ void runPass(std::vector<double>& x, const CfcCoefficients& c) {
 
 }  // namespace
 
+bool cfcSupported(double dt_s, double cfc) {
+    return dt_s > 0 && std::isfinite(dt_s) && cfc > 0 && std::isfinite(cfc) && 2.0 * kPi * cfc * kDesignFactor * dt_s / 2.0 < kPi / 2.0;
+}
+
 CfcCoefficients cfcCoefficients(double dt_s, double cfc) {
     if (!(dt_s > 0.0) || !std::isfinite(dt_s))
         throw Error("CFC filter: sampling interval dt = " + num(dt_s) + " s (must be finite and > 0)");

@@ -84,12 +84,15 @@ ChannelSet stageRunOutputs(const Scenario& sc, const RunResult& r, io::OutputFol
                                         origin.model_file});
     io::writeIsoMme(r.channels, out.stage(prefix + "iso-mme"), h);
     io::writeChannelCsv(r.channels, out.stage(prefix + "channels.csv"));
-    const ChannelSet ti = compare::tibiaIndexChannels(r.channels);
+    std::string ti_note;
+    const ChannelSet ti = compare::runTibiaIndex(r.channels, ti_note);
     if (!ti.channels.empty()) {
         h.fields.push_back({"Comments", "Tibia Index from the load cells' Fz, Mx, My at CFC 600 (Euro NCAP protocol)"});
         io::writeIsoMme(ti, out.stage(prefix + "criteria"), h);
     }
-    out.write(prefix + "summary.json", summaryOf(sc, r, ti, origin).dump(2) + "\n");
+    json summary = summaryOf(sc, r, ti, origin);
+    if (!ti_note.empty()) summary["tibia_index_note"] = ti_note;
+    out.write(prefix + "summary.json", summary.dump(2) + "\n");
     return ti;
 }
 

@@ -78,6 +78,12 @@ struct CriterionCurves {
 /// protocol's class for tibia loads), coded tibiaIndexCode. Same time base as `run`.
 ChannelSet tibiaIndexChannels(const ChannelSet& run, double cfc = 600, const TibiaIndexLimits& limits = {});
 
+/// A run's Tibia Index as thorlx-sim writes it: tibiaIndexChannels at CFC 600, or,
+/// where the run is sampled too slowly for CFC 600 (an output rate below 2493 Hz, a
+/// quasi-static certification test at 1 kHz), none, with the reason in @p note (else
+/// empty): the index is defined on CFC 600 loads, so it is not computed at another class.
+ChannelSet runTibiaIndex(const ChannelSet& run, std::string& note);
+
 /// The Tibia Index channels of a measurement (the lab's side of thorlx-sim's
 /// criteria/): for each load cell whose Fz, Mx and My the set has (measured codes
 /// 11TIBI{S}{UP|LO}THFOZ/MOX/MOY), TI(t) at CFC 600 as tibiaIndexChannels does.

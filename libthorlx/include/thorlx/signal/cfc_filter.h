@@ -65,6 +65,10 @@ struct CfcCoefficients {
 ///         1/(2*dt_s), where the bilinear pre-warping breaks down.
 CfcCoefficients cfcCoefficients(double dt_s, double cfc);
 
+/// Whether class @p cfc can filter samples @p dt_s apart: its design frequency
+/// 2.0775*CFC below the Nyquist frequency (what cfcCoefficients requires).
+bool cfcSupported(double dt_s, double cfc);
+
 /// Number P of mirrored samples added at each end of an @p n sample signal
 /// with period @p dt_s filtered at class @p cfc (formula in the file comment;
 /// 0 for n <= 1).
