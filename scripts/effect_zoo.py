@@ -437,10 +437,11 @@ def cases(rng):
          postfn=lambda m, t, T=T: post(m, t, r"FOOT..00THACZ", lambda v, dt, f, d: lowpassed(v, dt, T)),
          note=f"foot accelerometer Az through a first-order low-pass of {1e3 * T:.3f} ms (readings, before the filter)",
          instrument=True)
-    fct = 1 + u(0.15, 0.4)
-    case("contact_ball_stiffness", "contact law", ["ball1", "ball2", "ball3"], "contact ball_of_foot_skin", {"stiffness"},
-         None, "contact_stiffness", model=model_with(edit=param_edit("ball_of_foot_skin", "stiffness", f"{5e6 * fct:.4g}")),
-         note=f"URDF: ball-of-foot skin stiffness x {fct:.3f} (5e6 N/m^1.5 filed)")
+    # (Not its stiffness: that is one of the diagnosis's base parameters, fitted anyway.)
+    d = u(0.15, 0.3)
+    case("contact_ball_damping", "contact law", ["ball1", "ball2", "ball3"], "contact ball_of_foot_skin", {"damping"},
+         None, "contact_damping", model=model_with(edit=param_edit("ball_of_foot_skin", "damping", f"{d:.4g}")),
+         note=f"URDF: ball-of-foot skin damping {d:.3f} s/m (0.1 filed)")
     return out
 
 

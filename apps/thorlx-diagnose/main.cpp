@@ -160,7 +160,7 @@ int main(int argc, char** argv) {
                              {"accepted", c.accepted}, {"verdict", c.verdictText()},
                              {"verdict_kind", diagnose::verdictName(c.verdict)}, {"confounded", c.confounded},
                              {"survival", c.survival}, {"unphysical_sign", c.unphysical_sign}, {"unseen", c.unseen},
-                             {"refitted", c.refitted},
+                             {"scanned", c.scanned}, {"refitted", c.refitted},
                              {"lookalikes", c.lookalikes}, {"documented_lookalikes", c.effect.lookalikes},
                              {"kind", c.effect.kind}, {"where", c.effect.where},
                              {"evidence", {{"tests", c.evidence_tests}, {"channels", c.evidence_channels}}},

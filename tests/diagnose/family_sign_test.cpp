@@ -4,7 +4,9 @@
 // its size. The projection is the diagnosis's first look at a candidate (the strength
 // that best explains the residual, linearized at the probe); a family whose element and
 // projection disagree on the sign (a lag read as a lead) would be rejected as
-// "unphysical" before any refit could put it right.
+// "unphysical" before any refit could put it right. A family whose response is far from
+// linear (a tilted axis, a fixture's compliance) scans strengths as well, as the diagnosis
+// does (CandidateEffect::scan).
 
 #include <cmath>
 #include <cstdio>
@@ -68,6 +70,26 @@ Read readBack(const ModelDescription& model, const ChannelTable& table, const di
     // A residual sample is weighted by 1 / its channel's peak.
     out.visibility = std::sqrt(dd) * out.truth / f.probe / (0.01 * std::sqrt(double(r0.size())));
     out.estimate = dd > 0 ? -f.probe * dr / dd : 0;
+    // A family that scans (its response far from linear in the strength) is read as the
+    // diagnosis reads it: the scanned strength that leaves the least residual, where it
+    // explains more than the linear read-out (no base parameters here to absorb any).
+    double r00 = 0;
+    for (double v : r0) r00 += v * v;
+    double best = dd > 0 && r00 > 0 ? dr * dr / (dd * r00) : 0;
+    const bool linear_in_bounds = out.estimate >= f.lower && out.estimate <= f.upper;
+    bool scanned = false;
+    for (double s : f.scan) {
+        std::vector<double> rs(r0.size());
+        if (!block.evaluate({s}, rs.data())) continue;
+        double ss = 0;
+        for (double v : rs) ss += v * v;
+        const double share = 1 - ss / r00;
+        if (share > best || (!linear_in_bounds && !scanned && share > 0)) {
+            best = share;
+            out.estimate = s;
+            scanned = true;
+        }
+    }
     return out;
 }
 

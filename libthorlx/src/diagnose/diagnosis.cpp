@@ -21,6 +21,12 @@ namespace thorlx::diagnose {
 namespace {
 
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+std::string fixed(double x, int digits) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.*f", digits, x);
+    return buf;
+}
 using Blocks = std::vector<std::unique_ptr<calibrate::CrashTestResidual>>;
 
 std::vector<const calibrate::ResidualBlock*> view(const Blocks& b) {
@@ -198,6 +204,7 @@ public:
                 judgeScreening(c, pr);
                 c.unseen = c.unseen || std::pow(e->probe, 2) * pr.S.squaredNorm() < sample_variance_;
                 sperp[e->name] = pr.Sp;
+                scanScreening(c, *e, say);
             } catch (const std::exception& ex) {
                 c.verdict = Verdict::kCouldNotScreen;
                 c.verdict_detail = ex.what();
@@ -332,6 +339,40 @@ private:
         std::vector<calibrate::CalibrationParameter> params = base_;
         params.push_back(strengthParameter(e, e.probe));
         return withParameters(params, e);
+    }
+
+    // An effect far from linear in its strength (CandidateEffect::scan): the residual at
+    // each scanned strength, less what the base parameters absorb (to first order: its
+    // part in their columns' span), against the base residual. The best strength replaces
+    // the linear read-out when it explains more; a failed run at a scanned strength (the
+    // leg cannot run there) is skipped.
+    void scanScreening(CandidateResult& c, const CandidateEffect& e, const std::function<void(const std::string&)>& say) {
+        const Eigen::Map<const Eigen::VectorXd> r0v(r0_.data(), Eigen::Index(r0_.size()));
+        const double base = r0v.squaredNorm();
+        if (e.scan.empty() || !(base > 0)) return;
+        const Blocks blocks = with(e);
+        for (double s : e.scan) {
+            if (s < e.lower || s > e.upper || s == 0) continue;
+            std::vector<double> v = values_;
+            v.push_back(s);
+            std::vector<double> rs;
+            try {
+                rs = stacked(blocks, v, d_.simulations, o_.fit.threads);
+            } catch (const std::exception& ex) {
+                say("    scan " + e.name + " at " + fixed(s, 4) + ": the leg cannot run there (" + ex.what() + ")");
+                continue;
+            }
+            Eigen::Map<const Eigen::VectorXd> rv(rs.data(), Eigen::Index(rs.size()));
+            const Eigen::VectorXd rp = rv - Q_ * (Q_.transpose() * rv);
+            const double share = 1 - rp.squaredNorm() / base;
+            say("    scan " + e.name + " at " + fixed(s, 4) + ": explains " + fixed(100 * share, 1) + " %");
+            const bool better = share > c.explained_share || (c.unphysical_sign && share > 0);
+            if (!better) continue;
+            c.explained_share = share;
+            c.strength = s;
+            c.scanned = true;
+            c.unphysical_sign = c.confounded = c.unseen = false;
+        }
     }
 
     void judgeScreening(CandidateResult& c, const Projection& pr) const {
@@ -496,12 +537,6 @@ std::vector<LocatedDiscrepancy> locateIn(const std::string& test, const Blocks& 
         off += b->size();
     }
     return {};
-}
-
-std::string fixed(double x, int digits) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.*f", digits, x);
-    return buf;
 }
 
 }  // namespace

@@ -93,9 +93,12 @@ std::vector<CandidateEffect> discrepancyFamilies(const ModelDescription& model,
             "coulomb", rev ? 0.5 : 20, 0, rev ? 50.0 : 2000.0, "friction", where);
     }
 
-    // (A joint's axis as built, joint_axis_tilt, is no family: the screening's linear
-    // read-out of it is wrong, its sign turned for the dorsi axis's e2 at twice the probe
-    // (FamilySigns); see docs/diagnose.md, "Signs".)
+    // (A joint's axis as built, joint_axis_tilt, is no family. Its residual is far from
+    // linear in the tilt, and rugged: for the dorsi axis 4.3 deg off, every scanned tilt
+    // of +-0.015, +-0.04 and +-0.1 rad about e1 and e2 left more residual than the base
+    // (the truth's own direction at 0.1 rad: 8 % more; the eversion and I/E pins, driven
+    // off their stops, ring out of phase), so only a scan finer than 0.01 rad near the
+    // truth would find it: about 1000 simulations a diagnosis. docs/diagnose.md, "Signs".)
 
     // Series compliance of the knee fixture: a stiff spring (10 MN/m at the probe)
     // between Ground and the knee clevis along each axis, lightly damped.
@@ -107,6 +110,9 @@ std::vector<CandidateEffect> discrepancyFamilies(const ModelDescription& model,
                 element("mount_compliance", "family_knee_mount_" + a, {{"axis", a}},
                         {siParameter("compliance", 0, "m/N"), siParameter("damping_ratio", 0.2, "1")}),
                 "compliance", 1e-7, 0, 1e-5, "series stiffness", "knee mount (" + a + ")");
+            // The fixture's mode moves with its compliance (about 240 Hz at the probe, 55 Hz
+            // at 2e-6 m/N with the leg's 4.3 kg): a response far from linear.
+            out.back().scan = {3e-7, 1e-6, 3e-6};
         }
 
     // Ankle stops: free play, a shift of the curve, each side's scale.

@@ -39,6 +39,13 @@ struct CandidateEffect {
         double value = 0, lower = 0, upper = 0;
     };
     std::vector<RefitParameter> refit_parameters;
+    /// Strengths (SI, within [lower, upper]) screened beside the probe, for an effect
+    /// whose response is far from linear in its strength: a compliance whose resonance
+    /// moves with it, a tilted axis (the residual even in the tilt to first order). Each
+    /// costs one simulation a test; the one that leaves the least residual after what the
+    /// base parameters absorb seeds the refit when it explains more than the probe's
+    /// linear read-out. Empty: the probe alone.
+    std::vector<double> scan;
 };
 
 /// The leg configuration with the effect present: its model option on and the

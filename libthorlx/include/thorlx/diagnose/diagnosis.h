@@ -144,6 +144,9 @@ struct CandidateResult {
     /// For an unseen one: the scenarios that would show it, most visible first (at most 3).
     std::vector<Excitation> excited_by;
     bool unphysical_sign = false;
+    /// Its share and strength are the best of its scan (CandidateEffect::scan), not the
+    /// probe's linear read-out.
+    bool scanned = false;
     std::vector<std::string> lookalikes;  ///< candidates whose signature looks alike
     bool refitted = false;
     double error_after_refit = 0;     ///< cost after the full refit (NaN when not refitted)
