@@ -76,7 +76,8 @@ TEST(FamilyElements, EveryFamilyAtItsProbeChangesSomethingAndKeepsTheBalance) {
         if (f.where.find("tibia_slider") != std::string::npos) continue;  // locked in the ball tests
         // In the ball test the tibia is rigid and welded to Ground: the masses above the
         // lower cell move nothing; the heel pad does not touch; the skin is not fitted.
-        if (f.family == "mass_error" && f.where != "link foot" && f.where.find("ankle") == std::string::npos) continue;
+        if ((f.family == "mass_error" || f.family == "point_mass") && f.where != "link foot" && f.where.find("ankle") == std::string::npos)
+            continue;
         if (f.where.find("heel_pad") != std::string::npos) continue;
         const ForceElementDescription& fe = f.adds.front();
         const std::string param = f.strength.substr(fe.name.size() + 1);
@@ -113,6 +114,38 @@ TEST(FamilyElements, AnAxisTiltAtZeroIsTheAxisAsDrawnAndTurnedKeepsTheBalance) {
         EXPECT_FALSE(bitIdentical(base, r)) << a << " " << b;
         EXPECT_LT(r.energy_error, 1e-3) << a << " " << b;
     }
+}
+
+// A mass at a link's centre of mass (link_point_mass) is the link made heavier with its
+// central inertia as filed: the same channels as the model file's foot mass edited, to
+// rounding; link_mass_error (mass and inertia alike) is another leg.
+TEST(FamilyElements, APointMassIsTheHeavierLinkWithItsInertiaAsFiled) {
+    const Scenario sc = bundledScenario("ball3");
+    ModelDescription heavier = readModelFile(sourcePath("models/thorlx_left.urdf"));
+    for (auto& l : heavier.links)
+        if (l.name == "foot") l.mass *= 1.08;
+    LegConfiguration cfg = sc.leg;
+    RunOptions o;
+    o.duration = 0.04;
+    o.output_rate = sc.output_rate;
+    o.solver = sc.solver;
+    const RunResult edited = simulate(Leg(heavier, cfg), bundledTable(), o);
+    ASSERT_TRUE(edited.completed) << edited.failure;
+    const auto fs = families();
+    const RunResult point = runWith(sc, {withStrength(family(fs, "point_mass:foot").adds.front(), "mass_fraction", 0.08)});
+    const RunResult density = runWith(sc, {withStrength(family(fs, "mass_error:foot").adds.front(), "scale_error", 0.08)});
+    const auto& a = channelOf(edited, "ankle_dorsi.angle");
+    const auto& b = channelOf(point, "ankle_dorsi.angle");
+    const auto& c = channelOf(density, "ankle_dorsi.angle");
+    double peak = 0, d_point = 0, d_density = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        peak = std::max(peak, std::abs(a[i]));
+        d_point = std::max(d_point, std::abs(a[i] - b[i]));
+        d_density = std::max(d_density, std::abs(a[i] - c[i]));
+    }
+    EXPECT_LT(d_point, 1e-9 * peak + 1e-12);
+    EXPECT_GT(d_density, 1e-4 * peak);  // the inertia scaled too: a different leg
+    EXPECT_LT(std::abs(point.energy_error), 1e-3);
 }
 
 TEST(FamilyElements, FreePlayLeavesTheStopSilentInsideTheBand) {

@@ -10,6 +10,7 @@
 ///
 ///   set_up      the test set-up as it was (before anything is built): the impactor
 ///   mass_scale  a link's mass and inertia factor (while the bodies are merged)
+///   inertia_scale  its central inertia's factor where it differs from the mass's
 ///   root_axis   a degree of freedom at the root: the knee mount slides along
 ///               this Ground axis instead of being welded (a compliant fixture)
 ///   joint_axis  a rotation of a moving joint's axis in its joint frame (the axis
@@ -135,6 +136,10 @@ struct ElementType {
     std::function<void(const ElementContext&, LegConfiguration&)> set_up;
     /// The factor on a link's mass and inertia (1: unchanged); factors of several elements multiply.
     std::function<double(const ElementContext&, const std::string& link)> mass_scale;
+    /// The factor on a link's inertia about its centre of mass where it is not the mass's
+    /// (a type that sets mass_scale alone scales both alike): 1 for a mass added at the
+    /// centre of mass. Used only beside mass_scale.
+    std::function<double(const ElementContext&, const std::string& link)> inertia_scale;
     /// A new degree of freedom at the root: the unit Ground axis the knee mount
     /// slides along (zero: welded, as in the base model). One element per leg may
     /// set it, and only while the knee is mounted on Ground; `build` then acts on

@@ -135,12 +135,16 @@ std::vector<CandidateEffect> discrepancyFamilies(const ModelDescription& model,
             deviation("negative_scale"), "negative_scale_error", 0.05, -0.9, 3, "stiffness", where + ", negative side");
     }
 
-    // Bodies: a mass error of every link (mass and inertia scaled alike).
+    // Bodies: a mass error of every link, in two forms: mass and inertia scaled alike (a
+    // density error), and the mass alone (a mass at the centre of mass).
     for (const LinkDescription& l : model.links) {
         if (!(l.mass > 0)) continue;
         add("mass_error", l.name, "the mass (and inertia) of link " + l.name + " off",
             element("link_mass_error", "family_" + l.name + "_mass", {{"link", l.name}}, {siParameter("scale_error", 0, "1")}),
             "scale_error", 0.05, -0.5, 1, "inertia", "link " + l.name);
+        add("point_mass", l.name, "a mass added at the centre of mass of link " + l.name + " (its inertia as filed)",
+            element("link_point_mass", "family_" + l.name + "_point_mass", {{"link", l.name}}, {siParameter("mass_fraction", 0, "1")}),
+            "mass_fraction", 0.05, -0.5, 1, "inertia", "link " + l.name);
     }
 
     // Contacts: the stiffness scale and the damping of every pad.

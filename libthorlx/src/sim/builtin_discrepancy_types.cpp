@@ -157,6 +157,28 @@ ElementType linkMassError() {
     return t;
 }
 
+// A mass added at a link's centre of mass (instrumentation, a glued block, a part that
+// weighs more than drawn with its shape as drawn): the mass scaled, the inertia about
+// the centre of mass as filed. link_mass_error is the other form (a density error).
+ElementType linkPointMass() {
+    ElementType t;
+    t.type = "link_point_mass";
+    t.description = "a mass of mass_fraction times a link's mass added at its centre of mass (central inertia unchanged)";
+    t.parameters = {{"mass_fraction", "1"}};
+    t.attributes = {"link"};
+    t.mass_scale = [](const ElementContext& c, const std::string& link) {
+        return c.element().ref("link") == link ? 1 + c.parameter("mass_fraction", -0.95, 10) : 1.0;
+    };
+    t.inertia_scale = [](const ElementContext&, const std::string&) { return 1.0; };
+    t.build = [](const ElementBuildContext& c) -> ForceElement* {
+        c.parameter("mass_fraction", -0.95, 10);
+        if (!c.model().findLink(c.element().ref("link")))
+            c.fail("attribute 'link': no link '" + c.element().ref("link") + "' in this model");
+        return nullptr;
+    };
+    return t;
+}
+
 ElementType contactDeviation() {
     ElementType t;
     t.type = "contact_deviation";
@@ -316,6 +338,7 @@ void addDiscrepancyTypes(ElementTypeRegistry& registry) {
     registry.add(softStopDeviation());
     registry.add(mountCompliance());
     registry.add(linkMassError());
+    registry.add(linkPointMass());
     registry.add(contactDeviation());
     registry.add(impactorDeviation());
     registry.add(impactorScaleError());

@@ -87,9 +87,13 @@ const ElementTypeRegistry& load(const fs::path& file, const std::string& where) 
     } catch (const std::exception& e) {
         throw Error(where + "'" + file.string() + "' failed to register its effects: " + e.what());
     }
-    for (const ElementType& t : p->registry.types())
-        if (!t.build && !t.reading && !t.sensor_law && !t.set_up && !t.mass_scale && !t.root_axis)
-            throw Error(where + "effect type '" + t.type + "' sets none of the hooks (build, reading, sensor_law, set_up, mass_scale, root_axis)");
+    for (const ElementType& t : p->registry.types()) {
+        if (!t.build && !t.reading && !t.sensor_law && !t.set_up && !t.mass_scale && !t.root_axis && !t.joint_axis)
+            throw Error(where + "effect type '" + t.type +
+                        "' sets none of the hooks (build, reading, sensor_law, set_up, mass_scale, root_axis, joint_axis)");
+        if (t.inertia_scale && !t.mass_scale)
+            throw Error(where + "effect type '" + t.type + "' sets inertia_scale without mass_scale (it is used only beside it)");
+    }
     return g_loaded.emplace(file.string(), std::move(p)).first->second->registry;
 }
 

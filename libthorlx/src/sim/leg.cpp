@@ -123,15 +123,23 @@ void Leg::Impl::buildBodies() {
             }
         if (turned) j.axis = UnitVec3(R * Vec3(j.axis));
     }
-    // A link's mass and inertia factor: the product of its elements' mass_scale hooks.
+    // A link's mass factor and central inertia factor: the products of its elements'
+    // mass_scale hooks (and inertia_scale, where a type sets it; else its mass_scale).
+    struct MassScale { double mass = 1, inertia = 1; };
     auto massScale = [&](const std::string& link) {
-        double s = 1;
+        MassScale s;
         for (const TypedElement& te : typed_elements)
             if (te.type->mass_scale) {
                 sim::LegElementContext context(*this, *te.element);
-                s *= context.guarded(*te.type, "mass_scale", [&] { return te.type->mass_scale(context, link); });
+                const double m = context.guarded(*te.type, "mass_scale", [&] { return te.type->mass_scale(context, link); });
+                s.mass *= m;
+                s.inertia *= te.type->inertia_scale
+                                 ? context.guarded(*te.type, "inertia_scale", [&] { return te.type->inertia_scale(context, link); })
+                                 : m;
             }
-        if (!(s > 0.05)) fail("link '" + link + "': its mass errors leave " + std::to_string(s) + " of its mass (at least 5 % must remain)");
+        if (!(s.mass > 0.05)) fail("link '" + link + "': its mass errors leave " + std::to_string(s.mass) + " of its mass (at least 5 % must remain)");
+        if (!(s.inertia > 0.05))
+            fail("link '" + link + "': its inertia errors leave " + std::to_string(s.inertia) + " of its inertia (at least 5 % must remain)");
         return s;
     };
     std::map<std::string, std::vector<const JointDescription*>> children;
@@ -163,11 +171,11 @@ void Leg::Impl::buildBodies() {
             Mat33 I(0);
             for (const auto& [link, X_BL] : members) {
                 const LinkDescription* ld = model.findLink(link);
-                const double s = massScale(link);  // link_mass_error: mass and inertia scaled alike
+                const MassScale s = massScale(link);  // link_mass_error: alike; link_point_mass: the mass alone
                 Vec3 c_B;
-                I += inertiaAboutOrigin(s * ld->inertia, s * ld->mass, X_BL, ld->com, c_B);
-                m += s * ld->mass;
-                mc += s * ld->mass * c_B;
+                I += inertiaAboutOrigin(s.inertia * ld->inertia, s.mass * ld->mass, X_BL, ld->com, c_B);
+                m += s.mass * ld->mass;
+                mc += s.mass * ld->mass * c_B;
             }
             const Vec3 com = mc / m;
             const MassProperties mp(m, com, Inertia(I));
