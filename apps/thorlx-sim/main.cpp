@@ -173,8 +173,9 @@ int main(int argc, char** argv) {
             const std::string prefix = scenarios.size() == 1 ? "" : sc.name + "/";
             thorlx::stageRunOutputs(sc, r, folder, prefix, {"thorlx-sim", "", ""});
             if (!quiet)
-                std::fprintf(stderr, "%s: %zu channels, %ld steps, %.1f ms wall (%.3g x real time), energy error %.2e -> %s\n",
-                             sc.name.c_str(), r.channels.channels.size(), r.steps, r.wall_s * 1e3, r.wall_s / sc.duration,
+                std::fprintf(stderr, "%s: %zu channels, %ld steps, %.1f ms wall (real-time factor %.3g), energy error %.2e -> %s\n",
+                             sc.name.c_str(), r.channels.channels.size(), r.steps, r.wall_s * 1e3,
+                             r.wall_s > 0 ? sc.duration / r.wall_s : 0.0,
                              r.energy_error, (fs::path(folder.folder()) / prefix).c_str());
             runs.emplace_back(std::move(sc), std::move(r));
         }

@@ -59,7 +59,7 @@ json summaryOf(const Scenario& sc, const RunResult& r, const ChannelSet& tibia_i
             {"solver", {{"integrator", sc.solver.integrator}, {"accuracy", sc.solver.accuracy},
                         {"fixed_step_s", sc.solver.fixed_step}}},
             {"wall_s", r.wall_s},
-            {"real_time_factor", r.wall_s / sc.duration},
+            {"real_time_factor", r.wall_s > 0 ? json(sc.duration / r.wall_s) : json(nullptr)},  // simulated over wall time
             {"steps", r.steps},
             {"realizations", r.realizations},
             {"energy_reference_J", r.energy_reference},
