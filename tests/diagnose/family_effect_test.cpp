@@ -89,11 +89,12 @@ const std::vector<FamilyCase>& cases() {
         {"achilles_cell_lowpass",
          siElement("sensor_dynamics", "slow_amp", {{"quantity", "achilles_cable.tension"}}, {{"lag", 0, "s"}, {"time_constant", 1e-3, "s"}}),
          "time_constant", "sensor_lowpass:achilles_cable.tension", {"achilles1", "achilles2"}},
-        // The impactor 0.5 kg heavier than the scenarios say.
+        // The impactor 0.5 kg heavier than the scenarios say, in tests with a 5 and an 8.3 kg
+        // impactor (with one mass, 0.5 kg and 10 % are one effect and either name is right).
         {"heavier_impactor",
          siElement("impactor_deviation", "mass", {}, {{"mass_error", 0.5, "kg"}, {"speed_error", 0, "m/s"},
                                                     {"aim_offset_x", 0, "m"}, {"aim_offset_y", 0, "m"}}),
-         "mass_error", "setup:impactor_mass", {"ball3", "heel1"}},
+         "mass_error", "setup:impactor_mass", {"ball3", "achilles1"}},
     };
     return c;
 }

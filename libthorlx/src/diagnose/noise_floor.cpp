@@ -67,6 +67,62 @@ double NoiseEstimate::sumOfSquares() const {
     return s;
 }
 
+namespace {
+
+// What estimateNoise needs of the filter for one record length, interval and class,
+// computed once (a diagnosis reads every channel of every test at one length): the band
+// of bins read, the filter's power gain at each, its noise gain sum h^2 and the
+// effective sample count.
+struct FilterBand {
+    double lo = 0, hi = 0, h2 = 1, effective_samples = 0;
+    std::size_t k0 = 0;
+    std::vector<double> gain;  // power gain at bins k0, k0 + 1, ...
+};
+
+const FilterBand& filterBand(std::size_t n, double dt, int cfc) {
+    static std::mutex m;
+    static std::map<std::tuple<std::size_t, double, int>, FilterBand> cache;
+    const auto key = std::make_tuple(n, dt, cfc);
+    {
+        std::lock_guard<std::mutex> lock(m);
+        auto it = cache.find(key);
+        if (it != cache.end()) return it->second;
+    }
+    FilterBand b;
+    const double fs = 1 / dt, df = fs / double(n);
+    std::vector<double> h;
+    b.lo = fs / 8;
+    b.hi = fs / 2;
+    b.effective_samples = double(n);
+    if (cfc > 0) {
+        h = impulseResponse(dt, cfc);
+        b.h2 = 0;
+        for (double v : h) b.h2 += v * v;
+        b.lo = 2 * (5.0 / 3.0) * cfc;  // J211: the CFC's -3 dB corner is 5/3 CFC Hz
+        // Upper edge: where the gain has fallen to 1e-8 (beyond, the record's rounding dominates).
+        b.hi = b.lo;
+        while (b.hi + df < fs / 2 && powerGain(h, b.hi, dt) > 1e-8) b.hi += df;
+        // n / sum_k rho_k^2 with rho the filter's normalized autocorrelation
+        double r0 = 0, sum = 0;
+        for (double v : h) r0 += v * v;
+        for (std::size_t k = 0; k < h.size(); ++k) {
+            double rk = 0;
+            for (std::size_t i = 0; i + k < h.size(); ++i) rk += h[i] * h[i + k];
+            const double rho = rk / r0;
+            sum += (k == 0 ? 1 : 2) * rho * rho;
+            if (k > 0 && std::abs(rho) < 1e-6) break;
+        }
+        b.effective_samples = std::min(double(n), double(n) / sum);
+    }
+    b.k0 = std::size_t(std::ceil(b.lo / df));
+    for (std::size_t k = b.k0; double(k) * df <= b.hi && k < n / 2; ++k)
+        b.gain.push_back(cfc > 0 ? powerGain(h, double(k) * df, dt) : 1.0);
+    std::lock_guard<std::mutex> lock(m);
+    return cache.emplace(key, std::move(b)).first->second;
+}
+
+}  // namespace
+
 NoiseEstimate estimateNoise(const std::vector<double>& residual, double dt, int cfc) {
     const std::size_t n = residual.size();
     if (n < 64) throw Error("noise floor: needs at least 64 samples, got " + std::to_string(n));
@@ -88,21 +144,10 @@ NoiseEstimate estimateNoise(const std::vector<double>& residual, double dt, int 
         x[i] = w * (residual[i] - icpt - slope * double(i));
         wsum2 += w * w;
     }
-    const double fs = 1 / dt, df = fs / double(n);
-    std::vector<double> h;
-    double lo = fs / 8, hi = fs / 2, h2 = 1;
-    if (cfc > 0) {
-        h = impulseResponse(dt, cfc);
-        h2 = 0;
-        for (double v : h) h2 += v * v;
-        lo = 2 * (5.0 / 3.0) * cfc;  // J211: the CFC's -3 dB corner is 5/3 CFC Hz
-        // Upper edge: where the gain has fallen to 1e-8 (beyond, the record's rounding dominates).
-        hi = lo;
-        while (hi + df < fs / 2 && powerGain(h, hi, dt) > 1e-8) hi += df;
-    }
+    const FilterBand& band = filterBand(n, dt, cfc);
     std::vector<double> ratio;
-    for (std::size_t k = std::size_t(std::ceil(lo / df)); double(k) * df <= hi && k < n / 2; ++k) {
-        const double f = double(k) * df;
+    for (std::size_t j = 0; j < band.gain.size(); ++j) {
+        const std::size_t k = band.k0 + j;
         std::complex<double> s = 0;
         const std::complex<double> step = std::polar(1.0, -2 * M_PI * double(k) / double(n));
         std::complex<double> z = 1;
@@ -111,33 +156,20 @@ NoiseEstimate estimateNoise(const std::vector<double>& residual, double dt, int 
             z *= step;
         }
         const double p = std::norm(s) / wsum2;  // E[p] = sigma_w^2 G(f) for noise white before the filter
-        const double g = cfc > 0 ? powerGain(h, f, dt) : 1.0;
-        ratio.push_back(p / g);
+        ratio.push_back(p / band.gain[j]);
     }
     if (ratio.size() < 8)
         throw Error("noise floor: the record is too short (" + std::to_string(n) + " samples) to read the noise above " +
-                    std::to_string(int(lo)) + " Hz");
+                    std::to_string(int(band.lo)) + " Hz");
     std::nth_element(ratio.begin(), ratio.begin() + long(ratio.size() / 2), ratio.end());
     const double white_var = ratio[ratio.size() / 2] / std::log(2.0);
     NoiseEstimate e;
     e.white_sigma = std::sqrt(white_var);
-    e.sigma = e.white_sigma * std::sqrt(h2);
-    e.band_low_hz = lo;
-    e.band_high_hz = hi;
+    e.sigma = e.white_sigma * std::sqrt(band.h2);
+    e.band_low_hz = band.lo;
+    e.band_high_hz = band.hi;
     e.bins = int(ratio.size());
-    e.effective_samples = double(n);
-    if (cfc > 0) {  // n / sum_k rho_k^2 with rho the filter's normalized autocorrelation
-        double r0 = 0, sum = 0;
-        for (double v : h) r0 += v * v;
-        for (std::size_t k = 0; k < h.size(); ++k) {
-            double rk = 0;
-            for (std::size_t i = 0; i + k < h.size(); ++i) rk += h[i] * h[i + k];
-            const double rho = rk / r0;
-            sum += (k == 0 ? 1 : 2) * rho * rho;
-            if (k > 0 && std::abs(rho) < 1e-6) break;
-        }
-        e.effective_samples = std::min(double(n), double(n) / sum);
-    }
+    e.effective_samples = band.effective_samples;
     e.variance = processingGain(n, dt, cfc);
     for (double& v : e.variance) v *= white_var;
     return e;
