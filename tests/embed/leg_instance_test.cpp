@@ -256,6 +256,60 @@ TEST(LegInstanceLoads, ToePanForceCompressesTheTibiaAndIsExternalWork) {
     EXPECT_NEAR(leg.getEnergies().external_work, w0, 1e-12 * std::abs(w0));
 }
 
+// A reading effect (an instrument's lag) acts on the embedded leg's channels as on
+// thorlx::simulate's: the recorded Fz is the one without it, 3 samples (0.3 ms) late; every
+// other channel is untouched; the live value holds the last recorded one; without a
+// recording the leg is refused by name.
+TEST(LegInstanceReadings, AnInstrumentLagDelaysTheRecordedChannelAsInSimulate) {
+    ForceElementDescription lag;
+    lag.type = "sensor_dynamics";
+    lag.name = "slow_cell";
+    lag.refs["quantity"] = "lower_load_cell.Fz";
+    for (const auto& [n, v] : {std::pair<const char*, double>{"lag", 3e-4}, {"time_constant", 0}}) {
+        Parameter p;
+        p.name = n;
+        p.value = p.file_value = v;
+        p.unit = p.dimension = "s";
+        p.source = "test";
+        lag.params[n] = p;
+    }
+    auto run = [&](bool with_lag) {
+        LegConfiguration cfg;
+        if (with_lag) cfg.extra_forces = {lag};
+        auto leg = std::make_unique<LegInstance>(leftModel(), cfg, table(), rk3(1e-5));
+        Vec3 ball;
+        leg->setLinkLoad(leg->findSite("ball_of_foot", ball), ball, Vec3(0, 0, -2000));
+        for (int k = 1; k <= 100; ++k) leg->advanceTo(k * 1e-4);
+        return leg;
+    };
+    const auto plain = run(false);
+    const auto lagged = run(true);
+    const std::vector<double>& a = recorded(*plain, "lower_load_cell.Fz");
+    const std::vector<double>& b = recorded(*lagged, "lower_load_cell.Fz");
+    ASSERT_EQ(a.size(), b.size());
+    double peak = 0;
+    for (double v : a) peak = std::max(peak, std::abs(v));
+    ASSERT_GT(peak, 100);
+    for (std::size_t i = 3; i < a.size(); ++i) ASSERT_NEAR(b[i], a[i - 3], 1e-9 * peak) << "sample " << i;
+    for (std::size_t k = 0; k < plain->getChannels().size(); ++k)
+        if (plain->getChannels()[k].quantity != "lower_load_cell.Fz")
+            EXPECT_EQ(plain->getRecordedChannels().channels[k].values, lagged->getRecordedChannels().channels[k].values)
+                << plain->getChannels()[k].quantity;
+    std::vector<double> row(lagged->getChannels().size());
+    lagged->getChannelValues(row.data());
+    for (std::size_t k = 0; k < row.size(); ++k)
+        if (lagged->getChannels()[k].quantity == "lower_load_cell.Fz") EXPECT_EQ(row[k], b.back());
+    LegConfiguration cfg;
+    cfg.extra_forces = {lag};
+    try {
+        LegInstance none(leftModel(), cfg, table(), rk3(1e-5, 0, 0));
+        ADD_FAILURE() << "a reading effect without a recording was accepted";
+    } catch (const EmbedError& e) {
+        EXPECT_EQ(e.kind(), EmbedError::InvalidArgument);
+        EXPECT_NE(std::string(e.what()).find("reading effects"), std::string::npos) << e.what();
+    }
+}
+
 // ---- sub-cycling ---------------------------------------------------------------------------
 
 TEST(LegInstanceSubCycling, LegStepHoldsBetweenBoundariesAndEqualsAHostAtThatStep) {

@@ -8,6 +8,7 @@
 #include "thorlx/forces/host_loads.h"
 #include "thorlx/host_knee_mount.h"
 #include "thorlx/simulation.h"
+#include "sim/reading_filters.h"
 
 namespace thorlx::embed {
 
@@ -77,11 +78,14 @@ struct LegInstance::Impl {
     std::vector<HostLoads::Load> loads;  // one per link
     std::vector<char> load_active;
 
-    // Recording at the output rate.
+    // Recording at the output rate, through the model's reading filters as thorlx::simulate
+    // records (an instrument's lag, a plugin's saturation: sim/reading_filters.h).
     ChannelSet recorded;
     double dt_out = 0;
     long next_sample = 0;
     std::vector<double> row;
+    std::vector<std::string> channel_quantities;
+    sim::ReadingFilters reading;
 
     // Output cache: the knee reaction is computed once per state.
     long version = 0;
@@ -187,6 +191,7 @@ struct LegInstance::Impl {
         const State& s = state();
         system().realize(s, Stage::Acceleration);
         channel_sampler.sample(s, row.data());
+        reading.apply(s.getTime(), row.data());
         for (std::size_t k = 0; k < channels.size(); ++k) {
             if (!std::isfinite(row[k])) {
                 failure = "channel " + channels[k].iso_code + " (" + channels[k].quantity + ") became non-finite at t = " +
@@ -218,6 +223,14 @@ LegInstance::LegInstance(ModelDescription model, LegConfiguration config, const 
             quantities.push_back(c.quantity);
         }
     m.channel_sampler = leg.makeSampler(quantities);
+    m.channel_quantities = quantities;
+    if (options.output_rate > 0) {
+        m.reading = sim::ReadingFilters(leg, quantities, 1.0 / options.output_rate);
+    } else if (!sim::ReadingFilters(leg, quantities, 1e-4).empty()) {
+        throw EmbedError(EmbedError::InvalidArgument,
+                         "LegInstance: the model has reading effects (an instrument's lag or filter: sensor_dynamics, a plugin's "
+                         "reading) that act on the recorded channels at the output rate; set output_rate > 0");
+    }
     m.energy_sampler = leg.makeSampler(
         {"energy.kinetic", "energy.stored", "energy.dissipated", "energy.external_work", "energy.balance_error"});
     m.quantity_names = leg.getQuantityNames();
@@ -336,6 +349,7 @@ void LegInstance::setKneeTarget(double t, const Transform& X_GK, const Vec3& w_G
         m.integ->reinitialize(Stage::Time, false);
         if (at_start) {
             for (Channel& c : m.recorded.channels) c.values.clear();
+            m.reading = sim::ReadingFilters(*m.leg, m.channel_quantities, m.dt_out);  // the record starts again
             m.recordSample(0);
         }
     }
@@ -515,8 +529,13 @@ Energies LegInstance::getEnergies() const {
 const std::vector<ChannelSpec>& LegInstance::getChannels() const { return impl_->channels; }
 
 void LegInstance::getChannelValues(double* row) const {
-    impl_->realize(Stage::Acceleration);
-    impl_->channel_sampler.sample(impl_->state(), row);
+    const Impl& m = *impl_;
+    m.realize(Stage::Acceleration);
+    m.channel_sampler.sample(m.state(), row);
+    // A channel behind an instrument's dynamics reads as the instrument last recorded it
+    // (its filter advances only at the output samples).
+    for (std::size_t k = 0; k < m.channels.size(); ++k)
+        if (m.reading.filters(k) && !m.recorded.channels[k].values.empty()) row[k] = m.recorded.channels[k].values.back();
 }
 
 const ChannelSet& LegInstance::getRecordedChannels() const { return impl_->recorded; }

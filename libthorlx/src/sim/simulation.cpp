@@ -9,6 +9,7 @@
 
 #include "sim/dense_output.h"
 #include "sim/fixed_step_rk3.h"
+#include "sim/reading_filters.h"
 #include "thorlx/error.h"
 #include "thorlx/stream/channel_publisher.h"
 
@@ -104,10 +105,9 @@ RunResult simulate(const Leg& leg, const ChannelTable& table, const RunOptions& 
     auto timeReached = [&] { return rk3 ? rk3->state().getTime() : integ->getTime(); };
 
     // The elements' filters of recorded readings (an instrument's lag and low-pass, a plugin's saturation ...).
-    std::vector<std::vector<std::function<double(double, double)>>> reading_filters(specs.size());
-    for (auto& [quantity, filter] : leg.makeReadingFilters(dt))
-        for (std::size_t k = 0; k < specs.size(); ++k)
-            if (specs[k].quantity == quantity) reading_filters[k].push_back(filter);
+    std::vector<std::string> channel_quantities;
+    for (const ChannelSpec& c : specs) channel_quantities.push_back(c.quantity);
+    sim::ReadingFilters reading_filters(leg, channel_quantities, dt);
     std::vector<double> row(sampled.size());
     double max_balance = 0, max_work = 0;
     sys.realize(integ->getState(), Stage::Velocity);
@@ -127,8 +127,7 @@ RunResult simulate(const Leg& leg, const ChannelTable& table, const RunOptions& 
                      " became non-finite at t = " + std::to_string(t) + " s");
     };
     auto emit = [&](long i, double t) {
-        for (std::size_t k = 0; k < specs.size(); ++k)
-            for (auto& f : reading_filters[k]) row[k] = f(t, row[k]);
+        reading_filters.apply(t, row.data());
         for (std::size_t k = 0; k < specs.size(); ++k) {
             if (!std::isfinite(row[k])) throw nonFinite(k, t);
             res.channels.channels[k].values.push_back(row[k]);

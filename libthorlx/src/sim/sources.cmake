@@ -16,6 +16,7 @@ list(APPEND THORLX_SOURCES
   src/sim/dense_output.cpp
   src/sim/fixed_step_rk3.cpp
   src/sim/sensor_dynamics.cpp
+  src/sim/reading_filters.cpp
   src/sim/synthetic_measurement.cpp
   src/sim/knee_motion_prescription.cpp
   src/sim/host_knee_mount.cpp)

@@ -164,7 +164,10 @@ public:
 
     /// The channels (table rows) this leg writes, in order.
     const std::vector<ChannelSpec>& getChannels() const;
-    /// The channel row at the current time (getChannels().size() values).
+    /// The channel row at the current time (getChannels().size() values). A channel the
+    /// model gives an instrument's dynamics (a reading effect: sensor_dynamics, a
+    /// plugin's reading) holds its last recorded value: the filter advances at the
+    /// output samples, as in thorlx::simulate. The recording needs output_rate > 0 then.
     void getChannelValues(double* row) const;
     /// The rows recorded at the output rate so far (co-simulation mode).
     const ChannelSet& getRecordedChannels() const;
