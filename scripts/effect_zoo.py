@@ -222,6 +222,15 @@ def fixture(axis, k):
             f'  </thorlx:force>\n')
 
 
+def pivot(axis, k):
+    """The example plugin's knee_pivot: the knee clevis turns about Ground `axis` on a torsion
+    spring k (N m/rad), its damping 0.2 of critical for a 0.2 kg m^2 leg about the knee."""
+    return (f'  <thorlx:force type="knee_pivot" name="zoo_pivot" axis="{axis}">\n'
+            f'    <thorlx:param name="stiffness" value="{k}" unit="N*m/rad" source="hidden"/>\n'
+            f'    <thorlx:param name="damping" value="{0.2 * 2 * math.sqrt(k * 0.2):.6g}" unit="N*m*s/rad" source="hidden"/>\n'
+            f'  </thorlx:force>\n')
+
+
 def link_mass(link, factor):
     """The link's mass times factor, its inertia as in the file (a heavier part, same shape):
     the added mass a component of its own in the link's parts list, as a lab would book a
@@ -442,6 +451,10 @@ def cases(rng):
     case("contact_ball_damping", "contact law", ["ball1", "ball2", "ball3"], "contact ball_of_foot_skin", {"damping"},
          None, "contact_damping", model=model_with(edit=param_edit("ball_of_foot_skin", "damping", f"{d:.4g}")),
          note=f"URDF: ball-of-foot skin damping {d:.3f} s/m (0.1 filed)")
+    # The fixture giving in rotation (a clamp the knee clevis turns in), the plugin's knee_pivot.
+    k = math.exp(u(math.log(1e4), math.log(5e4)))
+    case("pivot_y", "fixture", ["ball3", "achilles1", "heel1"], "knee mount (ry)", {"series stiffness"}, 1 / k,
+         "pivot_compliance", model=model_with(pivot("y", k)), note=f"plugin knee_pivot about y, {k / 1e3:.1f} kN m/rad")
     return out
 
 

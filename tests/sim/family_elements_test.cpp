@@ -172,6 +172,30 @@ TEST(FamilyElements, AMountComplianceLetsTheKneeGiveAndStoresEnergy) {
     EXPECT_LT(std::abs(minOf(channelOf(r, "lower_load_cell.Fz"))), std::abs(minOf(channelOf(base, "lower_load_cell.Fz"))));
 }
 
+// The fixture giving in rotation (mount_pivot_compliance, the root a pin about Ground y):
+// the upper cell's moment, which the weld took, now turns the leg, the energy balance
+// closes, and a second fixture at the root is refused.
+TEST(FamilyElements, AMountPivotLetsTheKneeTurnAsThePluginsPivotDoes) {
+    const Scenario sc = bundledScenario("ball3");
+    ForceElementDescription fe = family(families(), "pivot_compliance:knee_mount_ry").adds.front();
+    fe.params.at("compliance").value = 5e-5;  // 20 kN m/rad
+    const RunResult r = runWith(sc, {fe});
+    EXPECT_LT(r.energy_error, 1e-3);
+    const RunResult base = runWith(sc, {});
+    double d = 0, peak = 0;
+    const auto& a = channelOf(r, "upper_load_cell.My");
+    const auto& b = channelOf(base, "upper_load_cell.My");
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        d = std::max(d, std::abs(a[i] - b[i]));
+        peak = std::max(peak, std::abs(b[i]));
+    }
+    EXPECT_GT(d, 1e-3 * peak) << "the knee's moment changed by " << d << " of a peak " << peak;
+    ForceElementDescription x = family(families(), "pivot_compliance:knee_mount_rx").adds.front();
+    x.params.at("compliance").value = 5e-5;
+    EXPECT_NO_THROW(runWith(sc, {x}));
+    EXPECT_THROW(runWith(sc, {fe, x}), Error);  // one fixture at the root
+}
+
 TEST(FamilyElements, CrossTalkAddsTheSourceReading) {
     const Scenario sc = bundledScenario("heel1");
     ForceElementDescription fe = family(families(), "cross_talk:lower_load_cell.My<-Fz").adds.front();

@@ -21,6 +21,10 @@
 // dissipated c (dx/dt)^2. It reports its slide as the quantity
 // "<name>.displacement" (m). k = 0 is the weld, bit for bit.
 //
+// A fifth, knee_pivot, is its rotational twin (ElementType::root_pivot): the clevis turns
+// about a Ground axis through the mount, moment -k q - c dq/dt (q in rad, reported as
+// "<name>.displacement").
+//
 // Built as libthorlx_bushing_damper.so; a model file uses it with
 //   <thorlx:plugin name="bushing" library="thorlx_bushing_damper" source="..."/>
 //   <thorlx:force type="bushing_damper" name="tibia_bushing_damper" joint="tibia_slider">
@@ -106,6 +110,26 @@ THORLX_EFFECT_PLUGIN(registry) {
         return new KneeFixture(c.element().name, c.rootBody(), k, damping, c.options().dissipation);
     };
     registry.add(fixture);
+
+    // A fifth, knee_pivot: the same fixture turning about a Ground axis through the mount
+    // (ElementType::root_pivot): moment -k q - c dq/dt, q in rad; k = 0 is the weld.
+    thorlx::ElementType pivot;
+    pivot.type = "knee_pivot";
+    pivot.description = "a knee fixture that turns: the knee clevis rotates about a Ground axis on a torsion spring-damper";
+    pivot.parameters = {{"stiffness", "N*m/rad"}, {"damping", "N*m*s/rad"}};
+    pivot.attributes = {"axis"};
+    pivot.root_pivot = [](const thorlx::ElementContext& c) -> Vec3 {
+        if (c.parameter("stiffness", 0) == 0) return Vec3(0);  // zero strength: welded
+        const std::string& axis = c.element().ref("axis");
+        if (axis != "x" && axis != "y" && axis != "z") c.fail("attribute 'axis' must be x, y or z, got '" + axis + "'");
+        return axis == "x" ? Vec3(1, 0, 0) : axis == "y" ? Vec3(0, 1, 0) : Vec3(0, 0, 1);
+    };
+    pivot.build = [](const thorlx::ElementBuildContext& c) -> thorlx::ForceElement* {
+        const double k = c.parameter("stiffness", 0), damping = c.parameter("damping", 0);
+        if (k == 0) return nullptr;
+        return new KneeFixture(c.element().name, c.rootBody(), k, damping, c.options().dissipation);
+    };
+    registry.add(pivot);
 
     thorlx::ElementType spring;
     spring.type = "bushing_spring";

@@ -13,6 +13,7 @@
 ///   inertia_scale  its central inertia's factor where it differs from the mass's
 ///   root_axis   a degree of freedom at the root: the knee mount slides along
 ///               this Ground axis instead of being welded (a compliant fixture)
+///   root_pivot  or turns about this Ground axis through the mount's origin
 ///   joint_axis  a rotation of a moving joint's axis in its joint frame (the axis
 ///               as built, a few degrees off its drawing)
 ///   build       the force element, or none (nullptr)
@@ -145,6 +146,11 @@ struct ElementType {
     /// set it, and only while the knee is mounted on Ground; `build` then acts on
     /// rootBody() (a spring, a damper, a stop).
     std::function<SimTK::Vec3(const ElementContext&)> root_axis;
+    /// The rotational twin of root_axis: the knee mount turns about this Ground axis
+    /// through its origin (the knee clevis frame, where the weld was) instead of being
+    /// welded (zero: welded). One root degree of freedom per leg, of either kind, under
+    /// the same rules; `build` then acts on rootBody() (its one coordinate in rad).
+    std::function<SimTK::Vec3(const ElementContext&)> root_pivot;
     /// The rotation of a moving joint's axis, in the joint frame (identity: as drawn);
     /// rotations of several elements compose, in model-file order.
     std::function<SimTK::Rotation(const ElementContext&, const JointDescription& joint)> joint_axis;

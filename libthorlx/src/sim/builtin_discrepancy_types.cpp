@@ -139,6 +139,33 @@ ElementType mountCompliance() {
     return t;
 }
 
+// A knee fixture that gives in rotation: the knee clevis turns about one Ground axis
+// through the mount's origin on a torsion spring, moment -q / compliance - c dq/dt with
+// c = damping_time / compliance (a Kelvin-Voigt element: the damping as the time its
+// spring needs to relax, rather than a ratio of an inertia the fixture does not know).
+ElementType mountPivotCompliance() {
+    ElementType t;
+    t.type = "mount_pivot_compliance";
+    t.description = "a knee fixture compliant in rotation: the knee turns about one Ground axis through the mount on a "
+                    "torsion spring-damper";
+    t.parameters = {{"compliance", "rad/(N*m)"}, {"damping_time", "s"}};
+    t.attributes = {"axis"};
+    t.root_pivot = [](const ElementContext& c) -> Vec3 {
+        if (c.parameter("compliance", 0, 1) == 0) return Vec3(0);  // zero strength: the weld
+        const std::string& axis = c.element().ref("axis");
+        if (axis != "x" && axis != "y" && axis != "z")
+            c.fail("attribute 'axis' must be x, y or z (the Ground axis the fixture turns about), got '" + axis + "'");
+        return axis == "x" ? Vec3(1, 0, 0) : axis == "y" ? Vec3(0, 1, 0) : Vec3(0, 0, 1);
+    };
+    t.build = [](const ElementBuildContext& c) -> ForceElement* {
+        const double compliance = c.parameter("compliance", 0, 1), tau = c.parameter("damping_time", 0, 0.1);
+        if (compliance == 0) return nullptr;
+        JointSpring::Parameters p{1 / compliance, tau / compliance};
+        return new JointSpring(c.element().name, c.rootBody(), p, c.options());
+    };
+    return t;
+}
+
 ElementType linkMassError() {
     ElementType t;
     t.type = "link_mass_error";
@@ -337,6 +364,7 @@ void addDiscrepancyTypes(ElementTypeRegistry& registry) {
     registry.add(sensorDynamics());
     registry.add(softStopDeviation());
     registry.add(mountCompliance());
+    registry.add(mountPivotCompliance());
     registry.add(linkMassError());
     registry.add(linkPointMass());
     registry.add(contactDeviation());

@@ -88,9 +88,10 @@ const ElementTypeRegistry& load(const fs::path& file, const std::string& where) 
         throw Error(where + "'" + file.string() + "' failed to register its effects: " + e.what());
     }
     for (const ElementType& t : p->registry.types()) {
-        if (!t.build && !t.reading && !t.sensor_law && !t.set_up && !t.mass_scale && !t.root_axis && !t.joint_axis)
+        if (!t.build && !t.reading && !t.sensor_law && !t.set_up && !t.mass_scale && !t.root_axis && !t.root_pivot &&
+            !t.joint_axis)
             throw Error(where + "effect type '" + t.type +
-                        "' sets none of the hooks (build, reading, sensor_law, set_up, mass_scale, root_axis, joint_axis)");
+                        "' sets none of the hooks (build, reading, sensor_law, set_up, mass_scale, root_axis, root_pivot, joint_axis)");
         if (t.inertia_scale && !t.mass_scale)
             throw Error(where + "effect type '" + t.type + "' sets inertia_scale without mass_scale (it is used only beside it)");
     }

@@ -93,21 +93,26 @@ void Leg::Impl::buildBodies() {
     // A degree of freedom at the root (an element type's root_axis, e.g. a
     // compliant knee fixture): the knee slides along that Ground axis instead of
     // the weld. One per leg, and only while the knee is mounted on Ground.
+    // (root_pivot: the knee turns about that axis through the mount's origin instead.)
     const ForceElementDescription* root_dof = nullptr;
     UnitVec3 root_axis(1, 0, 0);
-    for (const TypedElement& te : typed_elements) {
-        if (!te.type->root_axis) continue;
-        sim::LegElementContext context(*this, *te.element);
-        const Vec3 axis = context.guarded(*te.type, "root_axis", [&] { return te.type->root_axis(context); });
-        if (axis.norm() == 0) continue;  // zero strength: the weld
-        if (!std::isfinite(axis.norm())) context.fail("its root axis is not finite");
-        if (root_dof)
-            context.fail("a second degree of freedom at the root (the first is " + root_dof->where() + "): the knee has one fixture");
-        if (config.knee_motion || config.host_knee_mount)
-            context.fail("a degree of freedom at the root needs the knee mounted on Ground; this test moves the knee (knee motion or a host's mount)");
-        root_axis = UnitVec3(axis);
-        root_dof = te.element;
-    }
+    bool root_turns = false;
+    for (const TypedElement& te : typed_elements)
+        for (const bool pivot : {false, true}) {
+            const auto& hook = pivot ? te.type->root_pivot : te.type->root_axis;
+            if (!hook) continue;
+            sim::LegElementContext context(*this, *te.element);
+            const Vec3 axis = context.guarded(*te.type, pivot ? "root_pivot" : "root_axis", [&] { return hook(context); });
+            if (axis.norm() == 0) continue;  // zero strength: the weld
+            if (!std::isfinite(axis.norm())) context.fail("its root axis is not finite");
+            if (root_dof)
+                context.fail("a second degree of freedom at the root (the first is " + root_dof->where() + "): the knee has one fixture");
+            if (config.knee_motion || config.host_knee_mount)
+                context.fail("a degree of freedom at the root needs the knee mounted on Ground; this test moves the knee (knee motion or a host's mount)");
+            root_axis = UnitVec3(axis);
+            root_turns = pivot;
+            root_dof = te.element;
+        }
     // A moving joint's axis as built: its elements' joint_axis rotations (none: as drawn, bit for bit).
     for (JointDescription& j : model.joints) {
         if (j.type == JointType::Fixed) continue;
@@ -195,6 +200,13 @@ void Leg::Impl::buildBodies() {
                 // The knee rides a prescribed translation (no rotation), e.g. a sled.
                 MobilizedBody::Translation mb(matter.updGround(), Transform(), body, Transform());
                 Motion::Custom(mb, new KneeMotionPrescription(*config.knee_motion));
+                index = mb.getMobilizedBodyIndex();
+                knee_mount = index;
+            } else if (!parent && root_dof && root_turns) {
+                // A rotational degree of freedom at the root: the knee turns about one
+                // Ground axis through the mount's origin.
+                const Rotation R_GZ(root_axis, ZAxis);  // Pin turns about Z
+                MobilizedBody::Pin mb(matter.updGround(), Transform(R_GZ), body, Transform(R_GZ));
                 index = mb.getMobilizedBodyIndex();
                 knee_mount = index;
             } else if (!parent && root_dof) {
