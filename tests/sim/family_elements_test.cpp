@@ -4,6 +4,7 @@
 // by name.
 
 #include <cmath>
+#include <tuple>
 
 #include <gtest/gtest.h>
 
@@ -175,10 +176,26 @@ TEST(FamilyElements, AMountComplianceLetsTheKneeGiveAndStoresEnergy) {
 // The fixture giving in rotation (mount_pivot_compliance, the root a pin about Ground y):
 // the upper cell's moment, which the weld took, now turns the leg, the energy balance
 // closes, and a second fixture at the root is refused.
-TEST(FamilyElements, AMountPivotLetsTheKneeTurnAsThePluginsPivotDoes) {
+static ForceElementDescription pivotAbout(const std::string& axis, double compliance) {
+    ForceElementDescription fe;
+    fe.type = "mount_pivot_compliance";
+    fe.name = "pivot_" + axis;
+    fe.refs["axis"] = axis;
+    for (const auto& [n, v, u] : {std::tuple<const char*, double, const char*>{"compliance", compliance, "rad/(N*m)"},
+                                  {"damping_ratio", 0.2, "1"}}) {
+        Parameter p;
+        p.name = n;
+        p.value = p.file_value = v;
+        p.unit = p.dimension = u;
+        p.source = "test";
+        fe.params[n] = p;
+    }
+    return fe;
+}
+
+TEST(FamilyElements, AMountPivotLetsTheKneeTurnAndKeepsTheBalance) {
     const Scenario sc = bundledScenario("ball3");
-    ForceElementDescription fe = family(families(), "pivot_compliance:knee_mount_ry").adds.front();
-    fe.params.at("compliance").value = 5e-5;  // 20 kN m/rad
+    ForceElementDescription fe = pivotAbout("y", 5e-5);  // 20 kN m/rad
     const RunResult r = runWith(sc, {fe});
     EXPECT_LT(r.energy_error, 1e-3);
     const RunResult base = runWith(sc, {});
@@ -190,8 +207,7 @@ TEST(FamilyElements, AMountPivotLetsTheKneeTurnAsThePluginsPivotDoes) {
         peak = std::max(peak, std::abs(b[i]));
     }
     EXPECT_GT(d, 1e-3 * peak) << "the knee's moment changed by " << d << " of a peak " << peak;
-    ForceElementDescription x = family(families(), "pivot_compliance:knee_mount_rx").adds.front();
-    x.params.at("compliance").value = 5e-5;
+    const ForceElementDescription x = pivotAbout("x", 5e-5);
     EXPECT_NO_THROW(runWith(sc, {x}));
     EXPECT_THROW(runWith(sc, {fe, x}), Error);  // one fixture at the root
 }

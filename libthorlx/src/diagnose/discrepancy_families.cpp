@@ -114,20 +114,13 @@ std::vector<CandidateEffect> discrepancyFamilies(const ModelDescription& model,
             // at 2e-6 m/N with the leg's 4.3 kg): a response far from linear.
             out.back().scan = {3e-7, 1e-6, 3e-6};
         }
-    // The same fixture giving in rotation about each Ground axis through the mount (a
-    // clamp that lets the knee clevis turn): a torsion spring, its damping time held at
-    // 0.2 ms. The probe, 1e-6 rad/(N m), is 1 MN m/rad; the leg's inertia about the knee
-    // (some 0.2 kg m^2) rings near 25 Hz at 1e-4: scanned.
-    if (o.knee_mount_welded)
-        for (const char* axis : {"x", "y", "z"}) {
-            const std::string a(axis);
-            add("pivot_compliance", "knee_mount_r" + a,
-                "a knee fixture that turns about Ground " + a + " (a torsion spring-damper in series with the mount)",
-                element("mount_pivot_compliance", "family_knee_mount_r" + a, {{"axis", a}},
-                        {siParameter("compliance", 0, "rad/(N*m)"), siParameter("damping_time", 2e-4, "s")}),
-                "compliance", 1e-6, 0, 1e-3, "series stiffness", "knee mount (r" + a + ")");
-            out.back().scan = {1e-5, 3e-5, 1e-4, 3e-4};
-        }
+    // (The same fixture giving in rotation, mount_pivot_compliance, is no family yet: its
+    // probe's linear read-out has the wrong sign at twice the probe (FamilySigns), and in
+    // the zoo's pivot_y (4,193 times the floor) every scanned compliance from 1e-5 to 3e-4
+    // rad/(N m) left 37 to 184 times the base residual, the truth's 2.5e-5 among them: the
+    // base fit had taken up the fixture's give in the tibia spring (+50 %) and the heel
+    // pad (-40 %), and a scan at the base's fitted values adds the give twice. A scan that
+    // refits the base at each strength would see it. docs/diagnose_zoo.md, pivot_y.)
 
     // Ankle stops: free play, a shift of the curve, each side's scale.
     for (const ForceElementDescription& fe : model.forces) {

@@ -5,6 +5,7 @@
 // reading), each at its stage of building the leg.
 
 #include <cmath>
+#include <map>
 #include <memory>
 #include <string>
 
@@ -139,28 +140,60 @@ ElementType mountCompliance() {
     return t;
 }
 
+// The leg's moment of inertia about a Ground axis through the knee mount (the root
+// link's origin), the links at q = 0 as the model file draws them: what a rotational
+// fixture's damping ratio is a ratio of.
+double inertiaAboutMount(const ModelDescription& m, const Vec3& axis) {
+    std::map<std::string, Transform> X;  // link frame in the root link's frame
+    for (const LinkDescription& l : m.links) {
+        bool child = false;
+        for (const JointDescription& j : m.joints) child = child || j.child == l.name;
+        if (!child) X[l.name] = Transform();
+    }
+    for (bool grew = true; grew;) {
+        grew = false;
+        for (const JointDescription& j : m.joints)
+            if (X.count(j.parent) && !X.count(j.child)) {
+                X[j.child] = X[j.parent] * j.X_PJ;
+                grew = true;
+            }
+    }
+    double I = 0;
+    for (const LinkDescription& l : m.links) {
+        if (!X.count(l.name) || !(l.mass > 0)) continue;
+        const Transform& T = X[l.name];
+        const Vec3 r = T * l.com;
+        const Mat33 Ic = T.R().asMat33() * l.inertia * ~T.R().asMat33();
+        I += ~axis * (Ic * axis) + l.mass * (r.normSqr() - square(~axis * r));
+    }
+    return I;
+}
+
 // A knee fixture that gives in rotation: the knee clevis turns about one Ground axis
-// through the mount's origin on a torsion spring, moment -q / compliance - c dq/dt with
-// c = damping_time / compliance (a Kelvin-Voigt element: the damping as the time its
-// spring needs to relax, rather than a ratio of an inertia the fixture does not know).
+// through the mount's origin on a torsion spring, moment -q / compliance - c dq/dt, the
+// damping a ratio of the critical for the leg's inertia about that axis (as drawn).
 ElementType mountPivotCompliance() {
     ElementType t;
     t.type = "mount_pivot_compliance";
     t.description = "a knee fixture compliant in rotation: the knee turns about one Ground axis through the mount on a "
                     "torsion spring-damper";
-    t.parameters = {{"compliance", "rad/(N*m)"}, {"damping_time", "s"}};
+    t.parameters = {{"compliance", "rad/(N*m)"}, {"damping_ratio", "1"}};
     t.attributes = {"axis"};
-    t.root_pivot = [](const ElementContext& c) -> Vec3 {
-        if (c.parameter("compliance", 0, 1) == 0) return Vec3(0);  // zero strength: the weld
+    auto axisOf = [](const ElementContext& c) -> Vec3 {
         const std::string& axis = c.element().ref("axis");
         if (axis != "x" && axis != "y" && axis != "z")
             c.fail("attribute 'axis' must be x, y or z (the Ground axis the fixture turns about), got '" + axis + "'");
         return axis == "x" ? Vec3(1, 0, 0) : axis == "y" ? Vec3(0, 1, 0) : Vec3(0, 0, 1);
     };
-    t.build = [](const ElementBuildContext& c) -> ForceElement* {
-        const double compliance = c.parameter("compliance", 0, 1), tau = c.parameter("damping_time", 0, 0.1);
+    t.root_pivot = [axisOf](const ElementContext& c) -> Vec3 {
+        if (c.parameter("compliance", 0, 1) == 0) return Vec3(0);  // zero strength: the weld
+        return axisOf(c);
+    };
+    t.build = [axisOf](const ElementBuildContext& c) -> ForceElement* {
+        const double compliance = c.parameter("compliance", 0, 1), zeta = c.parameter("damping_ratio", 0, 10);
         if (compliance == 0) return nullptr;
-        JointSpring::Parameters p{1 / compliance, tau / compliance};
+        const double k = 1 / compliance, I = inertiaAboutMount(c.model(), axisOf(c));
+        JointSpring::Parameters p{k, 2 * zeta * std::sqrt(k * I)};
         return new JointSpring(c.element().name, c.rootBody(), p, c.options());
     };
     return t;
