@@ -183,6 +183,10 @@ int runTool(const std::string& tool, const std::function<int(bool& inputs_read)>
     } catch (const std::exception& e) {
         std::cerr << tool << ": " << e.what() << "\n";
         return inputs_read ? kFailed : kBadInput;
+    } catch (...) {  // a plugin may throw anything: still one line and the exit scheme, never an abort
+        std::cerr << tool << ": an exception that is not a std::exception escaped (thrown by an effect plugin?); "
+                             "nothing was written as complete\n";
+        return kFailed;
     }
 }
 

@@ -33,4 +33,13 @@ void parallelFor(int threads, std::size_t n, const std::function<void(std::size_
         if (e) std::rethrow_exception(e);
 }
 
+namespace {
+std::atomic<bool> g_interrupt{false};
+static_assert(std::atomic<bool>::is_always_lock_free, "requestInterrupt must be async-signal-safe");
+}  // namespace
+
+void requestInterrupt() noexcept { g_interrupt.store(true, std::memory_order_relaxed); }
+void clearInterrupt() noexcept { g_interrupt.store(false, std::memory_order_relaxed); }
+bool interruptRequested() noexcept { return g_interrupt.load(std::memory_order_relaxed); }
+
 }  // namespace thorlx

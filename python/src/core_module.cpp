@@ -9,6 +9,8 @@
 #include <pybind11/stl.h>
 
 #include <algorithm>
+#include <csignal>
+#include <optional>
 #include <cstring>
 #include <map>
 #include <memory>
@@ -19,6 +21,7 @@
 #include "thorlx/calibrate/calibrator.h"
 #include "thorlx/calibrate/crash_test_residual.h"
 #include "thorlx/calibrate/measured_crash_test.h"
+#include "thorlx/calibrate/model_file_writer.h"
 #include "thorlx/channel_table.h"
 #include "thorlx/compare/crash_test_comparison.h"
 #include "thorlx/compare/html_report.h"
@@ -30,6 +33,7 @@
 #include "thorlx/diagnose/diagnosis.h"
 #include "thorlx/error.h"
 #include "thorlx/model_description.h"
+#include "thorlx/parallel.h"
 #include "thorlx/run_outputs.h"
 #include "thorlx/scenario.h"
 #include "thorlx/simulation.h"
@@ -72,6 +76,48 @@ thorlx::Scenario prepared(const std::string& scenario_path, const std::string& m
 
 // With @p out given, a completed run's files are written there as thorlx-sim writes
 // them (run_outputs.h), naming @p origin's scenario and model rather than the temporary copies.
+
+// Ctrl-C while C++ works with the GIL released: Python's own handler would run only when the
+// call returns (16 s into a calibration). For the call's length, on Python's main thread,
+// SIGINT asks libthorlx to stop (thorlx::requestInterrupt: every run ends at its next step);
+// the call then raises KeyboardInterrupt (raiseIfInterrupted, and the translator below for
+// the error the stopped work throws). Members: the handler first, the GIL released last.
+class Interruptible {
+public:
+    Interruptible() : main_(onMainThread()) {
+        thorlx::clearInterrupt();
+        if (!main_) return;
+        struct sigaction sa {};
+        sa.sa_handler = [](int) { thorlx::requestInterrupt(); };
+        sigemptyset(&sa.sa_mask);
+        installed_ = sigaction(SIGINT, &sa, &old_) == 0;
+        release_.emplace();
+    }
+    ~Interruptible() {
+        release_.reset();
+        if (installed_) sigaction(SIGINT, &old_, nullptr);
+    }
+    Interruptible(const Interruptible&) = delete;
+    Interruptible& operator=(const Interruptible&) = delete;
+
+private:
+    static bool onMainThread() {
+        const py::module_ threading = py::module_::import("threading");
+        return threading.attr("current_thread")().is(threading.attr("main_thread")());
+    }
+    bool main_ = false, installed_ = false;
+    struct sigaction old_ {};
+    std::optional<py::gil_scoped_release> release_;
+};
+
+// After an Interruptible block (GIL held): Ctrl-C came, so the result is not one.
+void raiseIfInterrupted() {
+    if (!thorlx::interruptRequested()) return;
+    thorlx::clearInterrupt();
+    PyErr_SetString(PyExc_KeyboardInterrupt, "interrupted: the C++ work stopped at its next step");
+    throw py::error_already_set();
+}
+
 py::dict runScenario(const std::string& scenario_path, const std::string& model_path,
                      const std::map<std::string, double>& parameters, const std::string& out,
                      const std::string& scenario_origin, const std::string& model_origin) {
@@ -79,7 +125,7 @@ py::dict runScenario(const std::string& scenario_path, const std::string& model_
     thorlx::ChannelSet ti;
     std::string name, ti_note;
     {
-        py::gil_scoped_release release;  // nothing below touches Python
+        Interruptible released;  // nothing below touches Python
         const thorlx::Scenario sc = prepared(scenario_path, model_path, parameters);
         name = sc.name;
         r = thorlx::runScenario(sc, channelTable());
@@ -88,6 +134,7 @@ py::dict runScenario(const std::string& scenario_path, const std::string& model_
                              : thorlx::writeRunOutputs(sc, r, out, {"thorlx.run (Python)", scenario_origin, model_origin});
         if (r.completed && ti.channels.empty()) thorlx::compare::runTibiaIndex(r.channels, ti_note);  // the reason, if any
     }
+    raiseIfInterrupted();
     const std::size_t n_ch = r.channels.channels.size(), n = r.channels.sampleCount();
     std::vector<double> block(n_ch * n);  // C order: one row a channel
     py::list codes, names, units;
@@ -131,7 +178,7 @@ py::dict compareWithMeasurement(const std::string& scenario_path, const std::str
                                 const std::string& report_path) {
     thorlx::compare::Comparison c;
     {
-        py::gil_scoped_release release;
+        Interruptible released;
         const thorlx::Scenario sc = prepared(scenario_path, model_path, parameters);
         const thorlx::RunResult r = thorlx::runScenario(sc, channelTable());
         if (!r.completed) throw thorlx::Error("scenario '" + sc.name + "': the run failed: " + r.failure);
@@ -140,6 +187,7 @@ py::dict compareWithMeasurement(const std::string& scenario_path, const std::str
         thorlx::compare::computeTotals(c);
         if (!report_path.empty()) thorlx::compare::writeHtmlReport(c, report_path);
     }
+    raiseIfInterrupted();
     const thorlx::compare::CrashTestComparison& t = c.tests.front();
     py::list channels, criteria;
     for (const auto& ch : t.channels)
@@ -171,7 +219,7 @@ py::dict calibrateModel(const std::string& model_path, const std::vector<std::st
                         const std::vector<std::string>& paths, const std::string& scenario_dir, int max_iterations) {
     thorlx::calibrate::CalibrationResult r;
     {
-        py::gil_scoped_release release;
+        Interruptible released;
         const thorlx::ModelDescription model = thorlx::readModelFile(model_path);
         const auto params = thorlx::calibrate::makeParameters(model, paths, {});
         std::vector<std::unique_ptr<thorlx::calibrate::CrashTestResidual>> tests;
@@ -185,6 +233,7 @@ py::dict calibrateModel(const std::string& model_path, const std::vector<std::st
         if (max_iterations > 0) o.max_iterations = max_iterations;
         r = thorlx::calibrate::fitParameters(params, blocks, o);
     }
+    raiseIfInterrupted();
     return py::dict(py::arg("parameters") = parameterResults(r.params), py::arg("cost_before") = r.cost_before,
                     py::arg("cost_after") = r.cost_after, py::arg("converged") = r.converged,
                     py::arg("failure") = r.failure, py::arg("termination") = r.termination,
@@ -197,7 +246,7 @@ py::dict diagnoseModel(const std::string& model_path, const std::vector<std::str
                        std::vector<std::string> base, const std::string& scenario_dir, int max_effects, bool families) {
     thorlx::diagnose::Diagnosis d;
     {
-        py::gil_scoped_release release;
+        Interruptible released;
         const thorlx::ModelDescription model = thorlx::readModelFile(model_path);
         const auto tests = thorlx::calibrate::readMeasuredCrashTests(
             measurement_dirs, scenario_dir.empty() ? thorlx::dataRoot() + "/data/scenarios" : scenario_dir, model_path);
@@ -208,6 +257,7 @@ py::dict diagnoseModel(const std::string& model_path, const std::vector<std::str
         o.fit.max_iterations = 15;  // as thorlx-diagnose
         d = thorlx::diagnose::diagnose(model, tests, thorlx::diagnose::catalogueFor(model), channelTable(), o);
     }
+    raiseIfInterrupted();
     py::list steps, rounds;
     for (const auto& s : d.steps)
         steps.append(py::dict(py::arg("label") = s.label, py::arg("cost") = s.cost, py::arg("iso18571") = s.iso_total,
@@ -234,6 +284,15 @@ PYBIND11_MODULE(_core, m) {
     m.doc() = "libthorlx's C++ core (see the thorlx package)";
     // thorlx.Error, a RuntimeError: the library's bad-input and failure messages.
     py::register_exception<thorlx::Error>(m, "Error", PyExc_RuntimeError);
+    py::register_exception_translator([](std::exception_ptr p) {  // tried before the one above
+        try {
+            if (p) std::rethrow_exception(p);
+        } catch (const thorlx::Error& e) {
+            if (!thorlx::interruptRequested()) throw;
+            thorlx::clearInterrupt();
+            PyErr_SetString(PyExc_KeyboardInterrupt, (std::string("interrupted: ") + e.what()).c_str());
+        }
+    });
     m.def("run_scenario", &runScenario, py::arg("scenario_path"), py::arg("model_path") = "",
           py::arg("parameters") = std::map<std::string, double>{}, py::arg("out") = "",
           py::arg("scenario_origin") = "", py::arg("model_origin") = "",
@@ -249,6 +308,14 @@ PYBIND11_MODULE(_core, m) {
     m.def("diagnose", &diagnoseModel, py::arg("model_path"), py::arg("measurement_dirs"),
           py::arg("base") = std::vector<std::string>{}, py::arg("scenario_dir") = "", py::arg("max_effects") = 3,
           py::arg("families") = true, "Which physical effect the model is missing, as thorlx-diagnose finds it.");
+    m.def("write_model_with", [](const std::string& in_path, const std::map<std::string, double>& values,
+                                 const std::string& out_path, const std::string& source) {
+        std::map<std::string, thorlx::calibrate::ParameterUpdate> updates;
+        for (const auto& [path, v] : values) updates[path] = {v, source};
+        py::gil_scoped_release release;
+        thorlx::calibrate::writeModelFileWithUpdates(in_path, updates, out_path);
+    }, py::arg("in_path"), py::arg("values"), py::arg("out_path"), py::arg("source"),
+          "Writes a copy of the model file with these parameters (paths to SI values) changed, their source set.");
     m.def("find_scenario_file", &thorlx::findScenarioFile, py::arg("name_or_path"),
           "The scenario file a path or a bundled scenario name (\"ball1\") stands for.");
     m.def("model_parameters", [](const std::string& model_path) {

@@ -7,13 +7,15 @@ docs/compare.md); a set's scenario is the bundled one of the same name unless
 """
 from __future__ import annotations
 
+import contextlib
 import os
-from typing import Sequence
+import tempfile
+from typing import Iterator, Sequence
 
 import numpy as np
 
 from . import _core
-from .descriptions import RunRequest
+from .descriptions import Model, RunRequest
 from .run import materialized, named_as_given
 
 
@@ -32,8 +34,40 @@ def compare(request: RunRequest | str, measurement_dir: str, report: str = "") -
     return c
 
 
-def _model_path(model) -> str:
-    return os.path.abspath(model if isinstance(model, str) else model.path)
+@contextlib.contextmanager
+def _model_file(model) -> Iterator[str]:
+    """``model`` (a path or a ``Model``) as a file the library reads: a ``Model``'s text as it
+    is in Python and its parameter overrides written into a copy (values and sources only, in
+    the file's own units), so a fit or a diagnosis starts where a run of that ``Model`` does."""
+    if isinstance(model, (str, os.PathLike)):
+        yield os.path.abspath(model)
+        return
+    if not isinstance(model, Model):
+        raise _core.Error(f"model: expected a model file path or a thorlx.Model, got {type(model).__name__}")
+    with tempfile.TemporaryDirectory(prefix="thorlx-model-") as tmp:
+        path = model.file_in(tmp)
+        try:
+            if model.parameters:
+                out = os.path.join(tmp, "overridden_" + (os.path.basename(model.path) or "model.urdf"))
+                _core.write_model_with(path, dict(model.parameters), out, "override (thorlx.Model)")
+                path = out
+            yield path
+        except _core.Error as e:
+            raise _core.Error(str(e).replace(path, model.origin())) from None
+
+
+def _names(value, what: str) -> list[str]:
+    """A list of strings from a list, a tuple or one string (one name, not its letters)."""
+    if isinstance(value, str):
+        return [value]
+    try:
+        items = list(value)
+    except TypeError:
+        raise _core.Error(f"{what}: expected a list of strings, got {type(value).__name__}") from None
+    for v in items:
+        if not isinstance(v, (str, os.PathLike)):
+            raise _core.Error(f"{what}: expected strings, got {v!r} ({type(v).__name__})")
+    return [os.fspath(v) for v in items]
 
 
 def calibrate(model, measurement_dirs: Sequence[str], parameters: Sequence[str], scenario_dir: str = "",
@@ -41,13 +75,17 @@ def calibrate(model, measurement_dirs: Sequence[str], parameters: Sequence[str],
     """Fits ``parameters`` (model-file paths) of the model file to the measured tests: each
     fitted value with its standard error and identifiability, the cost before and after, and
     ``failure`` (empty unless the fit failed: then its values are not a result)."""
-    return _core.calibrate(_model_path(model), [os.path.abspath(d) for d in measurement_dirs], list(parameters),
-                           os.path.abspath(scenario_dir) if scenario_dir else "", max_iterations)
+    dirs = [os.path.abspath(d) for d in _names(measurement_dirs, "measurement_dirs")]
+    with _model_file(model) as path:
+        return _core.calibrate(path, dirs, _names(parameters, "parameters"),
+                               os.path.abspath(scenario_dir) if scenario_dir else "", int(max_iterations))
 
 
 def diagnose(model, measurement_dirs: Sequence[str], base: Sequence[str] = (), scenario_dir: str = "",
              max_effects: int = 3, families: bool = True) -> dict:
     """Which physical effect the model lacks: ``accepted`` effects in order, the ``steps`` (cost,
     ISO total, wall time), every round's candidates, and what ``remains``."""
-    return _core.diagnose(_model_path(model), [os.path.abspath(d) for d in measurement_dirs], list(base),
-                          os.path.abspath(scenario_dir) if scenario_dir else "", max_effects, families)
+    dirs = [os.path.abspath(d) for d in _names(measurement_dirs, "measurement_dirs")]
+    with _model_file(model) as path:
+        return _core.diagnose(path, dirs, _names(base, "base"), os.path.abspath(scenario_dir) if scenario_dir else "",
+                              int(max_effects), bool(families))

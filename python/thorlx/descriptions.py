@@ -18,6 +18,8 @@ import copy
 import dataclasses
 import hashlib
 import json
+import math
+import numbers
 import os
 import re
 from typing import Any, Mapping
@@ -30,6 +32,10 @@ def _frozen_items(d: Mapping[str, float]) -> tuple[tuple[str, float], ...]:
     for k, v in sorted(d.items()):
         if not isinstance(k, str) or not k:
             raise _core.Error(f"parameter path {k!r}: expected a non-empty string")
+        if isinstance(v, bool) or not isinstance(v, numbers.Real):
+            raise _core.Error(f"parameter {k}: expected a number (SI), got {v!r} ({type(v).__name__})")
+        if not math.isfinite(float(v)):
+            raise _core.Error(f"parameter {k}: expected a finite number (SI), got {float(v)}")
         out.append((k, float(v)))
     return tuple(out)
 

@@ -161,6 +161,54 @@ def test_calibrate_returns_the_fit_as_data():
         thorlx.calibrate(os.path.join(SOURCE, "models", "thorlx_left.urdf"), [os.path.join(MEAS, "ball1")], ["nope.k"])
 
 
+def test_calibrate_starts_from_the_model_it_is_given():
+    # A Model's overrides and its text as changed in Python, not the file's values (issue 26).
+    m = thorlx.Model.from_file(os.path.join(SOURCE, "models", "thorlx_left.urdf"))
+    start = 1.15 * m.parameters_in_file()["heel_pad.stiffness"]["value"]
+    f = thorlx.calibrate(m.with_parameters({"heel_pad.stiffness": np.float64(start)}), os.path.join(MEAS, "heel1"),
+                         "heel_pad.stiffness", max_iterations=1)
+    (p,) = f["parameters"]
+    assert p["start"] == pytest.approx(start, rel=1e-9)
+    assert 'name="stiffness" value="9.24e5" unit="N/m^1.5"' in m.text
+    changed = thorlx.Model(text=m.text.replace('name="stiffness" value="9.24e5"', 'name="stiffness" value="8e5"'),
+                           path=m.path)
+    g = thorlx.calibrate(changed, [os.path.join(MEAS, "heel1")], ["heel_pad.stiffness"], max_iterations=1)
+    assert g["parameters"][0]["start"] == pytest.approx(8e5, rel=1e-12)
+    with pytest.raises(thorlx.Error, match="nope.k"):
+        thorlx.calibrate(m.with_parameters({"nope.k": 1.0}), [os.path.join(MEAS, "heel1")], ["heel_pad.stiffness"])
+    with pytest.raises(thorlx.Error, match="heel_pad.stiffness: expected a finite number"):
+        m.with_parameters({"heel_pad.stiffness": float("nan")})
+    with pytest.raises(thorlx.Error, match="expected a number"):
+        m.with_parameters({"heel_pad.stiffness": "2e5"})
+    with pytest.raises(thorlx.Error, match="parameters: expected strings"):
+        thorlx.calibrate(m, [os.path.join(MEAS, "heel1")], [3])
+
+
+def test_ctrl_c_stops_a_calibration_in_cpp_and_raises_keyboard_interrupt():
+    # Issue 26: Ctrl-C was ignored until the C++ call returned (16 s into a calibration).
+    import signal
+    import threading
+    import time
+    sent = []
+
+    def press():
+        time.sleep(1.0)
+        sent.append(time.perf_counter())
+        os.kill(os.getpid(), signal.SIGINT)
+
+    threading.Thread(target=press, daemon=True).start()
+    with pytest.raises(KeyboardInterrupt):
+        thorlx.calibrate(os.path.join(SOURCE, "models", "thorlx_left.urdf"),
+                         [os.path.join(MEAS, m) for m in ("ball1", "ball3", "heel1", "heel2", "achilles1")],
+                         ["heel_pad.stiffness", "ankle_dorsi_soft_stop.moment_scale", "achilles_cable.damping"],
+                         max_iterations=50)
+    latency = time.perf_counter() - sent[0]
+    print(f"Ctrl-C to KeyboardInterrupt: {latency:.2f} s")
+    assert latency < 10  # the whole fit takes far longer; it stopped at the next steps
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler  # Python's handler is back
+    assert thorlx.run("ball1").values.size > 0  # and the next call runs as before
+
+
 def test_diagnose_finds_the_hysteresis_the_bundled_data_hide():
     # The bundled measurements hide 150 N of Achilles hysteresis (data/measurements/README.md).
     d = thorlx.diagnose(os.path.join(SOURCE, "models", "thorlx_left.urdf"),

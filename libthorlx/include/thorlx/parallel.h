@@ -17,4 +17,14 @@ namespace thorlx {
 /// Throws thorlx::Error unless 1 <= threads <= 256.
 void parallelFor(int threads, std::size_t n, const std::function<void(std::size_t)>& job);
 
+/// A process-wide request to stop long work, for a host whose own signal handling keeps
+/// Ctrl-C from reaching it (Python, whose handler runs only between its own bytecodes):
+/// every simulation then ends at its next integrator step with the failure
+/// "interrupted", so a calibration or diagnosis around it returns within about one step
+/// of every thread's run. requestInterrupt is async-signal-safe (a lock-free store).
+/// The request holds until clearInterrupt.
+void requestInterrupt() noexcept;
+void clearInterrupt() noexcept;
+bool interruptRequested() noexcept;
+
 }  // namespace thorlx

@@ -11,6 +11,7 @@
 #include <ceres/ceres.h>
 
 #include "thorlx/error.h"
+#include "thorlx/parallel.h"
 
 namespace thorlx::calibrate {
 
@@ -93,7 +94,7 @@ public:
             for (std::size_t i = 0; i < v.size(); ++i) v[i] = ((*x_)[i] - (*shift_)[i]) * (*params_)[i].scale;
             o_.progress(s.iteration, s.cost, el, v);
         }
-        if (o_.stop && o_.stop->load()) {
+        if ((o_.stop && o_.stop->load()) || interruptRequested()) {
             *stopped_ = true;
             return ceres::SOLVER_TERMINATE_SUCCESSFULLY;  // keeps the parameters reached so far
         }

@@ -86,6 +86,8 @@ const ElementTypeRegistry& load(const fs::path& file, const std::string& where) 
         reg(p->registry);
     } catch (const std::exception& e) {
         throw Error(where + "'" + file.string() + "' failed to register its effects: " + e.what());
+    } catch (...) {
+        throw Error(where + "'" + file.string() + "' threw something that is not a std::exception while registering its effects");
     }
     for (const ElementType& t : p->registry.types()) {
         if (!t.build && !t.reading && !t.sensor_law && !t.set_up && !t.mass_scale && !t.root_axis && !t.root_pivot &&

@@ -27,6 +27,9 @@ public:
             throw;
         } catch (const std::exception& e) {
             fail("the element type '" + type.type + "' failed in its " + hook + " hook: " + e.what());
+        } catch (...) {
+            fail("the element type '" + type.type + "' threw something that is not a std::exception in its " + hook +
+                 " hook");
         }
     }
 

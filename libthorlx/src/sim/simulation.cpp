@@ -11,6 +11,7 @@
 #include "sim/fixed_step_rk3.h"
 #include "sim/reading_filters.h"
 #include "thorlx/error.h"
+#include "thorlx/parallel.h"
 #include "thorlx/stream/channel_publisher.h"
 
 namespace thorlx {
@@ -158,6 +159,7 @@ RunResult simulate(const Leg& leg, const ChannelTable& table, const RunOptions& 
         using std::runtime_error::runtime_error;
     };
     auto checkBudget = [&] {
+        if (interruptRequested()) throw BudgetExceeded("interrupted at t = " + std::to_string(timeReached()) + " s");
         const long steps = stepsTaken();
         if (o.solver.max_steps > 0 && steps > o.solver.max_steps)
             throw BudgetExceeded("the run took more than solver.max_steps = " + std::to_string(o.solver.max_steps) +
@@ -269,6 +271,9 @@ RunResult simulate(const Leg& leg, const ChannelTable& table, const RunOptions& 
         res.failure = std::string("integration failed (") + o.solver.integrator + ", accuracy " +
                       std::to_string(o.solver.accuracy) + "): " + e.what() +
                       " -- a stiff contact with loose accuracy does this: tighten solver.accuracy or set a fixed step";
+    } catch (...) {
+        res.failure = "integration failed: a force element threw something that is not a std::exception "
+                      "(an effect plugin's element?)";
     }
     res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
     res.steps = stepsTaken();
