@@ -274,6 +274,21 @@ TEST(FamilyElements, BadEntriesAreRefusedByName) {
     ct.refs["source"] = "lower_load_cell.My";
     ct.params.at("coefficient").value = 0.01;
     expectError(ct, "cannot pick itself up");
+    // A sensor entry's unit is that of its quantity: an offset on a force in N*m or mm is
+    // not taken as N; a moment's pick-up of a force is a length, not a ratio.
+    for (const char* dim : {"N*m", "m"}) {
+        ForceElementDescription off = family(fs, "sensor_offset:lower_load_cell.Fz").adds.front();
+        off.params.at("offset").value = 10;
+        off.params.at("offset").dimension = dim;
+        off.params.at("offset").unit = std::string(dim) == "m" ? "mm" : dim;
+        expectError(off, "is not a unit of N");
+    }
+    ForceElementDescription lever = family(fs, "cross_talk:lower_load_cell.My<-Fz").adds.front();
+    EXPECT_EQ(lever.params.at("coefficient").dimension, "m");
+    lever.params.at("coefficient").value = 0.01;
+    lever.params.at("coefficient").dimension = "1";
+    lever.params.at("coefficient").unit = "1";
+    expectError(lever, "is not a unit of m");
     ForceElementDescription lag = family(fs, "sensor_lag:lower_load_cell").adds.front();
     lag.refs["quantity"] = "lower_cell";
     lag.params.at("lag").value = 1e-4;

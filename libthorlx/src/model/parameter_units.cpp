@@ -29,7 +29,7 @@ const std::vector<Row>& table() {
         {"N*s/m", 1.0, "N*s/m"}, {"N*s/mm", 1e3, "N*s/m"},
         {"s/m", 1.0, "s/m"},
         {"m/s", 1.0, "m/s"}, {"mm/s", 1e-3, "m/s"},
-        {"m/s^2", 1.0, "m/s^2"}, {"g0", 9.80665, "m/s^2"},
+        {"m/s^2", 1.0, "m/s^2"}, {"m/s**2", 1.0, "m/s^2"}, {"g0", 9.80665, "m/s^2"},
         {"rad/s", 1.0, "rad/s"}, {"deg/s", kDeg, "rad/s"},
         {"N*m/rad", 1.0, "N*m/rad"}, {"N*m/deg", 1.0 / kDeg, "N*m/rad"},
         {"N*m*s/rad", 1.0, "N*m*s/rad"}, {"N*m*s/deg", 1.0 / kDeg, "N*m*s/rad"},

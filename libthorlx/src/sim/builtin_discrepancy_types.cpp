@@ -23,10 +23,47 @@ using namespace SimTK;
 
 namespace {
 
-/// A parameter whose unit is that of the quantity it acts on: any dimension, as written.
-ElementParameterSpec asWritten(const ElementContext& c, const std::string& name) {
+/// The SI dimension (as model files write it) of a leg quantity, read from its name:
+/// load-cell Fx..Mz, accelerometer Ax..Az, joint angles, rates and displacements, the
+/// impactor's readings, moments, forces, cable stretch and energies; "" where the name
+/// does not say (an element's own quantity of another kind).
+std::string quantityDimension(const std::string& q) {
+    if (q.rfind("energy.", 0) == 0) return "J";
+    const std::string leaf = q.substr(q.rfind('.') + 1);
+    if (leaf.size() == 2 && leaf[1] >= 'x' && leaf[1] <= 'z') {
+        if (leaf[0] == 'F') return "N";
+        if (leaf[0] == 'M') return "N*m";
+        if (leaf[0] == 'A') return "m/s^2";
+    }
+    static const std::map<std::string, std::string> by_leaf = {
+        {"angle", "rad"}, {"angular_velocity", "rad/s"}, {"displacement", "m"}, {"velocity", "m/s"},
+        {"acceleration", "m/s^2"}, {"moment", "N*m"}, {"moment_from_lower_load_cell", "N*m"}, {"force", "N"},
+        {"tension", "N"}, {"stretch", "m"}, {"stretch_rate", "m/s"}};
+    auto it = by_leaf.find(leaf);
+    return it == by_leaf.end() ? "" : it->second;
+}
+
+std::string refOf(const ElementContext& c, const std::string& attribute) {
+    auto it = c.element().refs.find(attribute);
+    return it == c.element().refs.end() ? "" : it->second;
+}
+
+/// A parameter in the unit of the quantity it acts on (@p dimension); where that is not
+/// known from the quantity's name, any dimension, as written.
+ElementParameterSpec inQuantityUnit(const ElementContext& c, const std::string& name, const std::string& dimension) {
+    if (!dimension.empty()) return {name, dimension};
     auto it = c.element().params.find(name);
     return {name, it != c.element().params.end() ? it->second.dimension : "1"};
+}
+
+/// The dimension of a reading's pick-up of another: quantity's unit per source's unit
+/// ("" where one is unknown or the ratio is not one a model file writes).
+std::string perDimension(const std::string& x, const std::string& y) {
+    if (x.empty() || y.empty()) return "";
+    if (x == y) return "1";
+    if (x == "N*m" && y == "N") return "m";
+    if (x == "N" && y == "N*m") return "1/m";
+    return "";
 }
 
 ElementType sensorCalibration() {
@@ -35,7 +72,7 @@ ElementType sensorCalibration() {
     t.description = "an instrument's offset and gain error: reading = (1 + gain_error) x + offset";
     t.attributes = {"quantity"};
     t.parameters_of = [](const ElementContext& c) -> std::vector<ElementParameterSpec> {
-        return {asWritten(c, "offset"), {"gain_error", "1"}};
+        return {inQuantityUnit(c, "offset", quantityDimension(refOf(c, "quantity"))), {"gain_error", "1"}};
     };
     t.sensor_law = [](const ElementContext& c) {
         SensorLaw law;
@@ -57,7 +94,9 @@ ElementType sensorCrossTalk() {
     t.description = "part of another reading of the same transducer picked up: reading = x + coefficient y";
     t.attributes = {"quantity", "source"};
     t.parameters_of = [](const ElementContext& c) -> std::vector<ElementParameterSpec> {
-        return {asWritten(c, "coefficient")};
+        // A reading that picks itself up is refused by its law, by that name, not by its unit.
+        const std::string q = refOf(c, "quantity"), src = refOf(c, "source");
+        return {inQuantityUnit(c, "coefficient", q == src ? "" : perDimension(quantityDimension(q), quantityDimension(src)))};
     };
     t.sensor_law = [](const ElementContext& c) {
         if (c.element().ref("quantity") == c.element().ref("source"))
