@@ -79,6 +79,7 @@ from __future__ import annotations
 
 import argparse
 import contextlib
+import fcntl
 import difflib
 import importlib.util
 import itertools
@@ -102,6 +103,10 @@ JOURNAL = "journal.jsonl"
 RESULTS_CSV = "results.csv"
 RESULTS_PARQUET = "results.parquet"
 RUNS = "runs"  # channels=True: a folder per ok run
+# A design larger than this is a typo more often than a study (a million runs of 25 ms are
+# about 7 core-hours); it would also be built in memory before the first run.
+MAX_POINTS = 1_000_000
+LOCK = ".sweep.lock"  # held while a sweep writes the folder
 
 # The table's fixed columns; every other column is a factor (it has a prefix) or a criterion.
 _FIXED = ("run_key", "status", "error", "wall_s")
@@ -167,6 +172,8 @@ def latin_hypercube(bounds: Mapping[str, Sequence[float]], n: int, seed: int) ->
     names, lo, hi = _bounds(bounds)
     if int(n) < 1:
         raise ValueError(f"latin_hypercube: n = {n}; at least 1 point")
+    if int(n) > MAX_POINTS:
+        raise ValueError(f"latin_hypercube: n = {n}; at most {MAX_POINTS} points in one design")
     u = qmc.LatinHypercube(d=len(names), rng=int(seed)).random(int(n))
     return _points(names, qmc.scale(u, lo, hi))
 
@@ -185,6 +192,8 @@ def sobol(bounds: Mapping[str, Sequence[float]], n: int, seed: int) -> list[dict
     from scipy.stats import qmc
 
     names, lo, hi = _bounds(bounds)
+    if int(n) > MAX_POINTS:
+        raise ValueError(f"sobol: n = {n}; at most {MAX_POINTS} points in one design")
     if not is_power_of_two(n):
         raise ValueError(f"sobol: n = {n} is not a power of 2; Sobol' points are balanced only at "
                          f"n = 2^m (e.g. {_near_powers(n)}); use latin_hypercube for any n")
@@ -301,7 +310,10 @@ def read_journal(path: str) -> dict[str, dict]:
             try:
                 row = json.loads(line)
                 key = row["run_key"]
-            except (json.JSONDecodeError, KeyError, TypeError):
+                if not (isinstance(key, str) and isinstance(row.get("status"), str)
+                        and isinstance(row.get("criteria", {}), dict) and isinstance(row.get("factors", {}), dict)):
+                    raise TypeError("not a journal row")
+            except (json.JSONDecodeError, KeyError, TypeError, AttributeError):
                 print(f"sweep: {path}:{lineno}: not a journal row, skipped", file=sys.stderr)
                 continue
             if rows.get(key, {}).get("status") == "ok" and row.get("status") != "ok":
@@ -315,20 +327,28 @@ def _read_results_csv(path: str) -> dict[str, dict]:
     rows: dict[str, dict] = {}
     if not os.path.exists(path):
         return rows
-    df = pd.read_csv(path)
+    try:
+        df = pd.read_csv(path)
+    except (pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError, ValueError) as e:
+        print(f"sweep: {path}: not a results table ({type(e).__name__}: {e}); its rows are not reused",
+              file=sys.stderr)
+        return rows
     if "run_key" not in df.columns or "status" not in df.columns:
         return rows
     factors = [c for c in df.columns if str(c).startswith((PARAM, SCENARIO))]
     criteria = [c for c in df.columns if c not in _FIXED and c not in factors]
-    for rec in df.to_dict("records"):
+    for line, rec in enumerate(df.to_dict("records"), 2):
         if rec["status"] != "ok":
             continue
-        rows[str(rec["run_key"])] = {
-            "run_key": str(rec["run_key"]), "status": "ok", "error": "",
-            "factors": {c: rec[c] for c in factors if pd.notna(rec[c])},
-            "criteria": {c: float(rec[c]) for c in criteria},
-            "wall_s": float(rec.get("wall_s", float("nan"))),
-        }
+        try:
+            rows[str(rec["run_key"])] = {
+                "run_key": str(rec["run_key"]), "status": "ok", "error": "",
+                "factors": {c: float(rec[c]) for c in factors if pd.notna(rec[c])},
+                "criteria": {c: float(rec[c]) for c in criteria},
+                "wall_s": float(rec.get("wall_s", float("nan"))),
+            }
+        except (TypeError, ValueError):
+            print(f"sweep: {path}:{line}: a value is not a number; the row is not reused", file=sys.stderr)
     return rows
 
 
@@ -368,6 +388,7 @@ def _atomic(path: str, write: Callable[[str], None]) -> None:
     os.close(fd)
     try:
         write(tmp)
+        os.chmod(tmp, 0o666 & ~_umask())  # mkstemp makes it 0600: the table is the user's, as any file they write
         os.replace(tmp, path)
     except BaseException:
         with contextlib.suppress(OSError):
@@ -408,6 +429,35 @@ def _client(scheduler, n_workers: int, threads_per_worker: int, dashboard: bool)
             yield client
 
 
+def _umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
+
+
+@contextlib.contextmanager
+def _folder_lock(out: str) -> Iterator[None]:
+    """One sweep at a time writes a folder: a second one would interleave the journal and
+    replace the other's table with its own."""
+    path = os.path.join(out, LOCK)
+    with open(path, "a", encoding="utf-8") as f:
+        try:
+            fcntl.flock(f, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except OSError:
+            raise RuntimeError(f"sweep: another sweep is writing to {out} (it holds {path}); wait for it to "
+                               "finish or give another folder (reuse_from= takes its runs)") from None
+        try:
+            yield
+        finally:
+            fcntl.flock(f, fcntl.LOCK_UN)
+
+
+def _whole(name: str, value, low: int) -> int:
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < low:
+        raise ValueError(f"sweep: {name} = {value!r}; expected a whole number >= {low}")
+    return int(value)
+
+
 def _failed_row(run_key: str, point: dict, error: str) -> dict:
     return {"run_key": run_key, "status": "failed", "error": error, "factors": dict(point),
             "criteria": {}, "wall_s": float("nan"), "finished": time.time()}
@@ -437,11 +487,25 @@ def sweep(base, design: Iterable[Mapping[str, float]], out, *, scheduler=None, n
     """
     if dashboard and importlib.util.find_spec("bokeh") is None:
         raise ValueError(f"dashboard: {_NEEDS_BOKEH}")
+    n_workers = _whole("n_workers", n_workers, 1)
+    threads_per_worker = _whole("threads_per_worker", threads_per_worker, 1)
+    retries = _whole("retries", retries, 0)
+    progress_every = _whole("progress_every", progress_every, 0)
+    if isinstance(reuse_from, (str, bytes, os.PathLike)):
+        reuse_from = [reuse_from]  # one folder, not its characters
     if hasattr(design, "to_dict"):  # a DataFrame of design points
         design = design.to_dict("records")
     design = [dict(p) for p in design]
     out = os.path.abspath(os.fspath(out))
     os.makedirs(out, exist_ok=True)
+    with _folder_lock(out):
+        return _sweep_locked(base, design, out, scheduler=scheduler, n_workers=n_workers,
+                             threads_per_worker=threads_per_worker, retries=retries, progress_every=progress_every,
+                             channels=channels, dashboard=dashboard, runner=runner, reuse_from=reuse_from)
+
+
+def _sweep_locked(base, design, out, *, scheduler, n_workers, threads_per_worker, retries, progress_every,
+                  channels, dashboard, runner, reuse_from) -> pd.DataFrame:
     runs_dir = os.path.join(out, RUNS) if channels else None
     if runs_dir:
         os.makedirs(runs_dir, exist_ok=True)
@@ -594,6 +658,9 @@ def _design_from_args(args) -> tuple[list[dict[str, float]], str]:
         bounds[name] = (lohi[0], lohi[1])
     if n < 1:
         raise UsageError(option, f"N = {n}; at least 1 run")
+    if n > MAX_POINTS:
+        raise UsageError(option, f"N = {n}; at most {MAX_POINTS} runs in one design (split a larger study into "
+                                 "sweeps into one folder, one after the other, or reuse_from)")
     if option == "--sobol" and not is_power_of_two(n):
         raise UsageError("--sobol", f"N = {n} is not a power of 2; Sobol' points are balanced only at "
                                     f"N = 2^m (e.g. {_near_powers(n)}); --lhs takes any N")
@@ -692,13 +759,29 @@ def main(argv: Sequence[str] | None = None) -> int:
         except (RuntimeError, ValueError) as e:
             raise UsageError(design_option, str(e)) from None
         _check_parameter_paths(base, [("--set", fixed), (design_option, design[0])])
+        out = os.path.abspath(args.out)
+        try:
+            os.makedirs(out, exist_ok=True)
+        except OSError as e:
+            raise UsageError("--out", f"{args.out}: cannot create the folder ({e.strerror})") from None
+        if not os.access(out, os.W_OK | os.X_OK):
+            raise UsageError("--out", f"{args.out}: the folder is not writable")
     except UsageError as e:
         print(f"thorlx-sweep: {e}", file=sys.stderr)
         return 2
 
-    df = sweep(base, design, args.out, scheduler=args.scheduler, n_workers=args.workers,
-               retries=args.retries, progress_every=args.progress_every, channels=args.channels,
-               dashboard=args.dashboard)
+    try:
+        df = sweep(base, design, args.out, scheduler=args.scheduler, n_workers=args.workers,
+                   retries=args.retries, progress_every=args.progress_every, channels=args.channels,
+                   dashboard=args.dashboard)
+    except KeyboardInterrupt:
+        print(f"thorlx-sweep: interrupted; {os.path.join(os.path.abspath(args.out), RESULTS_CSV)} holds the runs "
+              "that finished (run the same command again to go on)", file=sys.stderr)
+        return 130
+    except Exception as e:  # noqa: BLE001 - the tool's boundary: one line, not a traceback
+        where = f" (scheduler {args.scheduler})" if args.scheduler and isinstance(e, (OSError, TimeoutError)) else ""
+        print(f"thorlx-sweep: {type(e).__name__}{where}: {e}", file=sys.stderr)
+        return 1
     n_failed = int((df["status"] != "ok").sum())
     print(f"{len(df)} runs: {len(df) - n_failed} ok, {n_failed} failed; table: "
           f"{os.path.join(os.path.abspath(args.out), RESULTS_CSV)}")

@@ -16,6 +16,7 @@ import hashlib
 import json
 import math
 import os
+import re
 import signal
 import threading
 import time
@@ -279,6 +280,56 @@ def test_resume_survives_a_cut_journal_line(base, tmp_path, cluster):
         f.write('{"run_key": "abc", "stat')  # a kill in the middle of a write
     df = sw.sweep(base, design, out, scheduler=cluster.scheduler_address, runner=fake_runner)
     assert len(calls(base.calls_dir)) == 2 and (df["status"] == "ok").all()
+
+
+def test_a_corrupt_journal_or_table_is_skipped_by_name_not_fatal(base, tmp_path, cluster, capsys):
+    out = tmp_path / "out"
+    out.mkdir()
+    (out / "journal.jsonl").write_text('[1, 2]\n{"run_key": ["x"], "status": "ok"}\n'
+                                       '{"run_key": "k", "status": "ok", "criteria": [3]}\n')
+    (out / "results.csv").write_bytes(b"run_key,status\n\xff\xfe\x00garbage,\"unclosed\n")
+    design = [{"param:x": 1.0}, {"param:x": 2.0}]
+    df = sw.sweep(base, design, out, scheduler=cluster.scheduler_address, runner=fake_runner)
+    assert (df["status"] == "ok").all() and len(calls(base.calls_dir)) == 2
+    err = capsys.readouterr().err
+    assert "journal.jsonl:1: not a journal row" in err and "journal.jsonl:3: not a journal row" in err
+    assert "results.csv: not a results table" in err
+
+
+def test_the_table_is_written_with_the_users_umask(base, tmp_path, cluster):
+    old = os.umask(0o027)
+    try:
+        sw.sweep(base, [{"param:x": 1.0}], tmp_path / "out", scheduler=cluster.scheduler_address, runner=fake_runner)
+    finally:
+        os.umask(old)
+    assert (os.stat(tmp_path / "out" / "results.csv").st_mode & 0o777) == 0o640
+
+
+def test_a_second_sweep_into_a_busy_folder_is_refused(base, tmp_path):
+    import fcntl
+    out = tmp_path / "out"
+    out.mkdir()
+    with open(out / ".sweep.lock", "a") as held:
+        fcntl.flock(held, fcntl.LOCK_EX | fcntl.LOCK_NB)  # as a running sweep holds it
+        with pytest.raises(RuntimeError, match="another sweep is writing to"):
+            sw.sweep(base, [{"param:x": 1.0}], out, runner=fake_runner)
+    assert calls(base.calls_dir) == [] and not (out / "results.csv").exists()
+
+
+@pytest.mark.parametrize("kwargs, says", [
+    ({"n_workers": 0}, "n_workers = 0"), ({"n_workers": 1.5}, "n_workers = 1.5"),
+    ({"threads_per_worker": "2"}, "threads_per_worker = '2'"), ({"retries": -1}, "retries = -1"),
+])
+def test_sweep_arguments_are_checked_before_anything_starts(base, tmp_path, kwargs, says):
+    with pytest.raises(ValueError, match=re.escape(says)):
+        sw.sweep(base, [{"param:x": 1.0}], tmp_path / "out", runner=fake_runner, **kwargs)
+    assert calls(base.calls_dir) == []
+
+
+def test_a_design_too_large_to_be_meant_is_refused():
+    with pytest.raises(ValueError, match="at most 1000000 points"):
+        sw.latin_hypercube({"param:x": (0, 1)}, 10**9, seed=1)
+    assert sw.main(["ball1", "--out", "o", "--lhs", str(10**9), "--bounds", "param:x=0:1"]) == 2
 
 
 def test_bad_factor_stops_before_any_run(base, tmp_path):
