@@ -263,6 +263,10 @@ void printSummary(const cmp::Comparison& c) {
         for (const auto& [why, codes] : groups)
             std::printf("  (%s: not rated, %s: %s)\n", t.test.c_str(), why.c_str(), codes.c_str());
     }
+    // What the data brought with them (data_quality.h), one line a channel with a finding.
+    for (const auto& t : c.tests)
+        for (const auto& q : t.data_quality)
+            for (const auto& f : q.findings) std::printf("  (%s, data quality, %s: %s)\n", t.test.c_str(), q.code.c_str(), f.c_str());
 }
 
 // The run folders of --runs: RUNDIR itself if it is one, else its subfolders

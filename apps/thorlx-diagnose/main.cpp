@@ -184,7 +184,7 @@ int main(int argc, char** argv) {
         json noise = json::array();
         for (const auto& n : d.noise)
             noise.push_back({{"test", n.test}, {"channel", n.channel}, {"sigma", n.sigma}, {"samples", n.samples},
-                             {"band_hz", {n.band_low_hz, n.band_high_hz}}});
+                             {"band_hz", {n.band_low_hz, n.band_high_hz}}, {"method", n.method}});
         compare::writeComparisonJson(d.report, folder.stage("comparison.json"));
         compare::HtmlReportOptions ro;
         ro.title = "libthorlx diagnosis: the error step by step";

@@ -279,6 +279,45 @@ TEST(CrashTestResidual, ThePreparedResidualIsExactlyThatOfAFullComparison) {
     }
 }
 
+// The same for a set as labs may hand it over: recorded at 1 kHz (the simulation read at the
+// lab's instants) with 20 ms before time zero and an offset the lab's zeroing removes (the
+// simulation referenced to rest).
+TEST(CrashTestResidual, ThePreparedResidualIsExactlyThatOfAFullComparisonForA1kHzSetWithAPreEvent) {
+    const std::string src = THORLX_SOURCE_DIR;
+    const ModelDescription m = readModelFile(src + "/models/thorlx_left.urdf");
+    const ChannelTable table = readChannelTable(src + "/data/channels/thorlx_channels.csv");
+    compare::MeasurementSet ms = compare::readMeasurementSet(src + "/data/measurements/heel1");
+    for (compare::MeasuredChannel& mc : ms.channels) {
+        std::vector<double> t, x;
+        for (int i = -20; i < 0; ++i) {
+            t.push_back(mc.time.front() + 1e-3 * i);
+            x.push_back(mc.channel.values.front() + 30);
+        }
+        for (std::size_t i = 0; i < mc.time.size(); i += 10) {
+            t.push_back(mc.time[i]);
+            x.push_back(mc.channel.values[i] + 30);
+        }
+        mc.time = t;
+        mc.channel.values = x;
+    }
+    const std::vector<std::string> names = {"heel_pad.stiffness", "ankle_dorsi_soft_stop.moment_scale"};
+    const calibrate::CrashTestResidual tr(m, readScenarioFile(src + "/data/scenarios/heel1.json"), ms,
+                                          makeParameters(m, names), table);
+    bool coarse = false, referenced = false;
+    for (const auto& c : tr.baseline().channels) {
+        coarse = coarse || (c.lab.n > 0 && c.lab.dt > 9e-4);
+        referenced = referenced || c.sim_referenced;
+    }
+    EXPECT_TRUE(coarse);
+    EXPECT_TRUE(referenced);
+    const std::vector<double> at = {1.3 * m.parameterByPath("heel_pad.stiffness").value,
+                                    0.8 * m.parameterByPath("ankle_dorsi_soft_stop.moment_scale").value};
+    std::vector<double> prepared(tr.size()), full(tr.size());
+    ASSERT_TRUE(tr.evaluate(at, prepared.data()));
+    ASSERT_TRUE(tr.evaluateByFullComparison(at, full.data()));
+    EXPECT_EQ(prepared, full);
+}
+
 namespace {
 // A toy block that records every point it is evaluated at.
 class RecordingBlock : public ToyBlock {

@@ -64,6 +64,21 @@ TEST(MeasurementSet, ReadsIsoMmeInTheFolder) {
     EXPECT_HAS(c.file, "Channel");
 }
 
+TEST(MeasurementSet, ReadsTheDeclaredDataStatusOfEachChannel) {
+    TempDir d;
+    io::writeIsoMme(measuredSet(), (d / "heel9").string());
+    const fs::path f = d / "heel9" / "Channel" / "heel9.002";
+    std::string text = readText(f);
+    const std::string from = "Data status                 :ok";
+    ASSERT_NE(text.find(from), std::string::npos);
+    text.replace(text.find(from), from.size(), "Data status                 :defect");
+    writeText(f, text);
+    const MeasurementSet m = readMeasurementSet((d / "heel9").string());
+    ASSERT_EQ(m.channels.size(), 2u);
+    EXPECT_EQ(m.channels[0].data_status, "ok");
+    EXPECT_EQ(m.channels[1].data_status, "defect");
+}
+
 TEST(MeasurementSet, ReadsIsoMmeInAnIsoMmeSubfolderAndPrefersItToCsv) {
     TempDir d;
     io::writeIsoMme(measuredSet(), (d / "run" / "iso-mme").string());

@@ -10,6 +10,7 @@
 #include "thorlx/compare/crash_test_comparison.h"
 #include "thorlx/compare/processing.h"
 #include "thorlx/compare/time_zero.h"
+#include "thorlx/compare/totals.h"
 #include "thorlx/signal/cfc_filter.h"
 
 using namespace thorlx;
@@ -292,4 +293,149 @@ TEST(Processing, AFlatMeasuredChannelIsListedAsUnratedNotDropped) {
     ASSERT_EQ(tc.unrated_channels.size(), 1u);
     EXPECT_HAS(tc.unrated_channels[0], "11TIBILELOTHFOY0");
     EXPECT_HAS(tc.unrated_channels[0], "constant");
+}
+
+// ------------------------------------------------------------------ data quality (data_quality.h)
+
+TEST(DataQuality, ASingleBadSampleIsReplacedAndListedAndMovesNothing) {
+    auto imp = [](double t) { return pulse(t); };
+    auto force = [](double t) { return 3 * pulse(t - 0.002); };
+    MeasuredChannel mi = measured("D0IMPA000000ACX0", "m/s**2", 0, 1e-4, 1200, imp);
+    MeasuredChannel mf = measured("11TIBILELOTHFOZ0", "N", 0, 1e-4, 1200, force);
+    mi.channel.values[50] = -1e5;  // 5 ms, before the onset: 100 times the peak
+    mf.channel.values[600] += 4e4;  // 60 ms, on the curve
+    Channel si = channel("D0IMPA000000ACX0", "m/s**2", 1200, 0, 1e-4, imp, 0);
+    Channel sf = channel("11TIBILELOTHFOZ0", "N", 1200, 0, 1e-4, force, 0);
+    CompareOptions o;
+    o.cfc = 0;
+    const CrashTestComparison tc =
+        compareCrashTest(set({mi, mf}), simulation({si, sf}, {"impactor.acceleration", "lower_load_cell.Fz"}), o);
+    EXPECT_NEAR(tc.time_shift, 0.0, 2e-6);  // the glitch did not become time zero
+    ASSERT_EQ(tc.data_quality.size(), 2u);
+    ASSERT_EQ(tc.data_quality[0].spike_times.size(), 1u);
+    EXPECT_NEAR(tc.data_quality[0].spike_times[0], 0.005, 1e-12);
+    ASSERT_EQ(tc.data_quality[1].spike_times.size(), 1u);
+    EXPECT_NEAR(tc.data_quality[1].spike_times[0], 0.060, 1e-12);
+    EXPECT_HAS(tc.data_quality[1].findings.at(0), "60 ms");
+    for (const ChannelComparison& c : tc.channels) EXPECT_GT(c.iso.overall, 0.99) << c.iso_code;
+}
+
+TEST(DataQuality, SmoothNoisyAndQuantizedRecordsHaveNoSpikes) {
+    // A crash pulse with 900 and 2300 Hz content at 10 kHz, and a record quantized to 5 N steps.
+    MeasuredChannel noisy = measured("11TIBILELOTHFOZ0", "N", 0, 1e-4, 1200, raw);
+    std::vector<double> x;
+    EXPECT_TRUE(assessChannel(noisy, x).spike_times.empty());
+    MeasuredChannel steps = measured("11TIBILELOTHFOZ0", "N", 0, 1e-4, 1200,
+                                     [](double t) { return 5 * std::round((0.2 * pulse(t) + 3 * std::sin(400 * t)) / 5); });
+    const ChannelQuality q = assessChannel(steps, x);
+    EXPECT_TRUE(q.spike_times.empty());
+    EXPECT_EQ(x, steps.channel.values);  // nothing changed
+    EXPECT_TRUE(q.findings.empty());
+}
+
+TEST(DataQuality, ARecordFlatAtItsLargestMagnitudeIsReportedAsClipped) {
+    MeasuredChannel m = measured("11TIBILELOTHFOZ0", "N", 0, 1e-4, 1200, [](double t) { return std::min(pulse(t), 700.0); });
+    std::vector<double> x;
+    const ChannelQuality q = assessChannel(m, x);
+    EXPECT_GE(q.clipped_samples, kClipRun);
+    EXPECT_DOUBLE_EQ(q.clip_level, 700.0);
+    ASSERT_EQ(q.findings.size(), 1u);
+    EXPECT_HAS(q.findings[0], "clipped");
+    EXPECT_EQ(x, m.channel.values);  // reported, not repaired
+}
+
+TEST(DataQuality, AChannelTheLabDeclaredDefectIsListedUnratedAndOutOfTheTotals) {
+    MeasuredChannel f = measured("11TIBILELOTHFOZ0", "N", 0, 1e-4, 1200, [](double t) { return pulse(t); });
+    MeasuredChannel bad = measured("11TIBILELOTHFOX0", "N", 0, 1e-4, 1200, [](double t) { return 0.3 * pulse(t); });
+    bad.data_status = "DEFECT";
+    Channel s1 = channel("11TIBILELOTHFOZ0", "N", 1200, 0, 1e-4, [](double t) { return pulse(t); }, 0);
+    Channel s2 = channel("11TIBILELOTHFOX0", "N", 1200, 0, 1e-4, [](double t) { return -0.3 * pulse(t); }, 0);
+    CompareOptions o;
+    o.t0 = 0;
+    const CrashTestComparison tc = compareCrashTest(set({f, bad}), simulation({s1, s2}, {"a", "b"}), o);
+    ASSERT_EQ(tc.channels.size(), 1u);
+    EXPECT_EQ(tc.channels[0].iso_code, "11TIBILELOTHFOZ0");
+    ASSERT_EQ(tc.unrated_channels.size(), 1u);
+    EXPECT_HAS(tc.unrated_channels[0], "11TIBILELOTHFOX0");
+    EXPECT_HAS(tc.unrated_channels[0], "defect");
+    ASSERT_EQ(tc.data_quality.size(), 2u);
+    EXPECT_TRUE(tc.data_quality[1].excluded);
+    Comparison all;
+    all.tests.push_back(tc);
+    computeTotals(all);
+    EXPECT_GT(all.iso_total, 0.99);  // the sign-flipped defect channel is not in the total
+    // Any other declared status is a finding, and the channel is rated.
+    bad.data_status = "questionable";
+    const CrashTestComparison tq = compareCrashTest(set({f, bad}), simulation({s1, s2}, {"a", "b"}), o);
+    EXPECT_EQ(tq.channels.size(), 2u);
+    EXPECT_HAS(tq.data_quality[1].findings.at(0), "questionable");
+}
+
+TEST(DataQuality, APreEventOffsetIsZeroedAndTheSimulationReferencedToRest) {
+    // The lab's record starts 20 ms before its time zero and carries a 35 N offset (a preload
+    // the lab zeroes out); the simulation starts at rest with 12 N of static load.
+    auto force = [](double t) { return pulse(t) + 2 * std::sin(2 * M_PI * 700 * t); };
+    MeasuredChannel m = measured("11TIBILELOTHFOZ0", "N", -0.020, 1e-4, 1400, [&](double t) { return force(t) + 35; });
+    Channel s = channel("11TIBILELOTHFOZ0", "N", 1200, 0, 1e-4, [&](double t) { return force(t) + 12; }, 0);
+    CompareOptions o;
+    o.cfc = 0;
+    o.t0 = 0;
+    const CrashTestComparison tc = compareCrashTest(set({m}), simulation({s}, {"lower_load_cell.Fz"}), o);
+    ASSERT_EQ(tc.data_quality.size(), 1u);
+    const ChannelQuality& q = tc.data_quality[0];
+    EXPECT_EQ(q.pre_event_samples, 200u);
+    EXPECT_TRUE(q.zeroed);
+    EXPECT_NEAR(q.offset, 35, 0.2);
+    EXPECT_NEAR(q.pre_event_noise, 2 * std::sqrt(0.5), 0.1);
+    ASSERT_EQ(tc.channels.size(), 1u);
+    EXPECT_TRUE(tc.channels[0].sim_referenced);
+    EXPECT_GT(tc.channels[0].iso.overall, 0.98);
+    // An angle is never zeroed: its level is the measurement.
+    MeasuredChannel a = measured("11ANKLLE00THANY0", "rad", -0.020, 1e-4, 1400, [](double t) { return 0.1 + 1e-4 * pulse(t); });
+    std::vector<double> x;
+    const ChannelQuality qa = assessChannel(a, x);
+    EXPECT_EQ(qa.pre_event_samples, 200u);
+    EXPECT_FALSE(qa.zeroed);
+    EXPECT_EQ(x, a.channel.values);
+    // A pre-event segment that is not quiet (the impact already under way) is not used.
+    MeasuredChannel early = measured("11TIBILELOTHFOZ0", "N", -0.020, 1e-4, 1400, [](double t) { return pulse(t, -0.015); });
+    const ChannelQuality qe = assessChannel(early, x);
+    EXPECT_FALSE(qe.zeroed);
+    EXPECT_HAS(qe.findings.at(0), "not quiet");
+}
+
+// A 1 kHz lab record of the very curve the simulation gives at 10 kHz: the simulation is read
+// at the lab's instants, so nothing but the lab's own sampling differs (before, the residual
+// was the curve's content between the lab's samples, which its interpolation cannot have).
+TEST(Processing, ACoarserMeasurementIsComparedWithTheSimulationReadAtItsInstants) {
+    auto f = [](double t) { return pulse(t) + 80 * std::sin(2 * M_PI * 230 * t); };
+    MeasuredChannel m = measured("11TIBILELOTHFOZ0", "N", 0, 1e-3, 121, f);
+    Channel s = channel("11TIBILELOTHFOZ0", "N", 1201, 0, 1e-4, f, 0);
+    CompareOptions o;
+    o.cfc = 0;
+    o.t0 = 0;
+    const CrashTestComparison tc = compareCrashTest(set({m}), simulation({s}, {"lower_load_cell.Fz"}), o);
+    const ChannelComparison& c = tc.channels.at(0);
+    EXPECT_EQ(c.lab.n, 121u);
+    EXPECT_DOUBLE_EQ(c.lab.dt, 1e-3);
+    EXPECT_EQ(c.dt, 1e-4);  // still rated on the 10 kHz base (ISO/TS 18571)
+    double worst = 0;
+    for (std::size_t i = 0; i < c.test.size(); ++i) worst = std::max(worst, std::fabs(c.sim[i] - c.test[i]));
+    EXPECT_LT(worst, 1e-9);
+    EXPECT_GT(c.iso.overall, 0.999);
+    // At the base rate itself nothing changes.
+    MeasuredChannel fine = measured("11TIBILELOTHFOZ0", "N", 0, 1e-4, 1201, f);
+    EXPECT_EQ(compareCrashTest(set({fine}), simulation({s}, {"q"}), o).channels.at(0).lab.n, 0u);
+}
+
+TEST(TimeZero, TwoBadSamplesAreNeitherThePeakNorTheOnset) {
+    std::vector<double> t, x;
+    for (int i = 0; i < 1200; ++i) {
+        t.push_back(1e-4 * i);
+        x.push_back(pulse(1e-4 * i));
+    }
+    const double clean = onsetTime(t, x);
+    x[300] = x[301] = -1e5;  // 30 ms: two samples 100 times the peak, before the impact's own peak
+    EXPECT_DOUBLE_EQ(onsetTime(t, x), clean);
+    EXPECT_NEAR(clean, 0.01108, 1e-4);  // pulse(): 5 % of its peak 1.08 ms after t_on = 10 ms
 }

@@ -46,6 +46,8 @@ struct HiddenCase {
     /// filtered record is another thing where the impact begins within the filter's
     /// start-up: 6 times the floor for a 0.33 ms lag of the foot accelerometer).
     std::function<void(ChannelSet&)> post_process;
+    /// What the lab's recorder did after its filter (kept every 10th sample: a 1 kHz set).
+    std::function<void(ChannelSet&)> lab_record;
 };
 
 /// A force element in SI, for truth_elements.
@@ -173,6 +175,7 @@ inline diagnose::Diagnosis runHiddenCase(const HiddenCase& c, const std::string&
                 m.cfc = int(cfc);
             }
         }
+        if (c.lab_record) c.lab_record(noisy);
         io::writeIsoMme(noisy, (dir / name).string(), h);
         sc.model_file = c.believed_model;
         tests.push_back({sc, compare::readMeasurementSet((dir / name).string())});

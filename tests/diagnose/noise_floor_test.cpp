@@ -20,12 +20,12 @@ namespace {
 
 const double kDt = 1e-4;
 
-std::vector<double> filteredNoise(std::size_t n, double sigma_w, unsigned seed, int cfc) {
+std::vector<double> filteredNoise(std::size_t n, double sigma_w, unsigned seed, int cfc, double dt = kDt) {
     std::mt19937_64 rng(seed);
     std::normal_distribution<double> normal;
     std::vector<double> x(n);
     for (double& v : x) v = sigma_w * normal(rng);
-    return cfc > 0 ? thorlx::signal::filterCfc(x, kDt, cfc) : x;
+    return cfc > 0 ? thorlx::signal::filterCfc(x, dt, cfc) : x;
 }
 
 // Standard deviation of white noise of sigma_w after the zero-phase CFC filter.
@@ -106,4 +106,43 @@ TEST(NoiseFloor, RefusesBadInput) {
         EXPECT_NE(std::string(e.what()).find("sample 7"), std::string::npos) << e.what();
     }
     EXPECT_THROW(estimateNoise(filteredNoise(500, 1.0, 1, 60), 0.0, 60), thorlx::Error);
+}
+
+// A 1 kHz record: filtered there (the bilinear filter's zero at 500 Hz) or filtered at
+// 10 kHz and decimated (no zero). Each is read right by its own shape, and the flatter
+// whitened spectrum picks it; the wrong shape would be far off.
+TEST(NoiseFloor, ReadsA1kHzRecordFilteredThereOrFilteredFinerAndDecimated) {
+    double native = 0, decimated = 0, decimated_wrong_shape = 0;
+    const double native_truth = stdev(filteredNoise(400000, 25.0, 99, 60, 1e-3));
+    const double fine_truth = filteredSigma(25.0, 60);
+    for (unsigned seed = 1; seed <= 10; ++seed) {
+        const auto a = estimateNoise(filteredNoise(600, 25.0, seed, 60, 1e-3), 1e-3, 60, kDt);
+        EXPECT_EQ(a.decimation, 1) << "seed " << seed;
+        native += a.sigma / native_truth / 10;
+        const std::vector<double> fine = filteredNoise(6000, 25.0, seed, 60);
+        std::vector<double> every10;
+        for (std::size_t i = 0; i < fine.size(); i += 10) every10.push_back(fine[i]);
+        const auto b = estimateNoise(every10, 1e-3, 60, kDt);
+        EXPECT_EQ(b.decimation, 10) << "seed " << seed;
+        decimated += b.sigma / fine_truth / 10;
+        decimated_wrong_shape += estimateNoise(every10, 1e-3, 60).sigma / fine_truth / 10;
+    }
+    EXPECT_NEAR(native, 1.0, 0.12);
+    EXPECT_NEAR(decimated, 1.0, 0.12);
+    EXPECT_GT(decimated_wrong_shape, 2.0);
+}
+
+TEST(NoiseFloor, RefusesARecordTooShortOrTooCoarseToReadItsNoise) {
+    try {  // 10 ms at 10 kHz, CFC 60: 8 bins between 200 and 1000 Hz
+        estimateNoise(filteredNoise(100, 1.0, 3, 60), kDt, 60);
+        FAIL() << "a 10 ms record was read";
+    } catch (const thorlx::Error& e) {
+        EXPECT_NE(std::string(e.what()).find("too short"), std::string::npos) << e.what();
+    }
+    try {  // 1 kHz, CFC 180: the band starts at 600 Hz, above the Nyquist frequency
+        estimateNoise(filteredNoise(2000, 1.0, 3, 0), 1e-3, 180);
+        FAIL() << "a record too coarse for its class was read";
+    } catch (const thorlx::Error& e) {
+        EXPECT_NE(std::string(e.what()).find("too coarse"), std::string::npos) << e.what();
+    }
 }

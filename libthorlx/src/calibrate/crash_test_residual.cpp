@@ -5,6 +5,7 @@
 
 #include "thorlx/compare/channel_matching.h"
 #include "thorlx/compare/crash_test_comparison.h"
+#include "thorlx/compare/data_quality.h"
 #include "thorlx/compare/processing.h"
 #include "thorlx/compare/simulation_data.h"
 #include "thorlx/error.h"
@@ -45,7 +46,10 @@ CrashTestResidual::CrashTestResidual(const ModelDescription& model, Scenario sce
         pc.measured_code = c.iso_code;
         pc.sim_code = c.sim_code;
         pc.cfc = c.cfc;  // compareCrashTest filters the simulated curve whenever the class is > 0
+        pc.referenced = c.sim_referenced;
         pc.base = signal::TimeBase{c.t0, c.dt, c.test.size()};
+        pc.lab = c.lab;
+        pc.pre_event_sigma = c.pre_event_sigma;
         pc.test = c.test;
         pc.weight = w / peak;
         pc.offset = size_;
@@ -105,7 +109,8 @@ std::vector<std::pair<int, int>> CrashTestResidual::channelSegments() const {
 std::vector<CrashTestResidual::ChannelLayout> CrashTestResidual::channelLayout() const {
     std::vector<ChannelLayout> out;
     for (const PreparedChannel& pc : prepared_)
-        out.push_back({pc.measured_code, pc.offset, int(pc.test.size()), pc.base, pc.cfc, pc.weight});
+        out.push_back({pc.measured_code, pc.offset, int(pc.test.size()), pc.base, pc.cfc, pc.weight, pc.lab,
+                       pc.pre_event_sigma > 0 ? pc.weight * pc.pre_event_sigma : -1});
     return out;
 }
 
@@ -121,8 +126,10 @@ bool CrashTestResidual::evaluate(const std::vector<double>& values, double* resi
         if (!ch) return false;
         // The simulated side exactly as compareCrashTest processes it.
         const std::string where = "simulation '" + scenario_.name + "', channel " + pc.sim_code;
-        const compare::Curve sim = compare::filterOnOwnBase(compare::Curve{t, ch->values}, pc.cfc, where);
-        const std::vector<double> x = signal::resampleLinear(sim.t, sim.x, pc.base);
+        compare::Curve raw{t, ch->values};
+        if (pc.referenced) compare::referenceToFirstSample(raw.x);
+        const compare::Curve sim = compare::filterOnOwnBase(std::move(raw), pc.cfc, where);
+        const std::vector<double> x = compare::simulationOnBase(sim.t, sim.x, pc.lab, pc.base);
         double* out = residuals + pc.offset;
         for (std::size_t i = 0; i < x.size(); ++i) out[i] = pc.weight * (x[i] - pc.test[i]);
     }

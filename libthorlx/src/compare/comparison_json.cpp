@@ -16,6 +16,23 @@ namespace {
 
 json num(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
+json qualityJson(const ChannelQuality& q) {
+    json spikes = json::array();
+    for (double t : q.spike_times) spikes.push_back(num(t));
+    return {{"iso_code", q.code},
+            {"file", q.file},
+            {"data_status", q.status},
+            {"excluded", q.excluded},
+            {"pre_event_samples", q.pre_event_samples},
+            {"zeroed", q.zeroed},
+            {"pre_event_offset", q.pre_event_noise < 0 ? json(nullptr) : num(q.offset)},
+            {"pre_event_noise_rms", q.pre_event_noise < 0 ? json(nullptr) : num(q.pre_event_noise)},
+            {"spike_times_s", spikes},
+            {"clipped_samples", q.clipped_samples},
+            {"clip_level", q.clipped_samples ? num(q.clip_level) : json(nullptr)},
+            {"findings", q.findings}};
+}
+
 json channelJson(const ChannelComparison& c) {
     json phases = json::array();
     for (const PhaseSpan& s : phaseSpans(c.phases))
@@ -44,8 +61,10 @@ json channelJson(const ChannelComparison& c) {
         {"cfc", c.cfc},
         {"test_prefiltered_cfc", c.test_prefiltered_cfc},
         {"test_filtered", c.test_filtered},
+        {"sim_referenced_to_rest", c.sim_referenced},
         {"weight", num(c.weight)},
         {"time_base", {{"t0_s", num(c.t0)}, {"dt_s", num(c.dt)}, {"n", c.test.size()}}},
+        {"lab_instants", c.lab.n ? json{{"t0_s", num(c.lab.t0)}, {"dt_s", num(c.lab.dt)}, {"n", c.lab.n}} : json()},
         {"iso18571",
          {{"corridor", num(i.corridor)},
           {"phase", num(i.phase)},
@@ -97,6 +116,8 @@ std::string comparisonJson(const Comparison& c, int indent) {
                           {"test_time_s", num(k.test_time)}, {"model_time_s", num(k.model_time)}, {"cfc", k.cfc}});
             criteria.push_back(e);
         }
+        json quality = json::array();
+        for (const ChannelQuality& q : t.data_quality) quality.push_back(qualityJson(q));
         tests.push_back({{"test", t.test},
                          {"criteria", criteria},
                          {"weight", num(t.weight)},
@@ -112,6 +133,7 @@ std::string comparisonJson(const Comparison& c, int indent) {
                            {"shift_s", num(t.time_shift)}}},
                          {"missing_channels", t.missing_channels},
                          {"unrated_channels", t.unrated_channels},
+                         {"data_quality", quality},
                          {"channels", channels}});
     }
     json ranking = json::array();

@@ -1,8 +1,10 @@
 #include "thorlx/compare/crash_test_comparison.h"
 
+#include <cmath>
 #include <map>
 
 #include "thorlx/compare/channel_matching.h"
+#include "thorlx/compare/data_quality.h"
 #include "thorlx/compare/processing.h"
 #include "thorlx/compare/residuals.h"
 #include "thorlx/compare/time_zero.h"
@@ -27,6 +29,19 @@ EnergyCurves energyCurves(const SimulationData& sim) {
     e.t0 = sim.channels.t0;
     e.dt = sim.channels.dt;
     return e;
+}
+
+// The standard deviation of a processed (filtered) measured curve before the lab's time
+// zero: its noise there, hum and drift included (-1: too few samples).
+double preEventSigma(const Curve& c) {
+    std::size_t m = 0;
+    while (m < c.t.size() && c.t[m] < 0) ++m;
+    if (m < kMinPreEventSamples) return -1;
+    double mean = 0, var = 0;
+    for (std::size_t i = 0; i < m; ++i) mean += c.x[i];
+    mean /= double(m);
+    for (std::size_t i = 0; i < m; ++i) var += (c.x[i] - mean) * (c.x[i] - mean);
+    return std::sqrt(var / double(m - 1));
 }
 
 }  // namespace
@@ -55,6 +70,8 @@ CrashTestComparison compareCrashTest(const MeasurementSet& m, const SimulationDa
         FilterChoice filter;
         Curve test, sim;
         std::string where;
+        bool sim_referenced = false;
+        double pre_event_sigma = -1;
     };
     std::vector<Work> work;
     work.reserve(match.matches.size());
@@ -62,17 +79,29 @@ CrashTestComparison compareCrashTest(const MeasurementSet& m, const SimulationDa
     for (const ChannelMatch& mt : match.matches) {
         Work w;
         w.mc = &m.channels[mt.measured];
+        // 1. The channel as the lab delivered it: declared status, spikes, pre-event zero.
+        std::vector<double> values;
+        ChannelQuality q = assessChannel(*w.mc, values);
+        const bool excluded = q.excluded, zeroed = q.zeroed;
+        tc.data_quality.push_back(std::move(q));
+        if (excluded) {
+            tc.unrated_channels.push_back(w.mc->measured_code + ": declared 'Data status: defect' by the lab");
+            continue;
+        }
         w.sc = &S.channels[mt.sim];
         w.quantity = mt.sim < sim.quantities.size() ? sim.quantities[mt.sim] : std::string();
         w.where = "file '" + w.mc->file + "', channel " + w.mc->measured_code;
         w.filter = chooseFilter(w.mc->measured_code, w.sc->cfc, o.cfc, w.where);
-        w.test = Curve{w.mc->time, w.mc->channel.values};
+        w.test = Curve{w.mc->time, std::move(values)};
         w.sim.t.resize(w.sc->values.size());
         for (std::size_t i = 0; i < w.sim.t.size(); ++i) w.sim.t[i] = S.timeAt(i);
         w.sim.x = w.sc->values;
         if (w.sim.t.size() < 2)
             throw Error("simulation '" + sim.name + "', channel " + w.sc->iso_code + ": fewer than 2 samples");
+        w.sim_referenced = zeroed;
+        if (zeroed) referenceToFirstSample(w.sim.x);
         if (w.filter.filter_test) w.test = filterOnOwnBase(std::move(w.test), w.filter.cfc, w.where, o.dt);
+        if (zeroed) w.pre_event_sigma = preEventSigma(w.test);
         if (w.filter.filter_sim)
             w.sim = filterOnOwnBase(std::move(w.sim), w.filter.cfc,
                                     "simulation '" + sim.name + "', channel " + w.sc->iso_code, o.dt);
@@ -112,8 +141,11 @@ CrashTestComparison compareCrashTest(const MeasurementSet& m, const SimulationDa
         c.cfc = w.filter.cfc;
         c.test_prefiltered_cfc = w.filter.test_prefiltered_cfc;
         c.test_filtered = w.filter.filter_test;
+        c.sim_referenced = w.sim_referenced;
+        c.pre_event_sigma = w.pre_event_sigma;
         CommonCurves cc = toCommonBase(w.test, z.shift, w.sim, w.where, o.dt);
         c.t0 = cc.base.t0;
+        c.lab = cc.lab;
         c.dt = cc.base.dt;
         c.test = std::move(cc.test);
         c.sim = std::move(cc.sim);

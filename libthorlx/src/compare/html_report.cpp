@@ -994,6 +994,29 @@ std::string provenance(const CrashTestComparison& t) {
     return o + ".</p>\n";
 }
 
+// A test's data-quality table (data_quality.h): the channels with a finding, one row each,
+// or one line saying there is none.
+std::string qualityTable(const CrashTestComparison& t) {
+    std::string rows;
+    for (const ChannelQuality& q : t.data_quality) {
+        if (q.findings.empty()) continue;
+        std::string f;
+        for (const std::string& s : q.findings) f += (f.empty() ? "" : "; ") + htmlEscape(s);
+        rows += "<tr><td><code>" + htmlEscape(q.code) + "</code></td><td>" +
+                (q.status.empty() ? "&ndash;" : htmlEscape(q.status)) + "</td><td class=\"num\">" +
+                std::to_string(q.pre_event_samples) + "</td><td class=\"num\">" +
+                std::to_string(q.spike_times.size()) + "</td><td class=\"num\">" +
+                std::to_string(q.clipped_samples) + "</td><td>" + f + "</td></tr>\n";
+    }
+    if (rows.empty())
+        return t.data_quality.empty() ? "" : "<p class=\"note\">Data quality: no finding in " +
+                                                 std::to_string(t.data_quality.size()) +
+                                                 " channels (declared status, pre-event offset, spikes, clipping).</p>\n";
+    return "<details class=\"quality\" open><summary>Data quality</summary><table class=\"list\"><tr><th>channel</th>"
+           "<th>status</th><th class=\"num\">pre-event samples</th><th class=\"num\">spikes</th><th class=\"num\">"
+           "clipped samples</th><th>findings</th></tr>\n" + rows + "</table></details>\n";
+}
+
 /// How a channel was matched and filtered.
 std::string channelProvenance(const ChannelComparison& ch) {
     std::vector<std::string> parts;
@@ -1003,6 +1026,8 @@ std::string channelProvenance(const ChannelComparison& ch) {
     if (ch.test_prefiltered_cfc > 0)
         parts.push_back("measurement already CFC " + std::to_string(ch.test_prefiltered_cfc));
     if (ch.cfc > 0) parts.push_back(ch.test_filtered ? "both curves filtered here" : "simulation filtered here");
+    if (ch.sim_referenced)
+        parts.push_back("measurement zeroed by its pre-event mean, simulation referenced to its first sample (rest)");
     if (!ch.measured_file.empty()) parts.push_back("from <code>" + htmlEscape(ch.measured_file) + "</code>");
     if (parts.empty()) return "";
     std::string o = "<p class=\"note\">";
@@ -1106,7 +1131,7 @@ std::string buildPage(const Comparison& c, const HtmlReportOptions& o, const std
             h += "; measured but not simulated:";
             for (const auto& m : t.missing_channels) h += " <code>" + htmlEscape(m) + "</code>";
         }
-        h += ".</p>\n" + unratedSummary(t) + provenance(t);
+        h += ".</p>\n" + unratedSummary(t) + provenance(t) + qualityTable(t);
         std::vector<std::size_t> order(t.channels.size());
         for (std::size_t ci = 0; ci < order.size(); ++ci) order[ci] = ci;
         std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {

@@ -83,11 +83,29 @@ CommonCurves toCommonBase(const Curve& test, double time_shift, const Curve& sim
     for (std::size_t i = 0; i < tt.size(); ++i) tt[i] = test.t[i] - time_shift;
     CommonCurves out;
     try {
+        double dtm = 0;
+        if (tt.size() >= 2 && isUniform(tt, &dtm) && dtm > 1.5 * dt && sim.t.size() >= 2) {
+            // A coarser lab record: the simulation read at the lab's instants within its span.
+            const double tol = 1e-6 * dtm;
+            std::size_t a = 0, b = tt.size();
+            while (a < b && tt[a] < sim.t.front() - tol) ++a;
+            while (b > a && tt[b - 1] > sim.t.back() + tol) --b;
+            if (b - a >= 2) {
+                out.lab = signal::TimeBase{tt[a], dtm, b - a};
+                const std::vector<double> lab_t = signal::sampleTimes(out.lab);
+                const std::vector<double> lab_x(test.x.begin() + long(a), test.x.begin() + long(b));
+                out.base = signal::commonTimeBase(signal::overlap(lab_t, lab_t), dt);
+                if (out.base.t0 == 0) out.base.t0 = 0.0;
+                out.test = signal::resampleLinear(lab_t, lab_x, out.base);
+                out.sim = simulationOnBase(sim.t, sim.x, out.lab, out.base);
+                return out;
+            }
+        }
         const signal::TimeInterval iv = signal::overlap(tt, sim.t);
         out.base = signal::commonTimeBase(iv, dt);
         if (out.base.t0 == 0) out.base.t0 = 0.0;  // not -0 (k0 = -0 for a start just below 0)
         out.test = signal::resampleLinear(tt, test.x, out.base);
-        out.sim = signal::resampleLinear(sim.t, sim.x, out.base);
+        out.sim = simulationOnBase(sim.t, sim.x, out.lab, out.base);
     } catch (const Error& e) {
         using io::text::formatDouble;
         throw Error(context + ": measurement [" + formatDouble(tt.empty() ? 0 : tt.front()) + ", " +
@@ -98,6 +116,12 @@ CommonCurves toCommonBase(const Curve& test, double time_shift, const Curve& sim
                     " (check --t0 and the measurement's time zero)");
     }
     return out;
+}
+
+std::vector<double> simulationOnBase(const std::vector<double>& sim_t, const std::vector<double>& sim_x,
+                                     const signal::TimeBase& lab, const signal::TimeBase& base) {
+    if (lab.n == 0) return signal::resampleLinear(sim_t, sim_x, base);
+    return signal::resampleLinear(lab, signal::resampleLinear(sim_t, sim_x, lab), base);
 }
 
 }  // namespace thorlx::compare

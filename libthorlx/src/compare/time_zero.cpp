@@ -1,5 +1,6 @@
 #include "thorlx/compare/time_zero.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "thorlx/error.h"
@@ -11,15 +12,26 @@ double onsetTime(const std::vector<double>& t, const std::vector<double>& x, dou
     if (t.size() != x.size() || t.empty())
         throw Error(what + ": " + std::to_string(t.size()) + " times and " + std::to_string(x.size()) +
                     " values; expected the same number, at least one");
+    // |x| through a running median of 5 samples (symmetric, shrinking at the ends): one or
+    // two bad samples can be neither the peak nor the onset; a monotonic rise is unchanged.
+    std::vector<double> m(x.size());
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        const std::size_t r = std::min<std::size_t>({2, i, x.size() - 1 - i});
+        double w[5];
+        std::size_t k = 0;
+        for (std::size_t j = i - r; j <= i + r; ++j) w[k++] = std::fabs(x[j]);
+        std::nth_element(w, w + k / 2, w + k);
+        m[i] = w[k / 2];
+    }
     double peak = 0;
-    for (double v : x) peak = std::max(peak, std::fabs(v));
+    for (double v : m) peak = std::max(peak, v);
     if (!(peak > 0)) throw Error(what + ": zero everywhere, so it has no onset of impact");
     const double thr = fraction * peak;
-    for (std::size_t i = 0; i < x.size(); ++i) {
-        const double a = std::fabs(x[i]);
+    for (std::size_t i = 0; i < m.size(); ++i) {
+        const double a = m[i];
         if (a <= thr) continue;
         if (i == 0) return t[0];
-        const double b = std::fabs(x[i - 1]);  // <= thr < a
+        const double b = m[i - 1];  // <= thr < a
         return t[i - 1] + (thr - b) / (a - b) * (t[i] - t[i - 1]);
     }
     return t.back();  // unreachable: the peak itself exceeds thr

@@ -451,6 +451,44 @@ private:
     std::vector<double> values_;
 };
 
+// One channel's noise. A measurement coarser than the common base carries its noise at
+// its own instants only (the residual between them is interpolated): the noise is read
+// there, at the lab's rate, and each base sample gets its nearest lab instant's variance.
+NoiseEstimate spectralNoiseOf(const std::vector<double>& seg, const calibrate::CrashTestResidual::ChannelLayout& ch) {
+    if (ch.lab.n == 0) return estimateNoise(seg, ch.base.dt, ch.cfc);
+    const signal::TimeBase& lab = ch.lab;
+    const double first = ch.base.t0, last = ch.base.timeAt(ch.base.n - 1);
+    const double k0 = std::ceil((first - lab.t0) / lab.dt - 1e-9), k1 = std::floor((last - lab.t0) / lab.dt + 1e-9);
+    if (!(k1 >= k0)) return estimateNoise(seg, ch.base.dt, ch.cfc);
+    const signal::TimeBase in{lab.t0 + k0 * lab.dt, lab.dt, std::size_t(k1 - k0) + 1};
+    NoiseEstimate e = estimateNoise(signal::resampleLinear(ch.base, seg, in), lab.dt, ch.cfc, ch.base.dt);
+    std::vector<double> v(ch.base.n);
+    for (std::size_t i = 0; i < v.size(); ++i) {
+        const double j = std::round((ch.base.timeAt(i) - in.t0) / in.dt);
+        v[i] = e.variance[std::size_t(std::clamp(j, 0.0, double(in.n - 1)))];
+    }
+    e.variance = std::move(v);
+    return e;
+}
+
+// The noise the spectrum shows above the dynamics' band is white noise only; where the
+// measurement has a quiet pre-event segment whose scatter is well above that (more than
+// kPreEventExcess times: mains hum, drift, noise that is not white), the floor is that
+// scatter: what the lab's own record shows the channel does with no load on it.
+constexpr double kPreEventExcess = 1.5;
+
+NoiseEstimate channelNoiseOf(const std::vector<double>& seg, const calibrate::CrashTestResidual::ChannelLayout& ch) {
+    NoiseEstimate e = spectralNoiseOf(seg, ch);
+    if (ch.pre_event_sigma > kPreEventExcess * e.sigma && e.sigma > 0) {
+        const double scale = std::pow(ch.pre_event_sigma / e.sigma, 2);
+        for (double& v : e.variance) v *= scale;
+        e.white_sigma *= std::sqrt(scale);
+        e.sigma = ch.pre_event_sigma;
+        e.from_pre_event = true;
+    }
+    return e;
+}
+
 // Each channel's noise, read from the base residual.
 std::vector<ChannelNoise> channelNoise(const Blocks& blocks, const std::vector<double>& r0) {
     std::vector<ChannelNoise> out;
@@ -458,9 +496,15 @@ std::vector<ChannelNoise> channelNoise(const Blocks& blocks, const std::vector<d
     for (const auto& b : blocks) {
         for (const auto& ch : b->channelLayout()) {
             const std::vector<double> seg(r0.begin() + off + ch.offset, r0.begin() + off + ch.offset + ch.length);
-            const NoiseEstimate e = estimateNoise(seg, ch.base.dt, ch.cfc);
+            NoiseEstimate e;
+            try {
+                e = channelNoiseOf(seg, ch);
+            } catch (const Error& x) {
+                throw Error("test " + b->name() + ", channel " + ch.code + ": " + x.what());
+            }
             out.push_back({b->name(), ch.code, ch.weight > 0 ? e.sigma / ch.weight : 0, ch.length, e.band_low_hz,
-                           e.band_high_hz, e.bins, e.effective_samples, e.variance});
+                           e.band_high_hz, e.bins, e.effective_samples, e.variance,
+                           e.from_pre_event ? "pre-event" : e.decimation > 1 ? "spectrum, decimated" : "spectrum"});
         }
         off += b->size();
     }
@@ -472,7 +516,7 @@ std::vector<ChannelNoise> channelNoise(const Blocks& blocks, const std::vector<d
 // stays above a quarter of its peak around the peak.
 void locateWorst(const Blocks& blocks, const std::vector<double>& r, const std::vector<ChannelNoise>& noise,
                  ResidualDescription& out) {
-    double best = -1;
+    double best = -std::numeric_limits<double>::infinity();  // a channel below its noise still has a place
     int off = 0;
     std::size_t n_index = 0;
     for (const auto& b : blocks) {

@@ -345,6 +345,8 @@ SampledChannel readChannelFile(const fs::path& path, const ChnEntry& entry, cons
         sc.channel.name = it->second.value;
     if (auto it = hdr.find("data source"); it != hdr.end() && !isNoValue(it->second.value))
         sc.data_source = it->second.value;
+    if (auto it = hdr.find("data status"); it != hdr.end() && !isNoValue(it->second.value))
+        sc.data_status = it->second.value;
     if (auto it = hdr.find("channel frequency class"); it != hdr.end() && !isNoValue(it->second.value)) {
         double cfc = 0;
         if (parseDouble(it->second.value, cfc) != NumberStatus::ok || cfc < 0 || cfc != std::floor(cfc) ||

@@ -82,6 +82,12 @@ public:
         signal::TimeBase base;  ///< the common base (time zero held from the baseline)
         int cfc = 0;            ///< the class both curves were filtered with (0: none)
         double weight = 0;      ///< residual = weight (simulation - measurement)
+        /// A measurement coarser than the base: its own instants (n = 0 otherwise); the
+        /// residual between them is interpolated and carries no noise of its own.
+        signal::TimeBase lab{0, 0, 0};
+        /// The noise the measurement shows before its time zero, in residual units (weight
+        /// times the processed curve's standard deviation there); -1 where there is none.
+        double pre_event_sigma = -1;
     };
     std::vector<ChannelLayout> channelLayout() const;
 
@@ -98,7 +104,10 @@ private:
     struct PreparedChannel {
         std::string measured_code, sim_code;
         int cfc = 0;                 // the class the simulated curve is filtered with (0: none)
+        bool referenced = false;     // the simulated curve referenced to its first sample (a zeroed measurement)
         signal::TimeBase base;       // the common base of the baseline comparison
+        signal::TimeBase lab{0, 0, 0};  // the lab's instants the simulation is read at first (n = 0: none)
+        double pre_event_sigma = -1;    // SI, the processed measurement before time zero (-1: none)
         std::vector<double> test;    // measured values on it
         double weight = 0;           // w / max|measurement|
         int offset = 0;              // into the residual vector

@@ -10,9 +10,11 @@
 #include <utility>
 #include <vector>
 
+#include "thorlx/compare/data_quality.h"
 #include "thorlx/compare/injury_criteria.h"
 
 #include "thorlx/signal/iso18571.h"
+#include "thorlx/signal/resample.h"
 #include "thorlx/signal/metrics.h"
 
 namespace thorlx::compare {
@@ -58,8 +60,17 @@ struct ChannelComparison {
     int test_prefiltered_cfc = 0; ///< class the measured code says the data already have (0: raw)
     bool test_filtered = false;   ///< whether the measurement was filtered here (false: already filtered)
     int cfc = 0;                  ///< the class both curves were filtered with (0: none)
+    /// The measurement was zeroed by its pre-event mean, so the simulated curve is
+    /// referenced to its own first sample (the leg at rest) before filtering (data_quality.h).
+    bool sim_referenced = false;
+    /// A zeroed measurement: the standard deviation of its processed curve before the
+    /// lab's time zero (SI; its noise there, hum and drift included); -1 otherwise.
+    double pre_event_sigma = -1;
     double weight = 1;            ///< the channel's weight in its test's total
     double t0 = 0, dt = 1e-4;     ///< the common time base
+    /// A measurement coarser than the base: the lab's instants the simulation was read
+    /// at before both were interpolated onto the base (processing.h); n = 0 otherwise.
+    signal::TimeBase lab{0, 0, 0};
     std::vector<double> test, sim;  ///< processed (resampled, filtered, SI, J211) curves
     std::vector<double> inner_half_width, outer_half_width;  ///< ISO 18571 corridor half-widths (constant)
     signal::Iso18571Result iso;
@@ -99,6 +110,9 @@ struct CrashTestComparison {
     /// Matched channels that could not be rated, "code: reason" (e.g. a
     /// measured curve that is zero everywhere: its corridors would be empty).
     std::vector<std::string> unrated_channels;
+    /// Every matched measured channel's data quality (declared status, pre-event
+    /// offset and noise, spikes, clipping; data_quality.h), in the measurement's order.
+    std::vector<ChannelQuality> data_quality;
     std::string measurement;      ///< the measurement set's data file (.mme or channels.csv)
     std::string simulation;       ///< the scenario file or run folder compared with
     /// Time zero: the measurement's time t is compared at t - time_shift.

@@ -40,6 +40,7 @@ struct MeasuredChannel {
     std::vector<double> time;   ///< s, strictly increasing, the measurement's own clock
     bool negated = false;       ///< "-" in the mapping file
     std::string file;           ///< the file it was read from
+    std::string data_status;    ///< ISO-MME "Data status" as written ("" for CSV, NOVALUE or none; data_quality.h)
 };
 
 struct MeasurementSet {

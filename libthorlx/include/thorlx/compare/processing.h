@@ -31,6 +31,13 @@
 /// measurement (time_zero.h) and both are resampled linearly
 /// (signal::resampleLinear) onto signal::commonTimeBase of the overlap: the
 /// grid k * 0.1 ms, so curves already sampled there are not interpolated.
+/// A uniform measurement sampled coarser than the base (a 1 kHz set) carries
+/// nothing between its samples: the simulation is then first read at the lab's
+/// own instants and both curves are interpolated onto the base the same way, so
+/// the residual is the lab-rate residual interpolated (not the simulated
+/// signal's content between the lab's samples, which a linear interpolation of
+/// the measurement cannot have), and the base spans the lab instants at which
+/// the simulation can be read (CommonCurves::lab).
 
 #include <optional>
 #include <string>
@@ -78,7 +85,15 @@ Curve filterOnOwnBase(Curve c, int cfc, const std::string& context, double grid_
 struct CommonCurves {
     signal::TimeBase base;
     std::vector<double> test, sim;
+    /// The lab's sample instants (on the simulation's clock) the simulation was read
+    /// at, for a measurement coarser than the base; n = 0 otherwise.
+    signal::TimeBase lab{0, 0, 0};
 };
+
+/// The simulated curve (@p sim_t, @p sim_x) on @p base as toCommonBase puts it there:
+/// read at @p lab first when lab.n > 0. What a residual evaluation repeats bit for bit.
+std::vector<double> simulationOnBase(const std::vector<double>& sim_t, const std::vector<double>& sim_x,
+                                     const signal::TimeBase& lab, const signal::TimeBase& base);
 
 /// @throws thorlx::Error naming @p context and both time ranges when the
 ///         curves do not overlap (usually a wrong --t0).

@@ -7,7 +7,9 @@
 /// as they are).
 ///
 /// Otherwise from the onset of impact, found the same way in both curves of
-/// one channel: the onset is the first time |x| exceeds 5 % of max |x|,
+/// one channel: the onset is the first time |x| exceeds 5 % of max |x|, both
+/// read on a 5-sample running median of |x| (so one or two bad samples can be
+/// neither the peak nor the onset; a monotonic rise is unchanged by it),
 /// interpolated linearly between the last sample below and the first above
 /// (so the alignment is not quantised to the sampling interval). The channel
 /// is the measured impactor acceleration (the simulated channel's quantity

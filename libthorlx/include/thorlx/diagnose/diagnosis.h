@@ -190,6 +190,10 @@ struct ChannelNoise {
     /// The noise's variance at each sample (residual units squared), the filter's
     /// end effects included: what noise alone leaves, sample by sample.
     std::vector<double> variance;
+    /// Where the floor was read: "spectrum" (white noise above the dynamics' band),
+    /// "spectrum, decimated" (a coarser record filtered finer and decimated) or
+    /// "pre-event" (its scatter before time zero: noise that is not white).
+    std::string method = "spectrum";
 };
 
 struct DiagnosisStep {

@@ -27,13 +27,24 @@
 /// var_i = sigma_w^2 sum_j A_ij^2), so that the floor is the cost noise alone
 /// leaves, ends included.
 /// Assumptions written down: noise white before the filter, stationary over
-/// the record; a lab with pre-event samples or repeated tests can measure it
-/// there instead (noise_sigma in the diagnosis options overrides the estimate).
+/// the record. A record that leaves fewer than kMinNoiseBins bins in the band
+/// (too short, or too coarse: the band lies above its Nyquist frequency) is
+/// refused, not guessed (the estimate's spread would be over 36 %). A
+/// measurement coarser than the common base is read at its own instants
+/// (diagnosis.cpp: channelNoiseOf): between them the residual is interpolated.
+/// Such a record may have been filtered at its own rate (the bilinear J211
+/// filter then has a zero at its Nyquist frequency: at 1 kHz, CFC 60 is down to
+/// 1e-8 by 420 Hz) or filtered at a finer rate and decimated (no such zero:
+/// 1.6e-5 at 490 Hz); whitening by the wrong one reads the floor tens of times
+/// off, so both are tried and the flatter whitened spectrum decides.
 
 #include <cstddef>
 #include <vector>
 
 namespace thorlx::diagnose {
+
+/// The fewest periodogram bins a floor is read from (the estimate's spread about 1.44 / sqrt(bins)).
+constexpr std::size_t kMinNoiseBins = 16;
 
 struct NoiseEstimate {
     double sigma = 0;        ///< standard deviation of the noise as it is in the residual (its units)
@@ -44,6 +55,12 @@ struct NoiseEstimate {
     /// rho the filter's autocorrelation (n for unfiltered noise). Pure noise's sum of squares S
     /// then has Var S = 2 E[S]^2 / effective_samples.
     double effective_samples = 0;
+    /// The noise's shape: 1, white at the record's rate through the filter there; k > 1,
+    /// filtered at k times the rate and every k-th sample kept (estimateNoise).
+    int decimation = 1;
+    /// The floor is the measurement's pre-event scatter (well above the white floor the
+    /// spectrum shows: hum, drift), not the spectral estimate (diagnosis.cpp).
+    bool from_pre_event = false;
     /// Variance of the noise at each sample, after the filter with its end padding
     /// (residual units squared); its sum is the expected sum of squares of pure noise.
     std::vector<double> variance;
@@ -51,8 +68,12 @@ struct NoiseEstimate {
 };
 
 /// The noise in @p residual (uniform samples, period @p dt_s), which passed an
-/// SAE J211 filter of class @p cfc (0: none). Throws thorlx::Error for fewer
-/// than 64 samples, dt_s <= 0 or a non-finite sample.
-NoiseEstimate estimateNoise(const std::vector<double>& residual, double dt_s, int cfc);
+/// SAE J211 filter of class @p cfc (0: none). With @p fine_dt_s > 0 dividing dt_s
+/// (a record coarser than the common base), the record may also have been filtered
+/// at that finer interval and decimated: both shapes are tried and the one whose
+/// whitened spectrum is flattest across the band is used (NoiseEstimate::decimation).
+/// Throws thorlx::Error for fewer than 64 samples or kMinNoiseBins bins, dt_s <= 0
+/// or a non-finite sample.
+NoiseEstimate estimateNoise(const std::vector<double>& residual, double dt_s, int cfc, double fine_dt_s = 0);
 
 }  // namespace thorlx::diagnose

@@ -121,6 +121,7 @@ struct SampledChannel {
     double dt = 0.0;          ///< "Sampling interval", s
     std::string source_unit;  ///< the unit as written in the file
     std::string data_source;  ///< "Data source" (empty when NOVALUE or absent)
+    std::string data_status;  ///< "Data status" as written, e.g. "ok", "defect" (empty when NOVALUE or absent)
     std::string file;         ///< the channel file read
     double timeAt(std::size_t i) const { return t0 + static_cast<double>(i) * dt; }
 };

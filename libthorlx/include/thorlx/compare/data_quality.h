@@ -1,0 +1,68 @@
+#pragma once
+/// @file data_quality.h
+/// What a lab's channel brings with it, found and (where the standards say how)
+/// dealt with before anything is compared: one ChannelQuality a measured channel,
+/// in the comparison's JSON ("data_quality") and its report.
+///
+/// - **Declared status.** ISO-MME "Data status": `defect` (any letter case) means
+///   the lab itself rejects the channel: it is read and listed, but not rated, not
+///   in any total and not in any criterion (the Tibia Index of that cell is then
+///   not available). Any other value but `ok` is a finding; the channel is rated.
+/// - **Pre-event zeroing** (SAE J211-1, ISO 6487): a transducer channel (physical
+///   dimension AC, FO or MO in its ISO code: accelerometers and load cells) with
+///   a pre-event segment, at least kMinPreEventSamples samples and 1 ms before the
+///   lab's time zero (t < 0 in its own clock), is zeroed by that segment's mean
+///   before filtering, and its noise is that segment's standard deviation. Its
+///   simulated partner is then referenced to its own first sample (the leg at rest
+///   before contact): both curves are changes from rest, so a static load the lab
+///   zeroed out (a cable's preload) is not counted as a model error. A segment
+///   that is not quiet (it spans more than 5 % of the channel's peak) is not used:
+///   a finding, the channel compared as delivered. Angles, displacements and
+///   velocities are never zeroed (their level is the measurement).
+/// - **Spikes**: a single sample that leaves both its neighbours by more than
+///   kSpikeFactor times the larger of their own difference and three times the
+///   record's typical sample-to-sample change (at least its quantization step; a cable or triboelectric spike)
+///   is replaced by its neighbours' mean before filtering, and its time listed.
+///   So one bad sample cannot move time zero (the onset's threshold is 5 % of
+///   the peak) or a peak.
+/// - **Clipping** (a range limit): the record flat at its largest magnitude for kClipRun
+///   samples or more, entered or left by more than 1.5 quantization steps (its smallest
+///   non-zero change; a quantized smooth peak dwells in one step): a finding, not repaired.
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace thorlx::compare {
+
+struct MeasuredChannel;
+
+constexpr std::size_t kMinPreEventSamples = 10;
+constexpr double kSpikeFactor = 10.0;
+constexpr std::size_t kClipRun = 5;
+
+struct ChannelQuality {
+    std::string code;                   ///< measured code
+    std::string file;
+    std::string status;                 ///< declared "Data status" as written ("" where the file has none)
+    bool excluded = false;              ///< declared defect: not compared
+    std::size_t pre_event_samples = 0;  ///< samples before the lab's time zero
+    bool zeroed = false;                ///< the pre-event mean was removed (and the simulation referenced to rest)
+    double offset = 0;                  ///< SI: the pre-event mean (removed when zeroed)
+    double pre_event_noise = -1;        ///< SI: standard deviation of the pre-event segment (-1: no segment)
+    std::vector<double> spike_times;    ///< s, the lab's clock: samples replaced by their neighbours' mean
+    std::size_t clipped_samples = 0;    ///< samples flat at the largest magnitude (runs of kClipRun or more)
+    double clip_level = 0;              ///< SI, signed
+    std::vector<std::string> findings;  ///< one sentence each, for the report
+};
+
+/// The channel's quality as the file comment says, and its values as they are to be
+/// compared (zeroed, despiked). Throws nothing; a channel with fewer than 3 samples
+/// has no spikes and no pre-event segment.
+ChannelQuality assessChannel(const MeasuredChannel& mc, std::vector<double>& values);
+
+/// A simulated curve referenced to rest: its first sample subtracted from every sample
+/// (what a zeroed measurement is compared with; the residuals do the same, bit for bit).
+void referenceToFirstSample(std::vector<double>& x);
+
+}  // namespace thorlx::compare
