@@ -6,6 +6,8 @@ thorlx_add_test(test_diagnose_plugin_effect diagnose/effect_plugin_diagnosis_tes
 add_dependencies(test_diagnose_plugin_effect thorlx_bushing_damper)
 # Every generic family reads its own element with its sign (issue 24, item 4).
 thorlx_add_test(test_diagnose_family_signs diagnose/family_sign_test.cpp LABEL diagnosis)
+# Lab data: a 1 kHz set, and a null set with a pre-event segment, an offset, mains hum and drift.
+thorlx_add_test(test_diagnose_lab_data diagnose/lab_data_diagnosis_test.cpp LABEL diagnosis)
 # Hidden effects written into the measured files (a triaxial accelerometer's lag).
 thorlx_add_test(test_diagnose_reading_effect diagnose/reading_effect_diagnosis_test.cpp LABEL diagnosis)
 # A hidden effect no family has the form of (the plugin's hardening bushing spring): a law learned (about 4 min).
