@@ -83,7 +83,8 @@ thorlx::cli::CommandLine commandLine(Args& a) {
               [&](const std::string& v) { a.scenarios.push_back(v); })
         .option("--runs", "RUNDIR", "thorlx-sim outputs RUNDIR/<name>/ (summary.json + iso-mme/ or channels.csv)",
                 [&](const std::string& v) { a.runs = v; })
-        .option("--measurements", "DIR", "measurement sets DIR/<test name>/ (ISO-MME *.mme, iso-mme/*.mme, or channels.csv)",
+        .option("--measurements", "DIR", "measurement sets DIR/<test name>/, or its repeats DIR/<test name>_1/, _2/, ... "
+                "(ISO-MME *.mme, iso-mme/*.mme, or channels.csv)",
                 [&](const std::string& v) { a.measurements = v; })
         .option("--out", "OUTDIR", "output folder (comparison.json, report.html, criteria/); with --in: the filtered CSV file",
                 [&](const std::string& v) { a.out = v; })
@@ -263,6 +264,17 @@ void printSummary(const cmp::Comparison& c) {
         for (const auto& [why, codes] : groups)
             std::printf("  (%s: not rated, %s: %s)\n", t.test.c_str(), why.c_str(), codes.c_str());
     }
+    // Repeats (repeats.h): the scatter and what a model exact for one test scores against another.
+    for (const auto& t : c.tests) {
+        if (!t.repeats.grouped()) continue;
+        std::printf("\n%s: the mean of %zu repeats; test-to-test scatter (RMS over the event, %% of peak) and ISO "
+                    "18571 of repeat against repeat (the most a model can be asked for):\n",
+                    t.test.c_str(), t.repeats.folders.size());
+        for (const auto& s : t.repeats.channels)
+            if (s.peak > 0)  // a channel zero throughout has no scatter to show
+                std::printf("  %-16s %2d repeats  scatter %6.2f %%  ISO between %s\n", s.code.c_str(), s.repeats,
+                        100 * s.scatter_fraction, s.iso_between < 0 ? "  -  " : std::to_string(s.iso_between).substr(0, 5).c_str());
+    }
     // What the data brought with them (data_quality.h), one line a channel with a finding.
     for (const auto& t : c.tests)
         for (const auto& q : t.data_quality)
@@ -319,9 +331,18 @@ int runComparison(const Args& a) {
     };
     cmp::Comparison c;
     auto compareOne = [&](const cmp::SimulationData& sim) {
-        const fs::path mdir = fs::path(a.measurements) / sim.name;
-        const cmp::MeasurementSet m = cmp::readMeasurementSet(mdir.string(), map ? &*map : nullptr);
+        const std::vector<std::string> folders = cmp::findRepeatFolders(a.measurements, sim.name);
+        if (folders.empty())
+            throw Error("--measurements " + a.measurements + ": no measurement of test '" + sim.name + "' (looked for " +
+                        (fs::path(a.measurements) / sim.name).string() + "/ and its repeats " + sim.name + "_1/, " +
+                        sim.name + "_2/, ...)");
+        cmp::RepeatedMeasurement rm = cmp::readRepeats(folders, sim.name, map ? &*map : nullptr);
+        const cmp::MeasurementSet& m = rm.set;
         cmp::CrashTestComparison t = cmp::compareCrashTest(m, sim, opt);
+        t.repeats = std::move(rm.repeats);
+        if (t.repeats.grouped())
+            note(sim.name + ": the mean of " + std::to_string(t.repeats.folders.size()) + " repeats, aligned by " +
+                 t.repeats.onset_channel);
         // The Tibia Index of both sides, each on its own clock (the measurement's, the run's),
         // the model's at the measurement's filter class (CFC 600 unless its data are coarser).
         thorlx::ChannelSet measured_ti = cmp::measuredTibiaIndexChannels(m);

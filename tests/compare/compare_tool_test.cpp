@@ -370,3 +370,36 @@ TEST(CompareTool, TheReportOnTheTenBundledTestsStaysUnderFiveMegabytes) {
     }
     EXPECT_HAS(readText(d / "out" / "criteria" / "ball1" / "measurement" / "ball1.mme"), "Tibia Index of the measurement");
 }
+
+// The bundled lab-format example (data/measurements/lab): two repeats of ball3 with a
+// pre-event, offsets, hum, drift, a spike, a 20 kHz channel and a defect channel, read by
+// the naming rule, aligned, averaged, zeroed and listed in the JSON and the report.
+TEST(CompareTool, TheBundledLabExampleIsComparedAsTheMeanOfItsRepeatsWithItsDataQuality) {
+    TempDir d;
+    const std::string src = THORLX_SOURCE_DIR;
+    const ToolRun r = tool(d, "--scenarios ball3 --measurements " + q(src + "/data/measurements/lab") + " --out " +
+                                  q(d / "out") + " --quiet");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_HAS(r.out, "the mean of 2 repeats");
+    const nlohmann::json j = nlohmann::json::parse(readText(d / "out" / "comparison.json"));
+    const auto& t = j.at("tests").at(0);
+    EXPECT_EQ(t.at("repeats").at("folders").size(), 2u);
+    EXPECT_EQ(t.at("repeats").at("onset_channel"), "D0IMPA000000ACXD");
+    // The second is 0.4 ms later; hum and noise of other phase leave a fraction of a sample.
+    EXPECT_NEAR(t.at("repeats").at("shifts_s").at(1).get<double>(), -0.0004, 3e-5);
+    int zeroed = 0, spikes = 0;
+    for (const auto& q : t.at("data_quality")) {
+        zeroed += q.at("zeroed").get<bool>();
+        if (q.at("iso_code") == "D0IMPA000000ACXD") spikes = int(q.at("spike_times_s").size());
+    }
+    EXPECT_GE(zeroed, 10) << "the load cells and accelerometers";
+    EXPECT_EQ(spikes, 1);
+    bool defect = false;
+    for (const auto& u : t.at("unrated_channels")) defect |= u.get<std::string>().find("11FOOTLE00THACXD: declared") == 0;
+    EXPECT_TRUE(defect);
+    for (const auto& c : t.at("channels")) EXPECT_NE(c.at("iso_code"), "11FOOTLE00THACXD");
+    EXPECT_GT(t.at("iso_total").get<double>(), 0.8);
+    const std::string page = readText(d / "out" / "report.html");
+    EXPECT_HAS(page, "Data quality");
+    EXPECT_HAS(page, "Repeats: the mean of 2 tests");
+}

@@ -383,7 +383,7 @@ TEST(DataQuality, APreEventOffsetIsZeroedAndTheSimulationReferencedToRest) {
     const CrashTestComparison tc = compareCrashTest(set({m}), simulation({s}, {"lower_load_cell.Fz"}), o);
     ASSERT_EQ(tc.data_quality.size(), 1u);
     const ChannelQuality& q = tc.data_quality[0];
-    EXPECT_EQ(q.pre_event_samples, 200u);
+    EXPECT_NEAR(double(q.pre_event_samples), 190, 1);  // 20 ms less the 1 ms guard of unfiltered data
     EXPECT_TRUE(q.zeroed);
     EXPECT_NEAR(q.offset, 35, 0.2);
     EXPECT_NEAR(q.pre_event_noise, 2 * std::sqrt(0.5), 0.1);
@@ -394,7 +394,7 @@ TEST(DataQuality, APreEventOffsetIsZeroedAndTheSimulationReferencedToRest) {
     MeasuredChannel a = measured("11ANKLLE00THANY0", "rad", -0.020, 1e-4, 1400, [](double t) { return 0.1 + 1e-4 * pulse(t); });
     std::vector<double> x;
     const ChannelQuality qa = assessChannel(a, x);
-    EXPECT_EQ(qa.pre_event_samples, 200u);
+    EXPECT_NEAR(double(qa.pre_event_samples), 190, 1);
     EXPECT_FALSE(qa.zeroed);
     EXPECT_EQ(x, a.channel.values);
     // A pre-event segment that is not quiet (the impact already under way) is not used.
@@ -402,6 +402,15 @@ TEST(DataQuality, APreEventOffsetIsZeroedAndTheSimulationReferencedToRest) {
     const ChannelQuality qe = assessChannel(early, x);
     EXPECT_FALSE(qe.zeroed);
     EXPECT_HAS(qe.findings.at(0), "not quiet");
+    // A filtered record's segment ends where the zero-phase filter's response to the event
+    // has died out: 10 ms ahead at CFC 60, 1 ms at CFC 600 and for raw data.
+    EXPECT_DOUBLE_EQ(preEventGuard(60), 0.010);
+    EXPECT_DOUBLE_EQ(preEventGuard(600), 0.001);
+    EXPECT_DOUBLE_EQ(preEventGuard(0), 0.001);
+    MeasuredChannel d = measured("11TIBILELOTHFOZD", "N", -0.020, 1e-4, 1400, [](double t) { return pulse(t, 0.0) + 35; });
+    const ChannelQuality qd = assessChannel(d, x);
+    EXPECT_NEAR(double(qd.pre_event_samples), 100, 1);
+    EXPECT_TRUE(qd.zeroed);
 }
 
 // A 1 kHz lab record of the very curve the simulation gives at 10 kHz: the simulation is read

@@ -7,6 +7,7 @@ target_compile_definitions(test_compare_html_report PRIVATE THORLX_ARTIFACT_DIR=
 # failure windows, phases, error kinds, totals, JSON; and the thorlx-compare tool.
 thorlx_add_test(test_compare_measurement_set compare/measurement_set_test.cpp)
 thorlx_add_test(test_compare_processing compare/processing_test.cpp)
+thorlx_add_test(test_compare_repeats compare/repeats_test.cpp)
 thorlx_add_test(test_compare_failure_windows compare/failure_windows_test.cpp)
 thorlx_add_test(test_compare_totals compare/totals_test.cpp)
 target_link_libraries(test_compare_totals PRIVATE nlohmann_json::nlohmann_json)

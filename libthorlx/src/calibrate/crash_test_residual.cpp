@@ -50,6 +50,7 @@ CrashTestResidual::CrashTestResidual(const ModelDescription& model, Scenario sce
         pc.base = signal::TimeBase{c.t0, c.dt, c.test.size()};
         pc.lab = c.lab;
         pc.pre_event_sigma = c.pre_event_sigma;
+        pc.repeat_sigma = c.repeat_sigma;
         pc.test = c.test;
         pc.weight = w / peak;
         pc.offset = size_;
@@ -110,7 +111,8 @@ std::vector<CrashTestResidual::ChannelLayout> CrashTestResidual::channelLayout()
     std::vector<ChannelLayout> out;
     for (const PreparedChannel& pc : prepared_)
         out.push_back({pc.measured_code, pc.offset, int(pc.test.size()), pc.base, pc.cfc, pc.weight, pc.lab,
-                       pc.pre_event_sigma > 0 ? pc.weight * pc.pre_event_sigma : -1});
+                       pc.pre_event_sigma > 0 ? pc.weight * pc.pre_event_sigma : -1,
+                       pc.repeat_sigma > 0 ? pc.weight * pc.repeat_sigma : -1});
     return out;
 }
 

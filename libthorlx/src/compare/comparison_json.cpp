@@ -62,6 +62,7 @@ json channelJson(const ChannelComparison& c) {
         {"test_prefiltered_cfc", c.test_prefiltered_cfc},
         {"test_filtered", c.test_filtered},
         {"sim_referenced_to_rest", c.sim_referenced},
+        {"repeat_sigma", c.repeat_sigma > 0 ? json(num(c.repeat_sigma)) : json()},
         {"weight", num(c.weight)},
         {"time_base", {{"t0_s", num(c.t0)}, {"dt_s", num(c.dt)}, {"n", c.test.size()}}},
         {"lab_instants", c.lab.n ? json{{"t0_s", num(c.lab.t0)}, {"dt_s", num(c.lab.dt)}, {"n", c.lab.n}} : json()},
@@ -118,6 +119,14 @@ std::string comparisonJson(const Comparison& c, int indent) {
         }
         json quality = json::array();
         for (const ChannelQuality& q : t.data_quality) quality.push_back(qualityJson(q));
+        json scatter = json::array();
+        for (const RepeatScatter& s : t.repeats.channels)
+            scatter.push_back({{"iso_code", s.code}, {"unit", s.unit}, {"repeats", s.repeats}, {"scatter_rms", num(s.scatter_rms)},
+                               {"peak", num(s.peak)}, {"scatter_fraction", num(s.scatter_fraction)},
+                               {"iso_between", s.iso_between < 0 ? json() : json(num(s.iso_between))}});
+        const json repeats = {{"folders", t.repeats.folders}, {"files", t.repeats.files},
+                              {"onset_channel", t.repeats.onset_channel}, {"shifts_s", t.repeats.shifts},
+                              {"channels", scatter}};
         tests.push_back({{"test", t.test},
                          {"criteria", criteria},
                          {"weight", num(t.weight)},
@@ -134,6 +143,7 @@ std::string comparisonJson(const Comparison& c, int indent) {
                          {"missing_channels", t.missing_channels},
                          {"unrated_channels", t.unrated_channels},
                          {"data_quality", quality},
+                         {"repeats", repeats},
                          {"channels", channels}});
     }
     json ranking = json::array();

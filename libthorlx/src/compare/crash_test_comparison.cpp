@@ -31,11 +31,12 @@ EnergyCurves energyCurves(const SimulationData& sim) {
     return e;
 }
 
-// The standard deviation of a processed (filtered) measured curve before the lab's time
-// zero: its noise there, hum and drift included (-1: too few samples).
-double preEventSigma(const Curve& c) {
+// The standard deviation of a processed (filtered at class cfc) measured curve in its
+// pre-event segment (data_quality.h): its noise there, hum and drift included (-1: too few samples).
+double preEventSigma(const Curve& c, int cfc) {
+    const double guard = preEventGuard(cfc);
     std::size_t m = 0;
-    while (m < c.t.size() && c.t[m] < 0) ++m;
+    while (m < c.t.size() && c.t[m] < -guard) ++m;
     if (m < kMinPreEventSamples) return -1;
     double mean = 0, var = 0;
     for (std::size_t i = 0; i < m; ++i) mean += c.x[i];
@@ -101,7 +102,10 @@ CrashTestComparison compareCrashTest(const MeasurementSet& m, const SimulationDa
         w.sim_referenced = zeroed;
         if (zeroed) referenceToFirstSample(w.sim.x);
         if (w.filter.filter_test) w.test = filterOnOwnBase(std::move(w.test), w.filter.cfc, w.where, o.dt);
-        if (zeroed) w.pre_event_sigma = preEventSigma(w.test);
+        if (zeroed) {
+            const int k = w.filter.test_prefiltered_cfc, f = w.filter.filter_test ? w.filter.cfc : 0;
+            w.pre_event_sigma = preEventSigma(w.test, k > 0 && f > 0 ? std::min(k, f) : std::max(k, f));
+        }
         if (w.filter.filter_sim)
             w.sim = filterOnOwnBase(std::move(w.sim), w.filter.cfc,
                                     "simulation '" + sim.name + "', channel " + w.sc->iso_code, o.dt);
@@ -143,6 +147,7 @@ CrashTestComparison compareCrashTest(const MeasurementSet& m, const SimulationDa
         c.test_filtered = w.filter.filter_test;
         c.sim_referenced = w.sim_referenced;
         c.pre_event_sigma = w.pre_event_sigma;
+        c.repeat_sigma = w.mc->repeat_sigma;
         CommonCurves cc = toCommonBase(w.test, z.shift, w.sim, w.where, o.dt);
         c.t0 = cc.base.t0;
         c.lab = cc.lab;

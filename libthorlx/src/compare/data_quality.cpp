@@ -6,6 +6,8 @@
 #include <sstream>
 
 #include "thorlx/compare/measurement_set.h"
+#include "thorlx/compare/processing.h"
+#include "thorlx/error.h"
 
 namespace thorlx::compare {
 
@@ -113,9 +115,16 @@ ChannelQuality assessChannel(const MeasuredChannel& mc, std::vector<double>& x) 
                                  ", the record's largest magnitude: clipped at a range limit? (not repaired)");
     }
 
-    // Pre-event segment: before the lab's time zero.
+    // Pre-event segment: ending preEventGuard before the lab's time zero (the code's class).
+    int cfc = 0;
+    try {
+        cfc = filterClassFromCode(mc.measured_code, mc.file);
+    } catch (const Error&) {
+        // processing.h refuses the code, naming it; here it is taken as unfiltered
+    }
+    const double guard = preEventGuard(cfc);
     std::size_t m = 0;
-    while (m < n && mc.time[m] < 0) ++m;
+    while (m < n && mc.time[m] < -guard) ++m;
     q.pre_event_samples = m;
     if (m >= kMinPreEventSamples && mc.time[m - 1] - mc.time[0] >= 1e-3 - 1e-12) {
         double mean = 0;
@@ -142,6 +151,8 @@ ChannelQuality assessChannel(const MeasuredChannel& mc, std::vector<double>& x) 
     }
     return q;
 }
+
+double preEventGuard(int cfc) { return cfc > 0 ? std::max(1e-3, 0.6 / cfc) : 1e-3; }
 
 void referenceToFirstSample(std::vector<double>& x) {
     if (x.empty()) return;

@@ -1017,6 +1017,29 @@ std::string qualityTable(const CrashTestComparison& t) {
            "clipped samples</th><th>findings</th></tr>\n" + rows + "</table></details>\n";
 }
 
+// A repeated test's table (repeats.h): per channel the repeats, the scatter and the
+// rating of repeat against repeat; nothing for a test measured once.
+std::string repeatsTable(const CrashTestComparison& t) {
+    if (!t.repeats.grouped()) return "";
+    std::string rows;
+    for (const RepeatScatter& s : t.repeats.channels) {
+        char b[160];
+        std::snprintf(b, sizeof b, "<td class=\"num\">%d</td><td class=\"num\">%.4g %s</td><td class=\"num\">%.2f %%</td>",
+                      s.repeats, s.scatter_rms, s.unit.c_str(), 100 * s.scatter_fraction);
+        char iso[32] = "&ndash;";
+        if (s.iso_between >= 0) std::snprintf(iso, sizeof iso, "%.3f", s.iso_between);
+        rows += "<tr><td><code>" + htmlEscape(s.code) + "</code></td>" + b + "<td class=\"num\">" + iso + "</td></tr>\n";
+    }
+    std::string folders;
+    for (const std::string& f : t.repeats.folders) folders += (folders.empty() ? "" : ", ") + htmlEscape(f);
+    return "<details class=\"quality\" open><summary>Repeats: the mean of " + std::to_string(t.repeats.folders.size()) +
+           " tests, aligned by <code>" + htmlEscape(t.repeats.onset_channel) + "</code></summary><p class=\"note\">" +
+           folders + ". Scatter: RMS over the event of the across-repeat standard deviation; ISO 18571 between: repeat "
+           "against repeat, the most a model exact for one test scores against another.</p><table class=\"list\"><tr>"
+           "<th>channel</th><th class=\"num\">repeats</th><th class=\"num\">scatter</th><th class=\"num\">of peak</th>"
+           "<th class=\"num\">ISO 18571 between</th></tr>\n" + rows + "</table></details>\n";
+}
+
 /// How a channel was matched and filtered.
 std::string channelProvenance(const ChannelComparison& ch) {
     std::vector<std::string> parts;
@@ -1131,7 +1154,7 @@ std::string buildPage(const Comparison& c, const HtmlReportOptions& o, const std
             h += "; measured but not simulated:";
             for (const auto& m : t.missing_channels) h += " <code>" + htmlEscape(m) + "</code>";
         }
-        h += ".</p>\n" + unratedSummary(t) + provenance(t) + qualityTable(t);
+        h += ".</p>\n" + unratedSummary(t) + provenance(t) + qualityTable(t) + repeatsTable(t);
         std::vector<std::size_t> order(t.channels.size());
         for (std::size_t ci = 0; ci < order.size(); ++ci) order[ci] = ci;
         std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {

@@ -9,6 +9,7 @@ list(APPEND THORLX_SOURCES
   src/compare/processing.cpp
   src/compare/time_zero.cpp
   src/compare/data_quality.cpp
+  src/compare/repeats.cpp
   src/compare/event_phases.cpp
   src/compare/failure_windows.cpp
   src/compare/error_kind.cpp

@@ -477,14 +477,25 @@ NoiseEstimate spectralNoiseOf(const std::vector<double>& seg, const calibrate::C
 // scatter: what the lab's own record shows the channel does with no load on it.
 constexpr double kPreEventExcess = 1.5;
 
-NoiseEstimate channelNoiseOf(const std::vector<double>& seg, const calibrate::CrashTestResidual::ChannelLayout& ch) {
+NoiseEstimate channelNoiseOf(const std::vector<double>& seg, const calibrate::CrashTestResidual::ChannelLayout& ch,
+                             std::string& method) {
     NoiseEstimate e = spectralNoiseOf(seg, ch);
-    if (ch.pre_event_sigma > kPreEventExcess * e.sigma && e.sigma > 0) {
-        const double scale = std::pow(ch.pre_event_sigma / e.sigma, 2);
+    method = e.decimation > 1 ? "spectrum, decimated" : "spectrum";
+    const auto raiseTo = [&e](double sigma) {
+        const double scale = std::pow(sigma / e.sigma, 2);
         for (double& v : e.variance) v *= scale;
         e.white_sigma *= std::sqrt(scale);
-        e.sigma = ch.pre_event_sigma;
+        e.sigma = sigma;
+    };
+    if (ch.pre_event_sigma > kPreEventExcess * e.sigma && e.sigma > 0) {
+        raiseTo(ch.pre_event_sigma);
         e.from_pre_event = true;
+        method = "pre-event";
+    }
+    // The mean of repeats is no surer than their scatter says (repeats.h).
+    if (ch.repeat_sigma > e.sigma && e.sigma > 0) {
+        raiseTo(ch.repeat_sigma);
+        method = "repeats";
     }
     return e;
 }
@@ -497,14 +508,15 @@ std::vector<ChannelNoise> channelNoise(const Blocks& blocks, const std::vector<d
         for (const auto& ch : b->channelLayout()) {
             const std::vector<double> seg(r0.begin() + off + ch.offset, r0.begin() + off + ch.offset + ch.length);
             NoiseEstimate e;
+            std::string method;
             try {
-                e = channelNoiseOf(seg, ch);
+                e = channelNoiseOf(seg, ch, method);
             } catch (const Error& x) {
                 throw Error("test " + b->name() + ", channel " + ch.code + ": " + x.what());
             }
             out.push_back({b->name(), ch.code, ch.weight > 0 ? e.sigma / ch.weight : 0, ch.length, e.band_low_hz,
                            e.band_high_hz, e.bins, e.effective_samples, e.variance,
-                           e.from_pre_event ? "pre-event" : e.decimation > 1 ? "spectrum, decimated" : "spectrum"});
+                           method});
         }
         off += b->size();
     }

@@ -88,6 +88,9 @@ public:
         /// The noise the measurement shows before its time zero, in residual units (weight
         /// times the processed curve's standard deviation there); -1 where there is none.
         double pre_event_sigma = -1;
+        /// The measurement is the mean of repeats: its uncertainty (scatter / sqrt(n)) in
+        /// residual units; -1 otherwise.
+        double repeat_sigma = -1;
     };
     std::vector<ChannelLayout> channelLayout() const;
 
@@ -108,6 +111,7 @@ private:
         signal::TimeBase base;       // the common base of the baseline comparison
         signal::TimeBase lab{0, 0, 0};  // the lab's instants the simulation is read at first (n = 0: none)
         double pre_event_sigma = -1;    // SI, the processed measurement before time zero (-1: none)
+        double repeat_sigma = -1;       // SI, the mean of repeats' uncertainty (-1: one record)
         std::vector<double> test;    // measured values on it
         double weight = 0;           // w / max|measurement|
         int offset = 0;              // into the residual vector

@@ -12,6 +12,7 @@
 
 #include "thorlx/compare/data_quality.h"
 #include "thorlx/compare/injury_criteria.h"
+#include "thorlx/compare/repeats.h"
 
 #include "thorlx/signal/iso18571.h"
 #include "thorlx/signal/resample.h"
@@ -66,6 +67,8 @@ struct ChannelComparison {
     /// A zeroed measurement: the standard deviation of its processed curve before the
     /// lab's time zero (SI; its noise there, hum and drift included); -1 otherwise.
     double pre_event_sigma = -1;
+    /// The measurement is the mean of repeats: its uncertainty, scatter / sqrt(n) (SI; -1 otherwise).
+    double repeat_sigma = -1;
     double weight = 1;            ///< the channel's weight in its test's total
     double t0 = 0, dt = 1e-4;     ///< the common time base
     /// A measurement coarser than the base: the lab's instants the simulation was read
@@ -113,6 +116,9 @@ struct CrashTestComparison {
     /// Every matched measured channel's data quality (declared status, pre-event
     /// offset and noise, spikes, clipping; data_quality.h), in the measurement's order.
     std::vector<ChannelQuality> data_quality;
+    /// The repeats the measurement is the mean of, their alignment and scatter (repeats.h);
+    /// one folder when the test was not repeated (set by the caller of compareCrashTest).
+    Repeats repeats;
     std::string measurement;      ///< the measurement set's data file (.mme or channels.csv)
     std::string simulation;       ///< the scenario file or run folder compared with
     /// Time zero: the measurement's time t is compared at t - time_shift.

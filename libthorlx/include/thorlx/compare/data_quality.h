@@ -10,8 +10,9 @@
 ///   not available). Any other value but `ok` is a finding; the channel is rated.
 /// - **Pre-event zeroing** (SAE J211-1, ISO 6487): a transducer channel (physical
 ///   dimension AC, FO or MO in its ISO code: accelerometers and load cells) with
-///   a pre-event segment, at least kMinPreEventSamples samples and 1 ms before the
-///   lab's time zero (t < 0 in its own clock), is zeroed by that segment's mean
+///   a pre-event segment, at least kMinPreEventSamples samples and 1 ms ending
+///   preEventGuard before the lab's time zero (t < -guard in its own clock; a
+///   zero-phase filter spreads the event backwards in time), is zeroed by that segment's mean
 ///   before filtering, and its noise is that segment's standard deviation. Its
 ///   simulated partner is then referenced to its own first sample (the leg at rest
 ///   before contact): both curves are changes from rest, so a static load the lab
@@ -55,6 +56,12 @@ struct ChannelQuality {
     double clip_level = 0;              ///< SI, signed
     std::vector<std::string> findings;  ///< one sentence each, for the report
 };
+
+/// How long before the lab's time zero the pre-event segment ends, s: SAE J211's
+/// filter, run forward and backward, spreads the event backwards in time (at CFC 60
+/// its response 10 ms ahead of a step is below 0.5 % of it): 0.6 s / CFC, at least
+/// 1 ms (also for unfiltered data, @p cfc 0: the trigger's own uncertainty).
+double preEventGuard(int cfc);
 
 /// The channel's quality as the file comment says, and its values as they are to be
 /// compared (zeroed, despiked). Throws nothing; a channel with fewer than 3 samples

@@ -41,6 +41,9 @@ struct MeasuredChannel {
     bool negated = false;       ///< "-" in the mapping file
     std::string file;           ///< the file it was read from
     std::string data_status;    ///< ISO-MME "Data status" as written ("" for CSV, NOVALUE or none; data_quality.h)
+    /// The mean of repeated tests (repeats.h): its own uncertainty, the repeats' scatter /
+    /// sqrt(n), SI; -1 for one record.
+    double repeat_sigma = -1;
 };
 
 struct MeasurementSet {

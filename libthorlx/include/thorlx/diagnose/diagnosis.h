@@ -192,7 +192,9 @@ struct ChannelNoise {
     std::vector<double> variance;
     /// Where the floor was read: "spectrum" (white noise above the dynamics' band),
     /// "spectrum, decimated" (a coarser record filtered finer and decimated) or
-    /// "pre-event" (its scatter before time zero: noise that is not white).
+    /// "pre-event" (its scatter before time zero: noise that is not white) or
+    /// "repeats" (the measurement is the mean of repeats, no surer than their scatter /
+    /// sqrt(n); compare/repeats.h).
     std::string method = "spectrum";
 };
 
