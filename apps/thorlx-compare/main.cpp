@@ -274,6 +274,7 @@ void printSummary(const cmp::Comparison& c) {
             if (s.peak > 0)  // a channel zero throughout has no scatter to show
                 std::printf("  %-16s %2d repeats  scatter %6.2f %%  ISO between %s\n", s.code.c_str(), s.repeats,
                         100 * s.scatter_fraction, s.iso_between < 0 ? "  -  " : std::to_string(s.iso_between).substr(0, 5).c_str());
+        for (const std::string& f : t.repeats.findings) std::printf("  (%s)\n", f.c_str());
     }
     // What the data brought with them (data_quality.h), one line a channel with a finding.
     for (const auto& t : c.tests)

@@ -393,7 +393,9 @@ TEST(CompareTool, TheBundledLabExampleIsComparedAsTheMeanOfItsRepeatsWithItsData
         if (q.at("iso_code") == "D0IMPA000000ACXD") spikes = int(q.at("spike_times_s").size());
     }
     EXPECT_GE(zeroed, 10) << "the load cells and accelerometers";
-    EXPECT_EQ(spikes, 1);
+    EXPECT_EQ(spikes, 0);  // replaced in each repeat before they were averaged:
+    ASSERT_EQ(t.at("repeats").at("findings").size(), 2u);
+    EXPECT_HAS(t.at("repeats").at("findings").at(1).get<std::string>(), "ball3_2, D0IMPA000000ACXD: 1 single-sample spike");
     bool defect = false;
     for (const auto& u : t.at("unrated_channels")) defect |= u.get<std::string>().find("11FOOTLE00THACXD: declared") == 0;
     EXPECT_TRUE(defect);

@@ -73,7 +73,6 @@ TEST(InjuryCriteria, FromCurvePairsWithTheModelsError) {
     put("11ACHILE00THFOR", bump(1500, 60), bump(1200, 60));
     put("11ANKLLE00THANY", bump(0.5, 30), bump(-0.6, 30));  // rad; the model's peak the other way
     CriterionCurves curves;
-    curves.t0 = 0;
     curves.dt = 1e-4;
     curves.find = [&](const std::string& k) -> const CriterionCurves::Pair* {
         auto it = pairs.find(k);
@@ -103,6 +102,18 @@ TEST(InjuryCriteria, FromCurvePairsWithTheModelsError) {
     EXPECT_FALSE(up.available);
     EXPECT_NE(up.note.find("11TIBILEUPTHFOZ"), std::string::npos) << up.note;
     EXPECT_FALSE(byId(v, "ankle_rotation_x").available);
+    // A faster channel covers one more grid point at each end: the index is taken over the
+    // span all three cover, with the same value and time.
+    CriterionCurves::Pair& fz_pair = pairs["11TIBILELOTHFOZ"];
+    fz_pair.t0 = -1e-4;
+    for (auto* x : {&fz_pair.test, &fz_pair.sim}) {
+        x->insert(x->begin(), x->front());
+        x->push_back(x->back());
+    }
+    const CriterionComparison& ti2 = byId(injuryCriteria(curves, "LE"), "tibia_index_lower");
+    ASSERT_TRUE(ti2.available) << ti2.note;
+    EXPECT_NEAR(ti2.test, ti.test, 1e-12);
+    EXPECT_NEAR(ti2.test_time, 40e-4, 1e-12);
 }
 
 // Ball 1: the lower Tibia Index the comparison reports equals the formula applied to

@@ -85,8 +85,14 @@ TEST(Repeats, AlignsRepeatsByTheirOnsetAveragesThemAndMeasuresTheScatter) {
     EXPECT_LT(s.scatter_fraction, 0.04 / std::sqrt(2.0));
     EXPECT_GT(s.iso_between, 0.7);
     EXPECT_LT(s.iso_between, 1.0);
-    // The aligned impactor channels agree but for the spike (removed before the scatter).
+    // The aligned impactor channels agree but for the spike, replaced in its repeat before
+    // the scatter and before the mean (where, read between samples, it would be smeared).
     EXPECT_LT(r.repeats.channels[1].scatter_fraction, 0.01);
+    double imp = 0;
+    for (double v : r.set.channels[1].channel.values) imp = std::max(imp, std::fabs(v));
+    EXPECT_LT(imp, 601);
+    ASSERT_EQ(r.repeats.findings.size(), 1u);
+    EXPECT_HAS(r.repeats.findings[0], "heel9_2, D0IMPA000000ACXD: 1 single-sample spike");
 }
 
 TEST(Repeats, OneFolderIsTheSetAsItIs) {

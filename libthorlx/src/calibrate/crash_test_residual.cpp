@@ -47,6 +47,7 @@ CrashTestResidual::CrashTestResidual(const ModelDescription& model, Scenario sce
         pc.sim_code = c.sim_code;
         pc.cfc = c.cfc;  // compareCrashTest filters the simulated curve whenever the class is > 0
         pc.referenced = c.sim_referenced;
+        pc.rest_before = c.sim_rest_before;
         pc.base = signal::TimeBase{c.t0, c.dt, c.test.size()};
         pc.lab = c.lab;
         pc.pre_event_sigma = c.pre_event_sigma;
@@ -130,7 +131,7 @@ bool CrashTestResidual::evaluate(const std::vector<double>& values, double* resi
         const std::string where = "simulation '" + scenario_.name + "', channel " + pc.sim_code;
         compare::Curve raw{t, ch->values};
         if (pc.referenced) compare::referenceToFirstSample(raw.x);
-        const compare::Curve sim = compare::filterOnOwnBase(std::move(raw), pc.cfc, where);
+        const compare::Curve sim = compare::filterOnOwnBase(std::move(raw), pc.cfc, where, 1e-4, pc.rest_before);
         const std::vector<double> x = compare::simulationOnBase(sim.t, sim.x, pc.lab, pc.base);
         double* out = residuals + pc.offset;
         for (std::size_t i = 0; i < x.size(); ++i) out[i] = pc.weight * (x[i] - pc.test[i]);

@@ -62,6 +62,7 @@ json channelJson(const ChannelComparison& c) {
         {"test_prefiltered_cfc", c.test_prefiltered_cfc},
         {"test_filtered", c.test_filtered},
         {"sim_referenced_to_rest", c.sim_referenced},
+        {"sim_rest_before_s", num(c.sim_rest_before)},
         {"repeat_sigma", c.repeat_sigma > 0 ? json(num(c.repeat_sigma)) : json()},
         {"weight", num(c.weight)},
         {"time_base", {{"t0_s", num(c.t0)}, {"dt_s", num(c.dt)}, {"n", c.test.size()}}},
@@ -126,7 +127,7 @@ std::string comparisonJson(const Comparison& c, int indent) {
                                {"iso_between", s.iso_between < 0 ? json() : json(num(s.iso_between))}});
         const json repeats = {{"folders", t.repeats.folders}, {"files", t.repeats.files},
                               {"onset_channel", t.repeats.onset_channel}, {"shifts_s", t.repeats.shifts},
-                              {"channels", scatter}};
+                              {"channels", scatter}, {"findings", t.repeats.findings}};
         tests.push_back({{"test", t.test},
                          {"criteria", criteria},
                          {"weight", num(t.weight)},

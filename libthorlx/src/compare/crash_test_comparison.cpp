@@ -70,8 +70,10 @@ CrashTestComparison compareCrashTest(const MeasurementSet& m, const SimulationDa
         std::string quantity;
         FilterChoice filter;
         Curve test, sim;
+        Curve sim_onset_curve;  // the filtered simulation with its rest extension: where its event begins
         std::string where;
         bool sim_referenced = false;
+        double sim_rest_before = 0;
         double pre_event_sigma = -1;
     };
     std::vector<Work> work;
@@ -106,9 +108,14 @@ CrashTestComparison compareCrashTest(const MeasurementSet& m, const SimulationDa
             const int k = w.filter.test_prefiltered_cfc, f = w.filter.filter_test ? w.filter.cfc : 0;
             w.pre_event_sigma = preEventSigma(w.test, k > 0 && f > 0 ? std::min(k, f) : std::max(k, f));
         }
+        // A record that began before its time zero was filtered from rest: so is the simulation.
+        w.sim_rest_before = std::max(0.0, -w.mc->time.front());
         if (w.filter.filter_sim)
             w.sim = filterOnOwnBase(std::move(w.sim), w.filter.cfc,
-                                    "simulation '" + sim.name + "', channel " + w.sc->iso_code, o.dt);
+                                    "simulation '" + sim.name + "', channel " + w.sc->iso_code, o.dt, w.sim_rest_before,
+                                    &w.sim_onset_curve);
+        else
+            w.sim_onset_curve = w.sim;
         work.push_back(std::move(w));
     }
 
@@ -119,7 +126,7 @@ CrashTestComparison compareCrashTest(const MeasurementSet& m, const SimulationDa
     } else {
         std::vector<OnsetCandidate> cands;
         for (const Work& w : work)
-            cands.push_back({w.mc->measured_code, w.quantity, w.mc->channel.unit, w.mc->file, &w.test, &w.sim});
+            cands.push_back({w.mc->measured_code, w.quantity, w.mc->channel.unit, w.mc->file, &w.test, &w.sim_onset_curve});
         z = onsetTimeZero(cands, m.file);
     }
     tc.time_zero_method = z.method;
@@ -146,6 +153,7 @@ CrashTestComparison compareCrashTest(const MeasurementSet& m, const SimulationDa
         c.test_prefiltered_cfc = w.filter.test_prefiltered_cfc;
         c.test_filtered = w.filter.filter_test;
         c.sim_referenced = w.sim_referenced;
+        c.sim_rest_before = w.sim_rest_before;
         c.pre_event_sigma = w.pre_event_sigma;
         c.repeat_sigma = w.mc->repeat_sigma;
         CommonCurves cc = toCommonBase(w.test, z.shift, w.sim, w.where, o.dt);
@@ -155,8 +163,7 @@ CrashTestComparison compareCrashTest(const MeasurementSet& m, const SimulationDa
         c.test = std::move(cc.test);
         c.sim = std::move(cc.sim);
         if (o.rate) {
-            criterion_pairs[matchKey(c.iso_code)] = {c.test, c.sim, c.cfc};
-            criterion_curves.t0 = c.t0;
+            criterion_pairs[matchKey(c.iso_code)] = {c.test, c.sim, c.cfc, c.t0};
             criterion_curves.dt = c.dt;
             const std::string fine1 = c.iso_code.size() == 16 ? c.iso_code.substr(6, 2) : "";
             if (side.empty() && (fine1 == "LE" || fine1 == "RI")) side = fine1;

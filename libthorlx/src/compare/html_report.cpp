@@ -1032,6 +1032,7 @@ std::string repeatsTable(const CrashTestComparison& t) {
     }
     std::string folders;
     for (const std::string& f : t.repeats.folders) folders += (folders.empty() ? "" : ", ") + htmlEscape(f);
+    for (const std::string& f : t.repeats.findings) folders += "; " + htmlEscape(f);
     return "<details class=\"quality\" open><summary>Repeats: the mean of " + std::to_string(t.repeats.folders.size()) +
            " tests, aligned by <code>" + htmlEscape(t.repeats.onset_channel) + "</code></summary><p class=\"note\">" +
            folders + ". Scatter: RMS over the event of the across-repeat standard deviation; ISO 18571 between: repeat "

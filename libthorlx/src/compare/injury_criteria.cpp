@@ -172,13 +172,13 @@ Extreme extreme(const std::vector<double>& x, Pick pick) {
 }
 
 void setValues(CriterionComparison& c, const std::vector<double>& test, const std::vector<double>& sim, Pick pick,
-               double scale, const CriterionCurves& curves) {
+               double scale, double t0, double dt) {
     const Extreme a = extreme(test, pick), b = extreme(sim, pick);
     c.available = true;
     c.test = scale * a.value;
     c.model = scale * b.value;
-    c.test_time = curves.t0 + curves.dt * double(a.index);
-    c.model_time = curves.t0 + curves.dt * double(b.index);
+    c.test_time = t0 + dt * double(a.index);
+    c.model_time = t0 + dt * double(b.index);
     c.error_percent = c.test != 0 ? 100 * (c.model - c.test) / std::abs(c.test) : std::nan("");
     if (c.test == 0) c.note = "the measured value is 0: no relative error";
 }
@@ -221,8 +221,21 @@ std::vector<CriterionComparison> injuryCriteria(const CriterionCurves& curves, c
         c.how = "max TI(t) = |M_R/M_Rc| + |F_Z/F_Zc| (F_Z term in compression only); " + limits.source;
         const auto p = pairsFor(c, {key("TIBI", cell, "FOZ"), key("TIBI", cell, "MOX"), key("TIBI", cell, "MOY")}, curves);
         if (!p.empty()) {
-            setValues(c, tibiaIndex(p[0]->test, p[1]->test, p[2]->test, limits),
-                      tibiaIndex(p[0]->sim, p[1]->sim, p[2]->sim, limits), Pick::kMax, 1.0, curves);
+            // The span of the grid all three cover.
+            double t0 = p[0]->t0, t1 = p[0]->t0 + curves.dt * double(p[0]->test.size() - 1);
+            for (const auto* x : p) {
+                t0 = std::max(t0, x->t0);
+                t1 = std::min(t1, x->t0 + curves.dt * double(x->test.size() - 1));
+            }
+            const long n = std::lround((t1 - t0) / curves.dt) + 1;
+            std::vector<double> test[3], sim[3];
+            for (int i = 0; i < 3 && n > 0; ++i) {
+                const long a = std::lround((t0 - p[i]->t0) / curves.dt);
+                test[i].assign(p[i]->test.begin() + a, p[i]->test.begin() + a + n);
+                sim[i].assign(p[i]->sim.begin() + a, p[i]->sim.begin() + a + n);
+            }
+            setValues(c, tibiaIndex(test[0], test[1], test[2], limits), tibiaIndex(sim[0], sim[1], sim[2], limits),
+                      Pick::kMax, 1.0, t0, curves.dt);
             c.channels = tibiaIndexCode(side, cell, signal::cfcClassLetter(c.cfc)) + " from " + c.channels;
         }
         out.push_back(c);
@@ -234,7 +247,7 @@ std::vector<CriterionComparison> injuryCriteria(const CriterionCurves& curves, c
         c.unit = "N";
         c.how = "minimum Fz (J211: compression < 0)";
         const auto p = pairsFor(c, {key("TIBI", cell, "FOZ")}, curves);
-        if (!p.empty()) setValues(c, p[0]->test, p[0]->sim, Pick::kMin, 1.0, curves);
+        if (!p.empty()) setValues(c, p[0]->test, p[0]->sim, Pick::kMin, 1.0, p[0]->t0, curves.dt);
         out.push_back(c);
     }
     struct Peak {
@@ -261,7 +274,7 @@ std::vector<CriterionComparison> injuryCriteria(const CriterionCurves& curves, c
         c.unit = k.unit;
         c.how = k.how;
         const auto p = pairsFor(c, {key(k.main, k.fine2, k.dim_dir)}, curves);
-        if (!p.empty()) setValues(c, p[0]->test, p[0]->sim, k.pick, k.scale, curves);
+        if (!p.empty()) setValues(c, p[0]->test, p[0]->sim, k.pick, k.scale, p[0]->t0, curves.dt);
         out.push_back(c);
     }
     return out;

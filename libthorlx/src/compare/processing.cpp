@@ -60,7 +60,8 @@ bool isUniform(const std::vector<double>& t, double* dt_out) {
     return true;
 }
 
-Curve filterOnOwnBase(Curve c, int cfc, const std::string& context, double grid_dt) {
+Curve filterOnOwnBase(Curve c, int cfc, const std::string& context, double grid_dt, double rest_before,
+                      Curve* extended) {
     if (cfc <= 0) return c;
     try {
         double dt = 0;
@@ -69,8 +70,22 @@ Curve filterOnOwnBase(Curve c, int cfc, const std::string& context, double grid_
             c.x = signal::resampleLinear(c.t, c.x, b);
             c.t = signal::sampleTimes(b);
             dt = grid_dt;
+            rest_before = 0;  // only a uniform simulation is extended
         }
-        c.x = signal::filterCfc(c.x, dt, cfc);
+        const std::size_t rest = rest_before > 0 && !c.x.empty() ? std::size_t(std::ceil(rest_before / dt - 1e-9)) : 0;
+        if (rest > 0) {
+            c.x.insert(c.x.begin(), rest, c.x.front());
+            c.x = signal::filterCfc(c.x, dt, cfc);
+            if (extended) {
+                extended->x = c.x;
+                extended->t.resize(c.x.size());
+                for (std::size_t i = 0; i < c.x.size(); ++i) extended->t[i] = c.t.front() - double(rest) * dt + double(i) * dt;
+            }
+            c.x.erase(c.x.begin(), c.x.begin() + long(rest));
+        } else {
+            c.x = signal::filterCfc(c.x, dt, cfc);
+            if (extended) *extended = c;
+        }
     } catch (const Error& e) {
         throw Error(context + ": CFC " + std::to_string(cfc) + " filter: " + e.what());
     }

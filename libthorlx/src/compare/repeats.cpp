@@ -190,15 +190,27 @@ RepeatedMeasurement readRepeats(const std::vector<std::string>& folders, const s
         const MeasuredChannel& base = *members.front().c;
         std::vector<double> t, v;
         std::vector<std::vector<double>> clean(members.size());
-        std::vector<std::vector<double>> cleaned_values;
-        for (const auto& m : members) cleaned_values.push_back(cleaned(*m.c));
+        // Each repeat zeroed and despiked (for the scatter), and despiked only (for the mean:
+        // interpolation would smear a spike over two samples, where it is no spike any more).
+        std::vector<std::vector<double>> cleaned_values, despiked_values;
+        for (const auto& m : members) {
+            std::vector<double> x;
+            const ChannelQuality q = assessChannel(*m.c, x);
+            despiked_values.push_back(x);
+            if (q.zeroed)
+                for (double& d : despiked_values.back()) d += q.offset;
+            cleaned_values.push_back(std::move(x));
+            if (!q.spike_times.empty())
+                out.repeats.findings.push_back(fs::path(m.c->file).parent_path().parent_path().filename().string() +
+                                               ", " + mc.measured_code + ": " + q.findings.front() + " before averaging");
+        }
         for (std::size_t i = 0; i < base.time.size(); ++i) {
             const double tq = base.time[i] + members.front().shift;  // the first repeat's clock
             if (tq < lo - 1e-12 || tq > hi + 1e-12) continue;
             double sum = 0;
             for (std::size_t k = 0; k < members.size(); ++k) {
                 const auto& m = members[k];
-                sum += at(m.c->time, m.c->channel.values, tq - m.shift);
+                sum += at(m.c->time, despiked_values[k], tq - m.shift);
                 clean[k].push_back(at(m.c->time, cleaned_values[k], tq - m.shift));
             }
             t.push_back(tq);

@@ -108,6 +108,7 @@ private:
         std::string measured_code, sim_code;
         int cfc = 0;                 // the class the simulated curve is filtered with (0: none)
         bool referenced = false;     // the simulated curve referenced to its first sample (a zeroed measurement)
+        double rest_before = 0;      // s the simulated curve is extended at rest before filtering
         signal::TimeBase base;       // the common base of the baseline comparison
         signal::TimeBase lab{0, 0, 0};  // the lab's instants the simulation is read at first (n = 0: none)
         double pre_event_sigma = -1;    // SI, the processed measurement before time zero (-1: none)

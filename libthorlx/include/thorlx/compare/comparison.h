@@ -64,6 +64,9 @@ struct ChannelComparison {
     /// The measurement was zeroed by its pre-event mean, so the simulated curve is
     /// referenced to its own first sample (the leg at rest) before filtering (data_quality.h).
     bool sim_referenced = false;
+    /// The measurement began this long (s) before its time zero, so the simulated curve was
+    /// extended at rest that long before it was filtered (processing.h filterOnOwnBase); 0: not.
+    double sim_rest_before = 0;
     /// A zeroed measurement: the standard deviation of its processed curve before the
     /// lab's time zero (SI; its noise there, hum and drift included); -1 otherwise.
     double pre_event_sigma = -1;

@@ -60,13 +60,16 @@ struct CriterionComparison {
     std::string note;
 };
 
-/// Curves on one common time base by the measured-code key (compare::matchKey):
-/// the measurement's and the model's, and the filter class they were processed at.
+/// Curves on the common grid k dt by the measured-code key (compare::matchKey): the
+/// measurement's and the model's, the filter class they were processed at, and where
+/// each pair starts (channels of other rates or record lengths cover other spans of
+/// the grid; a criterion of several channels is taken over the span all cover).
 struct CriterionCurves {
-    double t0 = 0, dt = 1e-4;
+    double dt = 1e-4;
     struct Pair {
         std::vector<double> test, sim;
         int cfc = 0;
+        double t0 = 0;  ///< s, the pair's first sample
     };
     /// Finds the pair for an ISO code (any filter character); nullptr when absent.
     std::function<const Pair*(const std::string& key)> find;

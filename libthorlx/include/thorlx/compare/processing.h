@@ -76,9 +76,16 @@ bool isUniform(const std::vector<double>& t, double* dt = nullptr);
 
 /// Filters @p c with SAE J211 class @p cfc on its own base (filterCfc); a
 /// non-uniform curve is first resampled onto the @p grid_dt grid within its
-/// span. cfc 0 returns @p c unchanged.
+/// span. cfc 0 returns @p c unchanged. With @p rest_before > 0 (s) a uniform curve is
+/// first extended back that long at its first value, filtered, and cut back to its
+/// own span: a simulation, which starts at rest, filtered as the lab filtered a record
+/// that began that long before time zero (its filter started from rest, not from the
+/// mirror image of the impact that filterCfc's end padding would put before t0).
+/// @p extended, if given, receives the filtered curve before it is cut back (times
+/// before t0 included): where the filtered event begins, which may be before t0.
 /// @throws thorlx::Error as signal::filterCfc, prefixed with @p context.
-Curve filterOnOwnBase(Curve c, int cfc, const std::string& context, double grid_dt = 1e-4);
+Curve filterOnOwnBase(Curve c, int cfc, const std::string& context, double grid_dt = 1e-4, double rest_before = 0,
+                      Curve* extended = nullptr);
 
 /// Both curves on one base: the measurement at times t - @p time_shift, the
 /// base signal::commonTimeBase of the overlap with interval @p dt.

@@ -25,9 +25,10 @@
 /// at the first repeat's instants within the span all repeats cover (the others
 /// read there by linear interpolation), over the repeats that have it and do not
 /// declare it defect (a channel every repeat declares defect stays defect). The
-/// values averaged are as delivered: the comparison of the mean zeroes and
-/// despikes it as it would one record (zeroing is linear, so the mean's offset is
-/// the mean of the offsets).
+/// values averaged are as delivered but for spikes, replaced in each repeat first
+/// (Repeats::findings; read between samples, a spike would be smeared over two and
+/// no longer be one): the comparison of the mean zeroes it as it would one record
+/// (zeroing is linear, so the mean's offset is the mean of the offsets).
 ///
 /// **Scatter** (per channel, two repeats or more): the sample standard deviation
 /// across repeats of the zeroed, despiked, aligned curves, RMS over t >= 0 (the
@@ -59,6 +60,8 @@ struct Repeats {
     std::string onset_channel;         ///< code that aligned them
     std::vector<double> shifts;        ///< s: repeat k's time t is the first repeat's t + shifts[k]
     std::vector<RepeatScatter> channels;  ///< in the first repeat's channel order; empty with one repeat
+    /// Spikes replaced in a repeat before averaging, "folder, code: finding" (data_quality.h).
+    std::vector<std::string> findings;
     bool grouped() const { return folders.size() > 1; }
 };
 

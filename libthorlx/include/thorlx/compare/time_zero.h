@@ -17,7 +17,10 @@
 /// with the largest peak magnitude. The measurement is shifted so that the
 /// two onsets coincide: shift = onset(measurement) - onset(simulation).
 /// Both curves are taken after filtering to the same class (processing.h), so
-/// a filtered measurement is not aligned against a raw, sharper simulation.
+/// a filtered measurement is not aligned against a raw, sharper simulation; the
+/// simulation with its extension at rest where the measurement has a pre-event
+/// (processing.h filterOnOwnBase), so an onset the zero-phase filter moves to
+/// before t = 0 is found there in both curves, not clamped to t = 0 in one.
 
 #include <string>
 #include <vector>
