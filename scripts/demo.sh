@@ -3,7 +3,10 @@
 #   1. run the report's ten correlation tests, print the peaks;
 #   2. compare with the bundled measurements (ISO/TS 18571, CORA): where the model fails;
 #   3. diagnose: which physical effect is missing, add it and calibrate it with the base;
-#   4. compare again with the diagnosed model; the table of error before and after.
+#   4. compare again with the diagnosed model; the table of error before and after;
+#   5. the same on a lab's record (data/measurements/lab: two repeats of ball3 with a
+#      pre-trigger, offsets, hum, drift, a spike, a 20 kHz channel, a defect channel):
+#      data quality, repeats and the diagnosis.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install_deps.sh
@@ -51,4 +54,10 @@ for t in tb:
 print(f"{'all tests':<12}{b['iso_total']:>12.4f}{a['iso_total']:>12.4f}")
 PY
 echo
-echo "reports (open offline): $out/compare-before/report.html  $out/compare-after/report.html"
+echo "== 5. a lab's record ($M/lab, see its README): data quality, two repeats, the diagnosis"
+$bin/thorlx-compare --scenarios $S/ball3.json --measurements $M/lab --out "$out/compare-lab" --quiet | sed -n '2,4p;/mean of/,$p'
+$bin/thorlx-diagnose --model models/thorlx_left.urdf --measurements $M/lab/ball3_1 $M/lab/ball3_2 \
+  --out "$out/diagnose-lab" | sed -n '/^accepted:/,/^what remains/p'
+
+echo
+echo "reports (open offline): $out/compare-before/report.html  $out/compare-after/report.html  $out/compare-lab/report.html"
