@@ -320,3 +320,32 @@ TEST(MeasurementSetIsoMme, NonPositiveSamplingIntervalIsRefused) {
     EXPECT_HAS(e, f.filename().string());
     EXPECT_HAS(e, "Sampling interval");
 }
+
+// Line ends as other systems write them: CR LF (Windows) and a lone CR (old Macintosh
+// exports) read as LF does, in the ISO-MME files and in a CSV.
+TEST(MeasurementSet, ReadsCrLfAndLoneCrLineEnds) {
+    TempDir d;
+    io::writeIsoMme(measuredSet(), (d / "heel9").string());
+    const MeasurementSet lf = readMeasurementSet((d / "heel9").string());
+    for (const char* end : {"\r\n", "\r"}) {
+        for (const auto& e : fs::recursive_directory_iterator(d / "heel9")) {
+            if (!e.is_regular_file()) continue;
+            std::string text = readText(e.path()), out;
+            for (char ch : text) out += ch == '\n' ? std::string(end) : std::string(1, ch);
+            writeText(e.path(), out);
+            text = out;
+        }
+        const MeasurementSet m = readMeasurementSet((d / "heel9").string());
+        ASSERT_EQ(m.channels.size(), lf.channels.size()) << "line end " << (end[1] ? "CR LF" : "CR");
+        for (std::size_t i = 0; i < m.channels.size(); ++i) {
+            EXPECT_EQ(m.channels[i].channel.values, lf.channels[i].channel.values);
+            EXPECT_EQ(m.channels[i].time, lf.channels[i].time);
+        }
+        // Back to LF for the next round.
+        io::writeIsoMme(measuredSet(), (d / "heel9").string());
+    }
+    writeText(d / "c" / "channels.csv", "time,11TIBILELOTHFOZD\rms,kN\r0,1\r0.1,2\r0.25,3\r");
+    const MeasurementSet c = readMeasurementSet((d / "c").string());
+    ASSERT_EQ(c.channels.size(), 1u);
+    EXPECT_EQ(c.channels[0].channel.values, (std::vector<double>{1000, 2000, 3000}));
+}

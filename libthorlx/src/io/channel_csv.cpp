@@ -47,10 +47,6 @@ std::string columnLabel(std::size_t index, const std::string& name) {
 
 
 
-struct TextLine {
-    std::size_t number;
-    std::string text;
-};
 
 std::vector<TextLine> readLines(const std::string& file, const std::string& what) {
     std::ifstream in(file, std::ios::binary);
@@ -62,19 +58,7 @@ std::vector<TextLine> readLines(const std::string& file, const std::string& what
     std::ostringstream ss;
     ss << in.rdbuf();
     if (in.bad()) throw Error(where(file) + ": read error in " + what);
-    std::string all = ss.str();
-    if (all.compare(0, 3, "\xEF\xBB\xBF") == 0) all.erase(0, 3);  // UTF-8 byte-order mark
-    std::vector<TextLine> lines;
-    std::size_t pos = 0, n = 1;
-    while (pos < all.size()) {
-        std::size_t end = all.find('\n', pos);
-        if (end == std::string::npos) end = all.size();
-        std::string t = all.substr(pos, end - pos);
-        if (!t.empty() && t.back() == '\r') t.pop_back();
-        lines.push_back({n++, std::move(t)});
-        pos = end + 1;
-    }
-    return lines;
+    return text::splitLines(ss.str());
 }
 
 // Splits one CSV line. Quoted fields may hold ',' and '#' ("" is a quote).

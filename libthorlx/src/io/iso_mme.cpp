@@ -79,10 +79,6 @@ bool parseCount(const std::string& text, std::size_t& out) {
 }
 
 
-struct TextLine {
-    std::size_t number;
-    std::string text;  // without the line end
-};
 
 std::vector<TextLine> readLines(const fs::path& path, const std::string& what) {
     std::ifstream in(path, std::ios::binary);
@@ -94,19 +90,7 @@ std::vector<TextLine> readLines(const fs::path& path, const std::string& what) {
     std::ostringstream ss;
     ss << in.rdbuf();
     if (in.bad()) throw Error(where(path.string()) + ": read error in " + what);
-    std::string all = ss.str();
-    if (all.compare(0, 3, "\xEF\xBB\xBF") == 0) all.erase(0, 3);  // UTF-8 byte-order mark
-    std::vector<TextLine> lines;
-    std::size_t pos = 0, n = 1;
-    while (pos < all.size()) {
-        std::size_t end = all.find('\n', pos);
-        if (end == std::string::npos) end = all.size();
-        std::string t = all.substr(pos, end - pos);
-        if (!t.empty() && t.back() == '\r') t.pop_back();
-        lines.push_back({n++, std::move(t)});
-        pos = end + 1;
-    }
-    return lines;
+    return text::splitLines(ss.str());
 }
 
 bool splitKeyValue(const std::string& line, std::string& key, std::string& value) {

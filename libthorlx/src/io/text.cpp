@@ -17,6 +17,19 @@
 
 namespace thorlx::io::text {
 
+std::vector<TextLine> splitLines(std::string all) {
+    if (all.compare(0, 3, "\xEF\xBB\xBF") == 0) all.erase(0, 3);  // UTF-8 byte-order mark
+    std::vector<TextLine> lines;
+    std::size_t pos = 0, n = 1;
+    while (pos < all.size()) {
+        std::size_t end = all.find_first_of("\r\n", pos);
+        if (end == std::string::npos) end = all.size();
+        lines.push_back({n++, all.substr(pos, end - pos)});
+        pos = end + (end + 1 < all.size() && all[end] == '\r' && all[end + 1] == '\n' ? 2 : 1);
+    }
+    return lines;
+}
+
 std::string trim(const std::string& s) {
     std::size_t b = 0, e = s.size();
     while (b < e && (s[b] == ' ' || s[b] == '\t' || s[b] == '\r')) ++b;

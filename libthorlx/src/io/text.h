@@ -3,9 +3,20 @@
 // mapping files): trimming, case, ISO codes, locale-independent numbers that
 // round-trip exactly, and unique temporary names for atomic writes.
 
+#include <cstddef>
 #include <string>
+#include <vector>
 
 namespace thorlx::io::text {
+
+/// One line of a text file, numbered from 1, without its line end.
+struct TextLine {
+    std::size_t number;
+    std::string text;
+};
+/// The lines of a file's text: a UTF-8 byte-order mark dropped; line ends LF, CR LF or
+/// a lone CR (old Macintosh exports), so a lab's file reads whatever wrote it.
+std::vector<TextLine> splitLines(std::string all);
 
 std::string trim(const std::string& s);
 std::string lower(std::string s);
