@@ -322,3 +322,21 @@ TEST(EffectPlugin, AnEffectAddsADegreeOfFreedomAtTheRoot) {
     EXPECT_NE(buildError(two).find("a second degree of freedom at the root"), std::string::npos) << buildError(two);
     EXPECT_NE(buildError(two).find("second_fixture"), std::string::npos) << buildError(two);
 }
+
+// An element that returns a NaN force, or throws something that is no exception, once the
+// impact moves its joint: the run fails (no crash, no hang) and its failure names the element,
+// not the solver's "stiff contact".
+TEST(EffectPlugin, AnElementReturningNaNOrThrowingIsNamedInTheFailure) {
+    for (const char* type : {"faulty_nan", "faulty_throw"}) {
+        const std::string block = std::string("  <thorlx:plugin name=\"faulty\" library=\"") + THORLX_FAULTY_PLUGIN_FILE +
+                                  "\" source=\"test fixture\"/>\n  <thorlx:force type=\"" + type +
+                                  "\" name=\"bad_" + type + "\" joint=\"ankle_dorsi\">\n"
+                                  "    <thorlx:param name=\"onset\" value=\"0.01\" unit=\"m/s\" source=\"test\"/>\n"
+                                  "  </thorlx:force>\n";
+        const ModelDescription m = readModelFile(modelWith(tempDir(type), block));
+        const RunResult r = run(m, "ball3");
+        EXPECT_FALSE(r.completed) << type;
+        EXPECT_NE(r.failure.find(std::string("force element 'bad_") + type + "'"), std::string::npos) << r.failure;
+        EXPECT_EQ(r.failure.find("stiff contact"), std::string::npos) << r.failure;
+    }
+}

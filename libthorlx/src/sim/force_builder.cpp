@@ -7,6 +7,7 @@
 #include <map>
 #include <string>
 
+#include "sim/checked_element.h"
 #include "sim/element_context.h"
 #include "sim/element_types.h"
 #include "sim/leg_impl.h"
@@ -51,6 +52,8 @@ void Leg::Impl::buildForces() {
         sim::LegElementContext context(*this, *te.element);
         ForceElement* e = context.guarded(*te.type, "build", [&] { return te.type->build(context); });
         if (!e) continue;
+        // A plugin's element is checked at every evaluation (sim/checked_element.h).
+        if (sim::builtinElementTypes().find(te.type->type) != te.type) e = new sim::CheckedElement(e);
         Force::Custom(forces, e);  // Simbody owns the element from here
         elements.push_back(e);
     }

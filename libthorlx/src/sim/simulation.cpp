@@ -7,6 +7,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "sim/checked_element.h"
 #include "sim/dense_output.h"
 #include "sim/fixed_step_rk3.h"
 #include "sim/reading_filters.h"
@@ -267,6 +268,8 @@ RunResult simulate(const Leg& leg, const ChannelTable& table, const RunOptions& 
         res.completed = true;
     } catch (const BudgetExceeded& e) {
         res.failure = std::string("work budget exceeded: ") + e.what();
+    } catch (const sim::ElementFault& e) {
+        res.failure = std::string("integration failed: ") + e.what();
     } catch (const std::exception& e) {
         res.failure = std::string("integration failed (") + o.solver.integrator + ", accuracy " +
                       std::to_string(o.solver.accuracy) + "): " + e.what() +
