@@ -45,7 +45,8 @@ seed() {
     fuzz_scenario_file) cp "$root"/data/scenarios/*.json "$d/" ;;
     fuzz_channel_files)
       cp "$root"/data/channels/*.csv "$d/" 2>/dev/null || true
-      for m in "$root"/data/measurements/*/; do
+      for m in "$root"/data/measurements/*/ "$root"/data/measurements/lab/*/; do
+        [[ -d "$m/Channel" ]] || continue  # lab/ holds sets, it is none
         local n first
         n="$(basename "$m")"
         first="$(ls "$m/Channel" | head -1)"

@@ -4,7 +4,7 @@ from a raw thorlx-synth run of ball3 at 20 kHz (no noise, no filter; make_lab_ex
 runs it). Python's standard library only.
 
 What a lab's record carries that the other bundled sets do not:
-- 20 ms before time zero (ISO-MME "Time of first sample" -0.02), the leg at rest;
+- 50 ms before time zero (ISO-MME "Time of first sample" -0.05), the leg at rest;
 - a zero offset on every transducer channel (load cells, accelerometers: 2 % of the
   channel's peak), which the lab did not remove: SAE J211 zeroing by the pre-event mean is
   the comparison's job;
@@ -25,7 +25,7 @@ import re
 import shutil
 import sys
 
-PRE = 0.020       # s before time zero
+PRE = 0.050       # s before time zero
 FS = 20000.0      # Hz, the raw run
 KEEP_20K = "11TIBILELOTHFOZ"
 DEFECT = "11FOOTLE00THACX"

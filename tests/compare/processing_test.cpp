@@ -448,3 +448,50 @@ TEST(TimeZero, TwoBadSamplesAreNeitherThePeakNorTheOnset) {
     EXPECT_DOUBLE_EQ(onsetTime(t, x), clean);
     EXPECT_NEAR(clean, 0.01108, 1e-4);  // pulse(): 5 % of its peak 1.08 ms after t_on = 10 ms
 }
+
+TEST(DataQuality, MainsHumInThePreEventSegmentIsFoundAndMeasured) {
+    // 40 ms before time zero: a 35 N offset, 3 N of 50 Hz hum and 0.5 N of noise, then the impact.
+    unsigned seed = 7;
+    auto noise = [&seed] {
+        seed = seed * 1103515245u + 12345u;
+        return (double((seed >> 8) & 0xffff) / 65535.0 - 0.5) * std::sqrt(12.0) * 0.5;
+    };
+    MeasuredChannel m = measured("11TIBILELOTHFOZ0", "N", -0.040, 1e-4, 1600, [&](double t) {
+        return 35 + 3 * std::sin(2 * M_PI * 50 * t + 0.3) + noise() + pulse(t);
+    });
+    std::vector<double> x;
+    const ChannelQuality q = assessChannel(m, x);
+    EXPECT_EQ(q.hum_hz, 50);
+    EXPECT_NEAR(q.hum_amplitude, 3, 0.3);
+    bool said = false;
+    for (const auto& f : q.findings) said |= f.find("mains hum: 50 Hz") != std::string::npos;
+    EXPECT_TRUE(said);
+    // Without the hum nothing is said of it.
+    MeasuredChannel quiet = measured("11TIBILELOTHFOZ0", "N", -0.040, 1e-4, 1600, [&](double t) { return 35 + noise() + pulse(t); });
+    EXPECT_EQ(assessChannel(quiet, x).hum_hz, 0);
+}
+
+TEST(DataQuality, ADropOutIsReportedNotRepaired) {
+    MeasuredChannel m = measured("11TIBILELOTHFOZ0", "N", 0, 1e-4, 1200, [](double t) { return pulse(t); });
+    for (std::size_t i = 150; i < 154; ++i) m.channel.values[i] = 0;  // 15.0-15.3 ms: the signal lost
+    std::vector<double> x;
+    const ChannelQuality q = assessChannel(m, x);
+    ASSERT_EQ(q.dropout_times.size(), 1u);
+    EXPECT_NEAR(q.dropout_times[0], 0.015, 1e-12);
+    EXPECT_EQ(q.dropout_samples, 4u);
+    EXPECT_EQ(x, m.channel.values);
+}
+
+TEST(DataQuality, AMeasurementThatMirrorsTheSimulationIsASuspectedPolarity) {
+    MeasuredChannel f = measured("11TIBILELOTHFOZ0", "N", 0, 1e-4, 1200, [](double t) { return pulse(t); });
+    Channel s = channel("11TIBILELOTHFOZ0", "N", 1200, 0, 1e-4, [](double t) { return -0.9 * pulse(t); }, 0);
+    CompareOptions o;
+    o.t0 = 0;
+    const CrashTestComparison tc = compareCrashTest(set({f}), simulation({s}, {"lower_load_cell.Fz"}), o);
+    ASSERT_EQ(tc.data_quality.size(), 1u);
+    EXPECT_LT(tc.data_quality[0].polarity_correlation, -0.99);
+    EXPECT_HAS(tc.data_quality[0].findings.back(), "suspected polarity");
+    // The same sign: nothing said.
+    Channel same = channel("11TIBILELOTHFOZ0", "N", 1200, 0, 1e-4, [](double t) { return 0.9 * pulse(t); }, 0);
+    EXPECT_EQ(compareCrashTest(set({f}), simulation({same}, {"q"}), o).data_quality[0].polarity_correlation, 0);
+}

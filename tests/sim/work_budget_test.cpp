@@ -75,6 +75,7 @@ TEST(WorkBudget, ImpossibleRunsAreRefusedBeforeTheyStart) {
     o.solver.fixed_step = 1e-11;
     e = errorOf([&] { simulate(leg, bundledTable(), o); });
     EXPECT_NE(e.find("above solver.max_steps"), std::string::npos) << e;
+    EXPECT_NE(e.find("a fixed step of 1e-11 s"), std::string::npos) << e;  // not "0.000000 s"
     o = optionsOf(sc);
     o.solver.fixed_step = 1e-15;
     EXPECT_NE(o.solver.validate().find("solver.fixed_step"), std::string::npos);
@@ -87,6 +88,14 @@ TEST(WorkBudget, ImpossibleRunsAreRefusedBeforeTheyStart) {
     o.solver = SolverOptions();
     o.solver.max_steps = -1;
     EXPECT_NE(o.solver.validate().find("solver.max_steps"), std::string::npos);
+}
+
+// A parameter an override puts out of range is named with the value it was given.
+TEST(WorkBudget, AnOverrideOutOfRangeIsNamedWithItsOwnValue) {
+    Scenario sc = bundledScenario("ball1");
+    sc.leg.parameters["achilles_cable.pulley_radius"] = -0.01;
+    const std::string e = errorOf([&] { const Leg leg(readModelFile(sc.model_file), sc.leg); });
+    EXPECT_NE(e.find("= -0.01 m (an override; the file has 10 mm)"), std::string::npos) << e;
 }
 
 TEST(WorkBudget, WithinTheBudgetNothingChanges) {

@@ -30,6 +30,10 @@ json qualityJson(const ChannelQuality& q) {
             {"spike_times_s", spikes},
             {"clipped_samples", q.clipped_samples},
             {"clip_level", q.clipped_samples ? num(q.clip_level) : json(nullptr)},
+            {"mains_hum", q.hum_hz > 0 ? json{{"hz", q.hum_hz}, {"amplitude", num(q.hum_amplitude)}} : json(nullptr)},
+            {"dropout_times_s", q.dropout_times},
+            {"dropout_samples", q.dropout_samples},
+            {"polarity_correlation", q.polarity_correlation < 0 ? num(q.polarity_correlation) : json(nullptr)},
             {"findings", q.findings}};
 }
 

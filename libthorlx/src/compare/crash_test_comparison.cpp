@@ -1,6 +1,8 @@
 #include "thorlx/compare/crash_test_comparison.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 
 #include "thorlx/compare/channel_matching.h"
@@ -43,6 +45,33 @@ double preEventSigma(const Curve& c, int cfc) {
     mean /= double(m);
     for (std::size_t i = 0; i < m; ++i) var += (c.x[i] - mean) * (c.x[i] - mean);
     return std::sqrt(var / double(m - 1));
+}
+
+// A measured curve that mirrors its simulated partner: a suspected reversed sign
+// (data_quality.h), a finding on the channel's data-quality entry.
+void notePolarity(const ChannelComparison& c, std::vector<ChannelQuality>& quality) {
+    const std::size_t n = std::min(c.test.size(), c.sim.size());
+    if (n < 3) return;
+    double ma = 0, mb = 0;
+    for (std::size_t i = 0; i < n; ++i) ma += c.test[i], mb += c.sim[i];
+    ma /= double(n), mb /= double(n);
+    double sab = 0, saa = 0, sbb = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        sab += (c.test[i] - ma) * (c.sim[i] - mb);
+        saa += (c.test[i] - ma) * (c.test[i] - ma);
+        sbb += (c.sim[i] - mb) * (c.sim[i] - mb);
+    }
+    if (!(saa > 0 && sbb > 0)) return;
+    const double r = sab / std::sqrt(saa * sbb);
+    if (r > -0.8) return;
+    for (ChannelQuality& q : quality)
+        if (q.code == c.iso_code) {
+            q.polarity_correlation = r;
+            char b[64];
+            std::snprintf(b, sizeof b, "%.2f", r);
+            q.findings.push_back(std::string("suspected polarity: the measured curve mirrors the simulation (correlation ") +
+                                 b + "): check the lab's sign convention (SAE J211; a '-' before the code in the mapping file)");
+        }
 }
 
 }  // namespace
@@ -175,6 +204,7 @@ CrashTestComparison compareCrashTest(const MeasurementSet& m, const SimulationDa
         if (o.rate) {
             rateChannel(c, o.rating);
             c.residuals = stateResiduals(c, S, sim.quantities);
+            notePolarity(c, tc.data_quality);
         }
         tc.channels.push_back(std::move(c));
     }

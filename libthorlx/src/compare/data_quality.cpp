@@ -48,6 +48,45 @@ double typicalChange(const std::vector<double>& x) {
     return std::max(*mid, quantum);
 }
 
+// The amplitude of the sinusoid at f Hz fitted by least squares to (t, x) together with
+// a mean and a linear drift, and the standard deviation of what the fit leaves.
+void fitSinusoid(const std::vector<double>& t, const std::vector<double>& x, std::size_t n, double f, double& amplitude,
+                 double& residual_sigma) {
+    // Normal equations of [1, t, sin, cos] (4 x 4), solved by Gaussian elimination.
+    double A[4][5] = {};
+    for (std::size_t i = 0; i < n; ++i) {
+        const double b[4] = {1, t[i] - t[0], std::sin(2 * M_PI * f * t[i]), std::cos(2 * M_PI * f * t[i])};
+        for (int r = 0; r < 4; ++r) {
+            for (int k = 0; k < 4; ++k) A[r][k] += b[r] * b[k];
+            A[r][4] += b[r] * x[i];
+        }
+    }
+    for (int p = 0; p < 4; ++p) {
+        int best = p;
+        for (int r = p + 1; r < 4; ++r)
+            if (std::fabs(A[r][p]) > std::fabs(A[best][p])) best = r;
+        for (int k = 0; k < 5; ++k) std::swap(A[p][k], A[best][k]);
+        if (std::fabs(A[p][p]) < 1e-300) {
+            amplitude = 0, residual_sigma = 0;
+            return;
+        }
+        for (int r = 0; r < 4; ++r) {
+            if (r == p) continue;
+            const double m = A[r][p] / A[p][p];
+            for (int k = p; k < 5; ++k) A[r][k] -= m * A[p][k];
+        }
+    }
+    double c[4];
+    for (int r = 0; r < 4; ++r) c[r] = A[r][4] / A[r][r];
+    amplitude = std::hypot(c[2], c[3]);
+    double ss = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        const double fit = c[0] + c[1] * (t[i] - t[0]) + c[2] * std::sin(2 * M_PI * f * t[i]) + c[3] * std::cos(2 * M_PI * f * t[i]);
+        ss += (x[i] - fit) * (x[i] - fit);
+    }
+    residual_sigma = n > 4 ? std::sqrt(ss / double(n - 4)) : 0;
+}
+
 }  // namespace
 
 ChannelQuality assessChannel(const MeasuredChannel& mc, std::vector<double>& x) {
@@ -115,6 +154,27 @@ ChannelQuality assessChannel(const MeasuredChannel& mc, std::vector<double>& x) 
                                  ", the record's largest magnitude: clipped at a range limit? (not repaired)");
     }
 
+    // Drop-outs: a value held for kDropoutRun samples or more, not the peak, jumped into and out of.
+    if (typical > 0) {
+        for (std::size_t i = 1; i + kDropoutRun < n; ++i) {
+            if (x[i] != x[i - 1] && std::fabs(x[i]) < peak * (1 - 1e-12)) {
+                std::size_t e = i;
+                while (e + 1 < n && x[e + 1] == x[i]) ++e;
+                const std::size_t run = e - i + 1;
+                if (run >= kDropoutRun && e + 1 < n && std::fabs(x[i] - x[i - 1]) >= 10 * typical &&
+                    std::fabs(x[e + 1] - x[e]) >= 10 * typical) {
+                    q.dropout_times.push_back(mc.time[i]);
+                    q.dropout_samples += run;
+                    i = e;
+                }
+            }
+        }
+        if (!q.dropout_times.empty())
+            q.findings.push_back(std::to_string(q.dropout_times.size()) + " drop-out(s), " + std::to_string(q.dropout_samples) +
+                                 " samples held at one value, the first at " + g(q.dropout_times.front() * 1e3) +
+                                 " ms (lab clock): a lost signal? (not repaired)");
+    }
+
     // Pre-event segment: ending preEventGuard before the lab's time zero (the code's class).
     int cfc = 0;
     try {
@@ -137,6 +197,17 @@ ChannelQuality assessChannel(const MeasuredChannel& mc, std::vector<double>& x) 
         }
         q.offset = mean;
         q.pre_event_noise = std::sqrt(var / double(m - 1));
+        // Mains hum, 50 or 60 Hz, where the segment is quiet and holds a period of it.
+        for (const double f : {50.0, 60.0}) {
+            if (mc.time[m - 1] - mc.time[0] < 1 / f || spread > 0.05 * peak) continue;
+            double a = 0, sigma = 0;
+            fitSinusoid(mc.time, x, m, f, a, sigma);
+            if (a > 5 * sigma * std::sqrt(2.0 / double(m)) && a >= 1e-3 * peak && a > q.hum_amplitude)
+                q.hum_hz = f, q.hum_amplitude = a;
+        }
+        if (q.hum_hz > 0)
+            q.findings.push_back("mains hum: " + g(q.hum_hz) + " Hz, amplitude " + g(q.hum_amplitude) + " " + unit + " (" +
+                                 g(100 * q.hum_amplitude / peak) + " % of the peak) in the pre-event segment");
         if (!zeroedDimension(mc.measured_code)) {
             // The level of an angle, displacement or velocity is the measurement.
         } else if (spread > 0.05 * peak) {

@@ -1011,7 +1011,7 @@ std::string qualityTable(const CrashTestComparison& t) {
     if (rows.empty())
         return t.data_quality.empty() ? "" : "<p class=\"note\">Data quality: no finding in " +
                                                  std::to_string(t.data_quality.size()) +
-                                                 " channels (declared status, pre-event offset, spikes, clipping).</p>\n";
+                                                 " channels (declared status, pre-event offset, mains hum, spikes, drop-outs, clipping, polarity).</p>\n";
     return "<details class=\"quality\" open><summary>Data quality</summary><table class=\"list\"><tr><th>channel</th>"
            "<th>status</th><th class=\"num\">pre-event samples</th><th class=\"num\">spikes</th><th class=\"num\">"
            "clipped samples</th><th>findings</th></tr>\n" + rows + "</table></details>\n";

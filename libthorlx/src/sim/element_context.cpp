@@ -51,8 +51,12 @@ double LegElementContext::parameter(const std::string& name, double lo, double h
     const Parameter& p = it->second;
     if (!(p.value >= lo && p.value <= hi)) {
         std::ostringstream os;
-        os << "parameter '" << name << "' (line " << p.line << ") = " << p.file_value << " " << p.unit
-           << " is outside its valid range [" << lo << ", " << hi << "] (SI)";
+        os << "parameter '" << name << "' (line " << p.line << ") = ";
+        if (p.source == "override")  // the value set on top of the file's, as it was set
+            os << p.value << " " << p.dimension << " (an override; the file has " << p.file_value << " " << p.unit << ")";
+        else
+            os << p.file_value << " " << p.unit;
+        os << " is outside its valid range [" << lo << ", " << hi << "] (SI)";
         fail(os.str());
     }
     return p.value;

@@ -66,9 +66,12 @@ RunResult simulate(const Leg& leg, const ChannelTable& table, const RunOptions& 
                         " GB: shorten the duration or lower the output rate");
         const double fixed_steps = o.solver.fixed_step > 0 ? o.duration / o.solver.fixed_step : 0;
         if (o.solver.max_steps > 0 && fixed_steps > double(o.solver.max_steps))
-            throw Error("simulate: a fixed step of " + std::to_string(o.solver.fixed_step) + " s needs " +
-                        std::to_string(fixed_steps) + " steps for " + std::to_string(o.duration) +
-                        " s, above solver.max_steps = " + std::to_string(o.solver.max_steps));
+        {
+            char b[256];
+            std::snprintf(b, sizeof b, "simulate: a fixed step of %g s needs %.4g steps for %g s, above solver.max_steps = %ld",
+                          o.solver.fixed_step, fixed_steps, o.duration, long(o.solver.max_steps));
+            throw Error(b);
+        }
     }
     const long n = long(std::floor(o.duration / dt + 1e-9)) + 1;
     res.channels.test_name = "";

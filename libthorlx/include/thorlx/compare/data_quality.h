@@ -26,6 +26,17 @@
 ///   is replaced by its neighbours' mean before filtering, and its time listed.
 ///   So one bad sample cannot move time zero (the onset's threshold is 5 % of
 ///   the peak) or a peak.
+/// - **Mains hum**: in a quiet pre-event segment one period long or more, the 50 or 60 Hz
+///   sinusoid fitted by least squares (with a mean and a linear drift) whose amplitude
+///   is the larger; reported when it stands 5 standard errors above what is left and
+///   is 0.1 % of the peak or more (a finding; the diagnosis's floor takes it in through
+///   the pre-event scatter).
+/// - **Drop-outs**: kDropoutRun or more samples held at one value, not the largest
+///   magnitude, entered and left by jumps of 10 typical changes or more (a lost
+///   connection or a data-logger fault): a finding, not repaired.
+/// - **Suspected polarity** (crash_test_comparison.cpp, once the simulation is there): a
+///   measured curve that mirrors its simulated partner (correlation -0.8 or lower): a
+///   finding, the lab's sign convention to be checked (a '-' in the mapping file).
 /// - **Clipping** (a range limit): the record flat at its largest magnitude for kClipRun
 ///   samples or more, entered or left by more than 1.5 quantization steps (its smallest
 ///   non-zero change; a quantized smooth peak dwells in one step): a finding, not repaired.
@@ -41,6 +52,7 @@ struct MeasuredChannel;
 constexpr std::size_t kMinPreEventSamples = 10;
 constexpr double kSpikeFactor = 10.0;
 constexpr std::size_t kClipRun = 5;
+constexpr std::size_t kDropoutRun = 3;
 
 struct ChannelQuality {
     std::string code;                   ///< measured code
@@ -54,6 +66,11 @@ struct ChannelQuality {
     std::vector<double> spike_times;    ///< s, the lab's clock: samples replaced by their neighbours' mean
     std::size_t clipped_samples = 0;    ///< samples flat at the largest magnitude (runs of kClipRun or more)
     double clip_level = 0;              ///< SI, signed
+    double hum_hz = 0;                  ///< 50 or 60 when mains hum was found in the pre-event segment, else 0
+    double hum_amplitude = 0;           ///< SI, its amplitude
+    std::vector<double> dropout_times;  ///< s, lab clock: where each drop-out begins
+    std::size_t dropout_samples = 0;    ///< samples held in drop-outs
+    double polarity_correlation = 0;    ///< with the simulation; <= -0.8: suspected reversed sign (else 0)
     std::vector<std::string> findings;  ///< one sentence each, for the report
 };
 
