@@ -96,6 +96,10 @@ TEST(WorkBudget, AnOverrideOutOfRangeIsNamedWithItsOwnValue) {
     sc.leg.parameters["achilles_cable.pulley_radius"] = -0.01;
     const std::string e = errorOf([&] { const Leg leg(readModelFile(sc.model_file), sc.leg); });
     EXPECT_NE(e.find("= -0.01 m (an override; the file has 10 mm)"), std::string::npos) << e;
+    // A pulley larger than its reach to the canister (10 m: a radius in m written for mm).
+    sc.leg.parameters["achilles_cable.pulley_radius"] = 10;
+    const std::string big = errorOf([&] { const Leg leg(readModelFile(sc.model_file), sc.leg); });
+    EXPECT_NE(big.find("'pulley_radius' = 10.000000 m is not smaller than the distance"), std::string::npos) << big;
 }
 
 TEST(WorkBudget, WithinTheBudgetNothingChanges) {

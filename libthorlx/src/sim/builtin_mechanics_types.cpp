@@ -113,6 +113,11 @@ ElementType achillesCable() {
         g.center = X_TP.p();
         g.axis = UnitVec3(X_TP.R().y());
         g.radius = c.parameter("pulley_radius", 1e-6);
+        // The cable leaves the pulley along a tangent toward the canister: none exists from
+        // a pulley that reaches the canister's site (a radius in m written as mm, say).
+        if (const double reach = (X_TQ.p() - X_TP.p()).norm(); !(g.radius < reach))
+            c.fail("parameter 'pulley_radius' = " + std::to_string(g.radius) + " m is not smaller than the distance from "
+                   "the pulley to the canister site (" + std::to_string(reach) + " m): no cable can leave the pulley toward it");
         const double sense = c.parameter("wrap_sense", -1, 1);
         if (sense != 1 && sense != -1) c.fail("parameter 'wrap_sense' must be +1 or -1");
         g.wrap_sense = int(sense);
