@@ -208,8 +208,9 @@ ChannelQuality assessChannel(const MeasuredChannel& mc, std::vector<double>& x) 
         if (q.hum_hz > 0)
             q.findings.push_back("mains hum: " + g(q.hum_hz) + " Hz, amplitude " + g(q.hum_amplitude) + " " + unit + " (" +
                                  g(100 * q.hum_amplitude / peak) + " % of the peak) in the pre-event segment");
-        if (!zeroedDimension(mc.measured_code)) {
-            // The level of an angle, displacement or velocity is the measurement.
+        if (!zeroedDimension(mc.measured_code) || peak == 0) {
+            // The level of an angle, displacement or velocity is the measurement; a record
+            // zero throughout (an out-of-plane channel) has nothing to zero.
         } else if (spread > 0.05 * peak) {
             q.findings.push_back("pre-event segment (" + std::to_string(m) + " samples) not quiet: it spans " +
                                  g(spread) + " " + unit + ", more than 5 % of the peak; not zeroed");

@@ -1023,6 +1023,7 @@ std::string repeatsTable(const CrashTestComparison& t) {
     if (!t.repeats.grouped()) return "";
     std::string rows;
     for (const RepeatScatter& s : t.repeats.channels) {
+        if (s.peak == 0) continue;  // a channel zero throughout has no scatter to show
         char b[160];
         std::snprintf(b, sizeof b, "<td class=\"num\">%d</td><td class=\"num\">%.4g %s</td><td class=\"num\">%.2f %%</td>",
                       s.repeats, s.scatter_rms, s.unit.c_str(), 100 * s.scatter_fraction);
