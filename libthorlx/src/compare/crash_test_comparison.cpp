@@ -36,9 +36,7 @@ EnergyCurves energyCurves(const SimulationData& sim) {
 // The standard deviation of a processed (filtered at class cfc) measured curve in its
 // pre-event segment (data_quality.h): its noise there, hum and drift included (-1: too few samples).
 double preEventSigma(const Curve& c, int cfc) {
-    const double guard = preEventGuard(cfc);
-    std::size_t m = 0;
-    while (m < c.t.size() && c.t[m] < -guard) ++m;
+    const std::size_t m = preEventSamples(c.t, cfc);
     if (m < kMinPreEventSamples) return -1;
     double mean = 0, var = 0;
     for (std::size_t i = 0; i < m; ++i) mean += c.x[i];
@@ -50,20 +48,8 @@ double preEventSigma(const Curve& c, int cfc) {
 // A measured curve that mirrors its simulated partner: a suspected reversed sign
 // (data_quality.h), a finding on the channel's data-quality entry.
 void notePolarity(const ChannelComparison& c, std::vector<ChannelQuality>& quality) {
-    const std::size_t n = std::min(c.test.size(), c.sim.size());
-    if (n < 3) return;
-    double ma = 0, mb = 0;
-    for (std::size_t i = 0; i < n; ++i) ma += c.test[i], mb += c.sim[i];
-    ma /= double(n), mb /= double(n);
-    double sab = 0, saa = 0, sbb = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-        sab += (c.test[i] - ma) * (c.sim[i] - mb);
-        saa += (c.test[i] - ma) * (c.test[i] - ma);
-        sbb += (c.sim[i] - mb) * (c.sim[i] - mb);
-    }
-    if (!(saa > 0 && sbb > 0)) return;
-    const double r = sab / std::sqrt(saa * sbb);
-    if (r > -0.8) return;
+    const double r = signal::pearsonCorrelation(c.test, c.sim);
+    if (!(r <= -0.8)) return;  // NaN (a constant curve) included
     for (ChannelQuality& q : quality)
         if (q.code == c.iso_code) {
             q.polarity_correlation = r;
@@ -99,7 +85,7 @@ CrashTestComparison compareCrashTest(const MeasurementSet& m, const SimulationDa
         std::string quantity;
         FilterChoice filter;
         Curve test, sim;
-        Curve sim_onset_curve;  // the filtered simulation with its rest extension: where its event begins
+        Curve sim_onset_curve;  // the filtered simulation with its rest extension (empty: none): where its event begins
         std::string where;
         bool sim_referenced = false;
         double sim_rest_before = 0;
@@ -143,8 +129,6 @@ CrashTestComparison compareCrashTest(const MeasurementSet& m, const SimulationDa
             w.sim = filterOnOwnBase(std::move(w.sim), w.filter.cfc,
                                     "simulation '" + sim.name + "', channel " + w.sc->iso_code, o.dt, w.sim_rest_before,
                                     &w.sim_onset_curve);
-        else
-            w.sim_onset_curve = w.sim;
         work.push_back(std::move(w));
     }
 
@@ -155,7 +139,8 @@ CrashTestComparison compareCrashTest(const MeasurementSet& m, const SimulationDa
     } else {
         std::vector<OnsetCandidate> cands;
         for (const Work& w : work)
-            cands.push_back({w.mc->measured_code, w.quantity, w.mc->channel.unit, w.mc->file, &w.test, &w.sim_onset_curve});
+            cands.push_back({w.mc->measured_code, w.quantity, w.mc->channel.unit, w.mc->file, &w.test,
+                             w.sim_onset_curve.t.empty() ? &w.sim : &w.sim_onset_curve});
         z = onsetTimeZero(cands, m.file);
     }
     tc.time_zero_method = z.method;

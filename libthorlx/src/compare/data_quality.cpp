@@ -33,11 +33,11 @@ bool zeroedDimension(const std::string& code) {
 }
 
 // The typical sample-to-sample change (the median absolute difference), at least the
-// smallest non-zero one (a quantized record's step, where most differences are zero).
-double typicalChange(const std::vector<double>& x) {
+// smallest non-zero one, @p quantum (a quantized record's step, where most differences are zero).
+double typicalChange(const std::vector<double>& x, double& quantum) {
     std::vector<double> d;
     d.reserve(x.size());
-    double quantum = 0;
+    quantum = 0;
     for (std::size_t i = 1; i < x.size(); ++i) {
         d.push_back(std::fabs(x[i] - x[i - 1]));
         if (d.back() > 0 && (quantum == 0 || d.back() < quantum)) quantum = d.back();
@@ -107,7 +107,8 @@ ChannelQuality assessChannel(const MeasuredChannel& mc, std::vector<double>& x) 
     if (n < 3) return q;
 
     // Spikes: one sample far from both neighbours, which agree with each other.
-    const double typical = typicalChange(x);
+    double quantum = 0;
+    const double typical = typicalChange(x, quantum);
     for (std::size_t i = 1; i + 1 < n; ++i) {
         const double mid = 0.5 * (x[i - 1] + x[i + 1]);
         const double across = std::fabs(x[i + 1] - x[i - 1]);
@@ -132,9 +133,6 @@ ChannelQuality assessChannel(const MeasuredChannel& mc, std::vector<double>& x) 
     // Clipping: runs of kClipRun or more samples at the largest magnitude, entered or left
     // by more than one quantization step (a quantized smooth peak dwells in one step).
     if (peak > 0) {
-        double quantum = 0;
-        for (std::size_t i = 1; i < n; ++i)
-            if (const double d = std::fabs(x[i] - x[i - 1]); d > 0 && (quantum == 0 || d < quantum)) quantum = d;
         const auto steep = [&](std::size_t a, std::size_t b) { return std::fabs(x[b] - x[a]) > 1.5 * quantum; };
         std::size_t run = 0;
         for (std::size_t i = 0; i <= n; ++i) {
@@ -182,9 +180,7 @@ ChannelQuality assessChannel(const MeasuredChannel& mc, std::vector<double>& x) 
     } catch (const Error&) {
         // processing.h refuses the code, naming it; here it is taken as unfiltered
     }
-    const double guard = preEventGuard(cfc);
-    std::size_t m = 0;
-    while (m < n && mc.time[m] < -guard) ++m;
+    const std::size_t m = preEventSamples(mc.time, cfc);
     q.pre_event_samples = m;
     if (m >= kMinPreEventSamples && mc.time[m - 1] - mc.time[0] >= 1e-3 - 1e-12) {
         double mean = 0;
@@ -225,6 +221,13 @@ ChannelQuality assessChannel(const MeasuredChannel& mc, std::vector<double>& x) 
 }
 
 double preEventGuard(int cfc) { return cfc > 0 ? std::max(1e-3, 0.6 / cfc) : 1e-3; }
+
+std::size_t preEventSamples(const std::vector<double>& t, int cfc) {
+    const double guard = preEventGuard(cfc);
+    std::size_t m = 0;
+    while (m < t.size() && t[m] < -guard) ++m;
+    return m;
+}
 
 void referenceToFirstSample(std::vector<double>& x) {
     if (x.empty()) return;

@@ -84,7 +84,6 @@ Curve filterOnOwnBase(Curve c, int cfc, const std::string& context, double grid_
             c.x.erase(c.x.begin(), c.x.begin() + long(rest));
         } else {
             c.x = signal::filterCfc(c.x, dt, cfc);
-            if (extended) *extended = c;
         }
     } catch (const Error& e) {
         throw Error(context + ": CFC " + std::to_string(cfc) + " filter: " + e.what());

@@ -44,43 +44,56 @@ std::vector<std::string> findRepeatFolders(const std::string& dir, const std::st
 
 namespace {
 
-// The channel's values zeroed and despiked as the comparison would (data_quality.h).
-std::vector<double> cleaned(const MeasuredChannel& mc) {
-    std::vector<double> x;
-    assessChannel(mc, x);
-    return x;
+// A repeat's channel as the comparison would take it, assessed once (data_quality.h):
+// its quality (declared defect: q.excluded), its values zeroed and despiked, and
+// despiked only (the mean's: zeroing is linear, it is done again on the mean).
+struct Assessed {
+    const MeasuredChannel* c = nullptr;
+    ChannelQuality q;
+    std::vector<double> zeroed;
+    std::vector<double> despiked() const {
+        std::vector<double> x = zeroed;
+        if (q.zeroed)
+            for (double& v : x) v += q.offset;
+        return x;
+    }
+};
+using AssessedSet = std::vector<Assessed>;  // in the set's channel order
+
+AssessedSet assess(const MeasurementSet& s) {
+    AssessedSet out(s.channels.size());
+    for (std::size_t i = 0; i < s.channels.size(); ++i) {
+        out[i].c = &s.channels[i];
+        out[i].q = assessChannel(s.channels[i], out[i].zeroed);
+    }
+    return out;
 }
 
 bool impactorAcceleration(const std::string& code) {
     return code.size() == 16 && code.substr(2, 4) == "IMPA" && code.substr(12, 2) == "AC";
 }
 
-const MeasuredChannel* findCode(const MeasurementSet& s, const std::string& code) {
-    for (const auto& c : s.channels)
-        if (c.measured_code == code) return &c;
+// The usable (not declared defect) channel of this code, or nullptr.
+const Assessed* findCode(const AssessedSet& s, const std::string& code) {
+    for (const auto& a : s)
+        if (a.c->measured_code == code) return a.q.excluded ? nullptr : &a;
     return nullptr;
 }
 
-bool defect(const MeasuredChannel& c) {
-    std::string st = c.data_status;
-    std::transform(st.begin(), st.end(), st.begin(), [](unsigned char ch) { return char(std::tolower(ch)); });
-    return st == "defect";
-}
-
 // The aligning channel's code in the first repeat (the file comment).
-std::string aligningCode(const MeasurementSet& first) {
-    for (const auto& c : first.channels)
-        if (impactorAcceleration(c.measured_code) && !defect(c)) return c.measured_code;
+std::string aligningCode(const AssessedSet& first, const std::string& file) {
+    for (const auto& a : first)
+        if (impactorAcceleration(a.c->measured_code) && !a.q.excluded) return a.c->measured_code;
     std::string best;
     double peak = -1;
-    for (const auto& c : first.channels) {
-        if (c.channel.unit != "N" || defect(c)) continue;
+    for (const auto& a : first) {
+        if (a.c->channel.unit != "N" || a.q.excluded) continue;
         double p = 0;
-        for (double v : cleaned(c)) p = std::max(p, std::fabs(v));
-        if (p > peak) peak = p, best = c.measured_code;
+        for (double v : a.zeroed) p = std::max(p, std::fabs(v));
+        if (p > peak) peak = p, best = a.c->measured_code;
     }
     if (best.empty())
-        throw Error("repeats: " + first.file + " has neither an impactor accelerometer (IMPA..AC) nor a force channel "
+        throw Error("repeats: " + file + " has neither an impactor accelerometer (IMPA..AC) nor a force channel "
                     "to align its repeats by");
     return best;
 }
@@ -149,24 +162,25 @@ RepeatedMeasurement readRepeats(const std::vector<std::string>& folders, const s
         out.set = std::move(sets.front());
         return out;
     }
-    const std::string code = aligningCode(sets.front());
+    std::vector<AssessedSet> assessed;
+    for (const auto& s : sets) assessed.push_back(assess(s));
+    const std::string code = aligningCode(assessed.front(), sets.front().file);
     out.repeats.onset_channel = code;
+    std::vector<const Assessed*> pulse;
     std::vector<double> onsets;
     for (std::size_t k = 0; k < sets.size(); ++k) {
-        const MeasuredChannel* c = findCode(sets[k], code);
-        if (!c || defect(*c))
+        pulse.push_back(findCode(assessed[k], code));
+        if (!pulse.back())
             throw Error("repeats of test '" + test + "': " + sets[k].file + " has no usable channel " + code +
                         ", which aligns them (the first repeat's impactor or largest force channel)");
-        onsets.push_back(onsetTime(c->time, cleaned(*c), kOnsetFraction, sets[k].file + " channel " + code));
+        onsets.push_back(onsetTime(pulse.back()->c->time, pulse.back()->zeroed, kOnsetFraction, sets[k].file + " channel " + code));
     }
     // Refined by the whole pulse (an onset alone moves with hum and noise at its threshold).
-    const MeasuredChannel& ref = *findCode(sets.front(), code);
-    const std::vector<double> ref_x = cleaned(ref);
-    for (std::size_t k = 0; k < sets.size(); ++k) {
-        const MeasuredChannel& c = *findCode(sets[k], code);
-        out.repeats.shifts.push_back(k == 0 ? 0.0 : refineShift(ref.time, ref_x, c.time, cleaned(c), onsets.front(),
-                                                                onsets.front() - onsets[k]));
-    }
+    const Assessed& ref = *pulse.front();
+    for (std::size_t k = 0; k < sets.size(); ++k)
+        out.repeats.shifts.push_back(k == 0 ? 0.0
+                                            : refineShift(ref.c->time, ref.zeroed, pulse[k]->c->time, pulse[k]->zeroed,
+                                                          onsets.front(), onsets.front() - onsets[k]));
 
     MeasurementSet mean = sets.front();
     mean.test_name = test;
@@ -175,12 +189,12 @@ RepeatedMeasurement readRepeats(const std::vector<std::string>& folders, const s
         // first's t_k + shift (Repeats::shifts).
         struct Member {
             const MeasuredChannel* c;
+            const Assessed* a;
             double shift;
         };
         std::vector<Member> members;
         for (std::size_t k = 0; k < sets.size(); ++k)
-            if (const MeasuredChannel* c = findCode(sets[k], mc.measured_code); c && !defect(*c))
-                members.push_back({c, out.repeats.shifts[k]});
+            if (const Assessed* a = findCode(assessed[k], mc.measured_code)) members.push_back({a->c, a, out.repeats.shifts[k]});
         if (members.empty()) continue;  // defect in every repeat: stays as the first repeat has it
         double lo = -1e300, hi = 1e300;
         for (const auto& m : members) {
@@ -190,19 +204,15 @@ RepeatedMeasurement readRepeats(const std::vector<std::string>& folders, const s
         const MeasuredChannel& base = *members.front().c;
         std::vector<double> t, v;
         std::vector<std::vector<double>> clean(members.size());
-        // Each repeat zeroed and despiked (for the scatter), and despiked only (for the mean:
-        // interpolation would smear a spike over two samples, where it is no spike any more).
-        std::vector<std::vector<double>> cleaned_values, despiked_values;
+        // The mean of the despiked repeats (interpolation would smear a spike over two
+        // samples, where it is no spike any more), the scatter of the zeroed ones.
+        std::vector<std::vector<double>> despiked_values;
         for (const auto& m : members) {
-            std::vector<double> x;
-            const ChannelQuality q = assessChannel(*m.c, x);
-            despiked_values.push_back(x);
-            if (q.zeroed)
-                for (double& d : despiked_values.back()) d += q.offset;
-            cleaned_values.push_back(std::move(x));
-            if (!q.spike_times.empty())
-                out.repeats.findings.push_back(fs::path(m.c->file).parent_path().parent_path().filename().string() +
-                                               ", " + mc.measured_code + ": " + q.findings.front() + " before averaging");
+            despiked_values.push_back(m.a->despiked());
+            for (const std::string& f : m.a->q.findings)
+                if (f.find("single-sample spike") != std::string::npos)
+                    out.repeats.findings.push_back(fs::path(m.c->file).parent_path().parent_path().filename().string() +
+                                                   ", " + mc.measured_code + ": " + f + " before averaging");
         }
         for (std::size_t i = 0; i < base.time.size(); ++i) {
             const double tq = base.time[i] + members.front().shift;  // the first repeat's clock
@@ -211,7 +221,7 @@ RepeatedMeasurement readRepeats(const std::vector<std::string>& folders, const s
             for (std::size_t k = 0; k < members.size(); ++k) {
                 const auto& m = members[k];
                 sum += at(m.c->time, despiked_values[k], tq - m.shift);
-                clean[k].push_back(at(m.c->time, cleaned_values[k], tq - m.shift));
+                clean[k].push_back(at(m.c->time, m.a->zeroed, tq - m.shift));
             }
             t.push_back(tq);
             v.push_back(sum / double(members.size()));

@@ -425,4 +425,9 @@ const char* iso18571Grade(double overall) {
     return "poor";
 }
 
+double pearsonCorrelation(const std::vector<double>& a, const std::vector<double>& b) {
+    if (a.size() != b.size() || a.size() < 2) return std::numeric_limits<double>::quiet_NaN();
+    return directCorrelation(a.data(), b.data(), a.size());
+}
+
 }  // namespace thorlx::signal

@@ -80,6 +80,10 @@ struct ChannelQuality {
 /// 1 ms (also for unfiltered data, @p cfc 0: the trigger's own uncertainty).
 double preEventGuard(int cfc);
 
+/// The samples of the pre-event segment of times @p t (increasing) filtered at class
+/// @p cfc: those before -preEventGuard(cfc), from the first.
+std::size_t preEventSamples(const std::vector<double>& t, int cfc);
+
 /// The channel's quality as the file comment says, and its values as they are to be
 /// compared (zeroed, despiked). Throws nothing; a channel with fewer than 3 samples
 /// has no spikes and no pre-event segment.

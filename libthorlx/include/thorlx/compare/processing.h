@@ -82,7 +82,8 @@ bool isUniform(const std::vector<double>& t, double* dt = nullptr);
 /// that began that long before time zero (its filter started from rest, not from the
 /// mirror image of the impact that filterCfc's end padding would put before t0).
 /// @p extended, if given, receives the filtered curve before it is cut back (times
-/// before t0 included): where the filtered event begins, which may be before t0.
+/// before t0 included: where the filtered event begins, which may be before t0); it is
+/// left as it was when there is no extension.
 /// @throws thorlx::Error as signal::filterCfc, prefixed with @p context.
 Curve filterOnOwnBase(Curve c, int cfc, const std::string& context, double grid_dt = 1e-4, double rest_before = 0,
                       Curve* extended = nullptr);

@@ -105,6 +105,10 @@ struct Iso18571Result {
 Iso18571Result rateIso18571(const std::vector<double>& test, const std::vector<double>& sim,
                             const Iso18571Options& options = {});
 
+/// The Pearson correlation of two curves of one length (the unshifted pair the phase
+/// search starts from); NaN when a variance is zero or the lengths differ.
+double pearsonCorrelation(const std::vector<double>& a, const std::vector<double>& b);
+
 /// Checks @p options. @throws thorlx::Error naming the first bad field.
 void checkIso18571Options(const Iso18571Options& options);
 
