@@ -5,6 +5,8 @@
 #include <cmath>
 #include <sstream>
 
+#include <Eigen/Dense>
+
 #include "thorlx/compare/measurement_set.h"
 #include "thorlx/compare/processing.h"
 #include "thorlx/error.h"
@@ -52,39 +54,16 @@ double typicalChange(const std::vector<double>& x, double& quantum) {
 // a mean and a linear drift, and the standard deviation of what the fit leaves.
 void fitSinusoid(const std::vector<double>& t, const std::vector<double>& x, std::size_t n, double f, double& amplitude,
                  double& residual_sigma) {
-    // Normal equations of [1, t, sin, cos] (4 x 4), solved by Gaussian elimination.
-    double A[4][5] = {};
+    Eigen::MatrixXd B{Eigen::Index(n), 4};
+    Eigen::VectorXd y{Eigen::Index(n)};
     for (std::size_t i = 0; i < n; ++i) {
-        const double b[4] = {1, t[i] - t[0], std::sin(2 * M_PI * f * t[i]), std::cos(2 * M_PI * f * t[i])};
-        for (int r = 0; r < 4; ++r) {
-            for (int k = 0; k < 4; ++k) A[r][k] += b[r] * b[k];
-            A[r][4] += b[r] * x[i];
-        }
+        const Eigen::Index r = Eigen::Index(i);
+        B.row(r) << 1, t[i] - t[0], std::sin(2 * M_PI * f * t[i]), std::cos(2 * M_PI * f * t[i]);
+        y(r) = x[i];
     }
-    for (int p = 0; p < 4; ++p) {
-        int best = p;
-        for (int r = p + 1; r < 4; ++r)
-            if (std::fabs(A[r][p]) > std::fabs(A[best][p])) best = r;
-        for (int k = 0; k < 5; ++k) std::swap(A[p][k], A[best][k]);
-        if (std::fabs(A[p][p]) < 1e-300) {
-            amplitude = 0, residual_sigma = 0;
-            return;
-        }
-        for (int r = 0; r < 4; ++r) {
-            if (r == p) continue;
-            const double m = A[r][p] / A[p][p];
-            for (int k = p; k < 5; ++k) A[r][k] -= m * A[p][k];
-        }
-    }
-    double c[4];
-    for (int r = 0; r < 4; ++r) c[r] = A[r][4] / A[r][r];
-    amplitude = std::hypot(c[2], c[3]);
-    double ss = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-        const double fit = c[0] + c[1] * (t[i] - t[0]) + c[2] * std::sin(2 * M_PI * f * t[i]) + c[3] * std::cos(2 * M_PI * f * t[i]);
-        ss += (x[i] - fit) * (x[i] - fit);
-    }
-    residual_sigma = n > 4 ? std::sqrt(ss / double(n - 4)) : 0;
+    const Eigen::Vector4d c = B.colPivHouseholderQr().solve(y);
+    amplitude = std::hypot(c(2), c(3));
+    residual_sigma = n > 4 ? std::sqrt((B * c - y).squaredNorm() / double(n - 4)) : 0;
 }
 
 }  // namespace
