@@ -449,6 +449,23 @@ TEST(TimeZero, TwoBadSamplesAreNeitherThePeakNorTheOnset) {
     EXPECT_NEAR(clean, 0.01108, 1e-4);  // pulse(): 5 % of its peak 1.08 ms after t_on = 10 ms
 }
 
+TEST(TimeZero, PreRingingOfTheOtherSignIsNoOnset) {
+    // A zero-phase CFC 60 filter puts a lobe of the opposite sign before a sharp onset (7 % of
+    // the peak ahead of an Achilles test's impactor pulse): the onset is the pulse's own.
+    std::vector<double> t, x;
+    for (int i = 0; i < 1200; ++i) {
+        t.push_back(1e-4 * i);
+        x.push_back(pulse(1e-4 * i));
+    }
+    const double clean = onsetTime(t, x);
+    double peak = 0;
+    for (double v : x) peak = std::max(peak, std::fabs(v));
+    const double sign = pulse(0.02) < 0 ? -1 : 1;
+    for (std::size_t i = 0; i < t.size(); ++i)  // a lobe of 8 % of the peak, 5 to 1 ms before the onset
+        if (t[i] > 0.005 && t[i] < 0.009) x[i] -= sign * 0.08 * peak * std::sin(M_PI * (t[i] - 0.005) / 0.004);
+    EXPECT_NEAR(onsetTime(t, x), clean, 1e-9);
+}
+
 TEST(DataQuality, MainsHumInThePreEventSegmentIsFoundAndMeasured) {
     // 40 ms before time zero: a 35 N offset, 3 N of 50 Hz hum and 0.5 N of noise, then the impact.
     unsigned seed = 7;

@@ -5,6 +5,7 @@
 // diagnosis of those measurements with the model one believes in.
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <functional>
 #include <map>
@@ -189,7 +190,7 @@ inline diagnose::Diagnosis runHiddenCase(const HiddenCase& c, const std::string&
     o.min_error_drop = c.min_error_drop;
     if (noise_floor) *noise_floor = noiseFloorCost(c, believed, tests, table);
     const diagnose::Diagnosis d = diagnose::diagnose(believed, tests, diagnose::catalogueFor(believed), table, o);
-    std::filesystem::remove_all(dir);
+    if (!std::getenv("THORLX_KEEP_CASE_DATA")) std::filesystem::remove_all(dir);  // kept to inspect a case
     if (measured) *measured = tests;
     return d;
 }

@@ -12,20 +12,25 @@ double onsetTime(const std::vector<double>& t, const std::vector<double>& x, dou
     if (t.size() != x.size() || t.empty())
         throw Error(what + ": " + std::to_string(t.size()) + " times and " + std::to_string(x.size()) +
                     " values; expected the same number, at least one");
-    // |x| through a running median of 5 samples (symmetric, shrinking at the ends): one or
+    // x through a running median of 5 samples (symmetric, shrinking at the ends): one or
     // two bad samples can be neither the peak nor the onset; a monotonic rise is unchanged.
     std::vector<double> m(x.size());
     for (std::size_t i = 0; i < x.size(); ++i) {
         const std::size_t r = std::min<std::size_t>({2, i, x.size() - 1 - i});
         double w[5];
         std::size_t k = 0;
-        for (std::size_t j = i - r; j <= i + r; ++j) w[k++] = std::fabs(x[j]);
+        for (std::size_t j = i - r; j <= i + r; ++j) w[k++] = x[j];
         std::nth_element(w, w + k / 2, w + k);
         m[i] = w[k / 2];
     }
-    double peak = 0;
-    for (double v : m) peak = std::max(peak, v);
+    double peak = 0, sign = 1;
+    for (double v : m)
+        if (std::fabs(v) > peak) {
+            peak = std::fabs(v);
+            sign = v < 0 ? -1 : 1;
+        }
     if (!(peak > 0)) throw Error(what + ": zero everywhere, so it has no onset of impact");
+    for (double& v : m) v *= sign;  // the pulse positive; what rings the other way stays below
     const double thr = fraction * peak;
     for (std::size_t i = 0; i < m.size(); ++i) {
         const double a = m[i];

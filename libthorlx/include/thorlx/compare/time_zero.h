@@ -32,8 +32,11 @@ namespace thorlx::compare {
 /// Fraction of the peak magnitude that marks the onset.
 constexpr double kOnsetFraction = 0.05;
 
-/// First time |x| > fraction * max|x|, interpolated between samples; t[0] if
-/// x[0] already exceeds it. @throws thorlx::Error (naming @p what) if t and x
+/// First time s x > fraction * max|x|, s the sign of x at its largest magnitude (the
+/// pulse's own sign: the opposite-signed pre-ringing a zero-phase filter puts before a
+/// sharp onset, 7 % of the peak for an Achilles test's impactor at CFC 60, is no onset),
+/// on a 5-sample running median, interpolated between samples; t[0] if x[0] already
+/// exceeds it. @throws thorlx::Error (naming @p what) if t and x
 /// differ in length, are empty, or x is zero everywhere (no onset).
 double onsetTime(const std::vector<double>& t, const std::vector<double>& x, double fraction = kOnsetFraction,
                  const std::string& what = "curve");
