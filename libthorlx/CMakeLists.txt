@@ -11,6 +11,7 @@ include(src/calibrate/sources.cmake OPTIONAL)
 include(src/embed/sources.cmake OPTIONAL)
 include(src/stream/sources.cmake OPTIONAL)
 include(src/diagnose/sources.cmake OPTIONAL)
+include(src/validate/sources.cmake)
 
 add_library(thorlx SHARED ${THORLX_SOURCES})
 add_library(thorlx::thorlx ALIAS thorlx)

@@ -51,6 +51,7 @@
 #include "thorlx/signal/cfc_filter.h"
 #include "thorlx/signal/iso18571.h"
 #include "thorlx/simulation.h"
+#include "thorlx/validate/validation.h"
 
 namespace fs = std::filesystem;
 namespace cmp = thorlx::compare;
@@ -68,6 +69,8 @@ struct Args {
     std::optional<int> cfc;
     std::optional<double> t0, filter;
     bool quiet = false;
+    std::string uncertainty;  // "model" or a calibration.json
+    int uncertainty_samples = 0, threads = 2;
 };
 
 thorlx::cli::CommandLine commandLine(Args& a) {
@@ -104,6 +107,16 @@ thorlx::cli::CommandLine commandLine(Args& a) {
                 [&](const std::string& v) { a.write_processed = v; })
         .option("--channels", "TABLE.csv", "channel table (default: the bundled one)",
                 [&](const std::string& v) { a.table = v; })
+        .option("--uncertainty", "model|CALIBRATION.json",
+                "the V&V 20 validation uncertainty of every channel and criterion (numerical, input, data) and its "
+                "verdict; inputs from the model file's sigma attributes ('model') or a thorlx-calibrate result "
+                "(its standard errors and correlation); needs --scenarios",
+                [&](const std::string& v) { a.uncertainty = v; })
+        .option("--uncertainty-samples", "N",
+                "also propagate the inputs by N Latin-hypercube draws and compare with the linearized bands (default 0)",
+                [&](const std::string& v) { a.uncertainty_samples = int(thorlx::cli::wholeOption("--uncertainty-samples", v, 0, 100000)); })
+        .option("--threads", "N", "simulations in parallel for --uncertainty (default 2)",
+                [&](const std::string& v) { a.threads = int(thorlx::cli::wholeOption("--threads", v, 1, 256)); })
         .flag("--quiet", "no progress lines on stderr", [&] { a.quiet = true; })
         .list("--pair", "TEST.csv SIM.csv", "ISO/TS 18571 of one curve pair (a time column and one value column each)",
               [&](const std::string& v) { a.pair.push_back(v); })
@@ -280,6 +293,32 @@ void printSummary(const cmp::Comparison& c) {
     for (const auto& t : c.tests)
         for (const auto& q : t.data_quality)
             for (const auto& f : q.findings) std::printf("  (%s, data quality, %s: %s)\n", t.test.c_str(), q.code.c_str(), f.c_str());
+    // V&V 20 (validation_result.h): E against u_val, per channel and criterion.
+    for (const auto& t : c.tests) {
+        if (!t.validation.done) continue;
+        std::printf("\n%s: validation uncertainty (ASME V&V 20; inputs %s; %s; k = %g; %d runs, %.1f s)\n",
+                    t.test.c_str(), t.validation.inputs_source.c_str(), t.validation.numerical.c_str(), t.validation.k,
+                    t.validation.simulations, t.validation.wall_s);
+        std::printf("  %-16s %-6s %10s %10s %10s %10s %10s %8s %8s  %s\n", "channel", "unit", "E rms", "u_num", "u_input",
+                    "u_D", "u_val", "E/u_val", "covered", "verdict");
+        for (const auto& ch : t.channels) {
+            const auto& v = ch.validation;
+            if (v.verdict == cmp::ValidationVerdict::kNotAssessed) {
+                std::printf("  %-16s %s\n", ch.iso_code.c_str(), v.note.c_str());
+                continue;
+            }
+            std::printf("  %-16s %-6s %10.4g %10.3g %10.3g %10.3g %10.3g %8.2f %7.1f%%  %s\n", ch.iso_code.c_str(),
+                        ch.unit.c_str(), v.error_rms, v.u_num_rms, v.u_input_rms, v.u_data_rms, v.u_val_rms, v.normalized_rms,
+                        100 * v.coverage, toString(v.verdict));
+        }
+        for (const auto& k : t.criteria) {
+            const auto& v = k.validation;
+            if (!k.available || v.verdict == cmp::ValidationVerdict::kNotAssessed) continue;
+            std::printf("  %-42s E %+10.4g  u_num %.3g  u_input %.3g  u_D %.3g  u_val %.3g %s  %s\n", k.name.c_str(), v.error,
+                        v.u_num, v.u_input, v.u_data, v.u_val, k.unit == "1" ? "" : k.unit.c_str(), toString(v.verdict));
+        }
+        for (const auto& w : t.validation.warnings) std::printf("  (warning: %s)\n", w.c_str());
+    }
 }
 
 // The run folders of --runs: RUNDIR itself if it is one, else its subfolders
@@ -330,8 +369,15 @@ int runComparison(const Args& a) {
     auto note = [&](const std::string& s) {
         if (!a.quiet) std::fprintf(stderr, "%s\n", s.c_str());
     };
+    if (!a.uncertainty.empty() && a.scenarios.empty())
+        throw Error("--uncertainty needs --scenarios: the runs at other parameters and a finer accuracy are simulated");
+    if (a.uncertainty_samples == 1) throw Error("--uncertainty-samples 1: give 0 (linearized only) or at least 2");
+    if (a.uncertainty_samples > 0 && a.uncertainty.empty()) throw Error("--uncertainty-samples needs --uncertainty");
+    std::optional<thorlx::validate::InputUncertainty> inputs;
+    if (!a.uncertainty.empty() && a.uncertainty != "model") inputs = thorlx::validate::readCalibrationUncertainty(a.uncertainty);
+
     cmp::Comparison c;
-    auto compareOne = [&](const cmp::SimulationData& sim) {
+    auto compareOne = [&](const cmp::SimulationData& sim, const thorlx::Scenario* sc) {
         const std::vector<std::string> folders = cmp::findRepeatFolders(a.measurements, sim.name);
         if (folders.empty())
             throw Error("--measurements " + a.measurements + ": no measurement of test '" + sim.name + "' (looked for " +
@@ -341,6 +387,14 @@ int runComparison(const Args& a) {
         const cmp::MeasurementSet& m = rm.set;
         cmp::CrashTestComparison t = cmp::compareCrashTest(m, sim, opt);
         t.repeats = std::move(rm.repeats);
+        if (!a.uncertainty.empty()) {
+            thorlx::validate::ValidationOptions vo;
+            vo.inputs = inputs ? *inputs : thorlx::validate::inputUncertaintyFromModel(thorlx::readModelFile(sc->model_file));
+            vo.samples = a.uncertainty_samples;
+            vo.threads = a.threads;
+            vo.progress = note;
+            thorlx::validate::validateCrashTest(t, *sc, m, table, opt, vo);
+        }
         if (t.repeats.grouped())
             note(sim.name + ": the mean of " + std::to_string(t.repeats.folders.size()) + " repeats, aligned by " +
                  t.repeats.onset_channel);
@@ -389,12 +443,12 @@ int runComparison(const Args& a) {
             if (tty && !a.quiet) std::fprintf(stderr, "\n");
             if (!r.completed) throw RunFailed("scenario '" + sc.file + "': the run failed: " + r.failure);
             for (const std::string& w : r.warnings) std::fprintf(stderr, "thorlx-compare: warning: %s: %s\n", sc.name.c_str(), w.c_str());
-            compareOne(cmp::simulationFromRun(sc.name, sc.file, r));
+            compareOne(cmp::simulationFromRun(sc.name, sc.file, r), &sc);
         }
     } else {
         for (const std::string& dir : runFolders(a.runs)) {
             note("reading run " + dir);
-            compareOne(cmp::readSimulationRun(dir, table));
+            compareOne(cmp::readSimulationRun(dir, table), nullptr);
         }
     }
     for (std::size_t i = 0; i < c.tests.size(); ++i)

@@ -27,6 +27,9 @@ struct Parameter {
     std::string unit;        ///< the unit as written in the file, e.g. "N/mm"
     std::string dimension;   ///< its canonical SI unit, e.g. "N/m"
     std::string source;      ///< provenance: seed table, public corridor, estimate, fit
+    /// Its standard uncertainty, SI (the optional `sigma` attribute, in the value's unit;
+    /// 0: none stated): what a validation propagates (validate/validation.h).
+    double sigma = 0.0;
     int line = 0;            ///< line in the model file
 };
 

@@ -33,4 +33,13 @@ const char* toString(ErrorKind k) {
     return "?";
 }
 
+const char* toString(ValidationVerdict v) {
+    switch (v) {
+        case ValidationVerdict::kNotAssessed: return "not assessed";
+        case ValidationVerdict::kWithinUncertainty: return "within uncertainty";
+        case ValidationVerdict::kModelFormError: return "model-form error";
+    }
+    return "?";
+}
+
 }  // namespace thorlx::compare

@@ -37,6 +37,18 @@ json qualityJson(const ChannelQuality& q) {
             {"findings", q.findings}};
 }
 
+// V&V 20 of one channel: the rms figures and the verdict (the per-sample bands are in
+// the processed curves, --write-processed), null when not assessed.
+json validationJson(const ChannelValidation& v) {
+    if (v.verdict == ValidationVerdict::kNotAssessed && v.note.empty()) return json();
+    return {{"verdict", toString(v.verdict)},     {"error_rms", num(v.error_rms)},
+            {"u_num_rms", num(v.u_num_rms)},       {"u_input_rms", num(v.u_input_rms)},
+            {"u_input_sampled_rms", num(v.u_input_sampled_rms)},
+            {"u_data_rms", num(v.u_data_rms)},     {"u_val_rms", num(v.u_val_rms)},
+            {"normalized_rms", num(v.normalized_rms)}, {"coverage", num(v.coverage)},
+            {"data_method", v.data_method},        {"note", v.note}};
+}
+
 json channelJson(const ChannelComparison& c) {
     json phases = json::array();
     for (const PhaseSpan& s : phaseSpans(c.phases))
@@ -103,6 +115,7 @@ json channelJson(const ChannelComparison& c) {
         {"phases", phases},
         {"windows", windows},
         {"residual_states", states},
+        {"validation", validationJson(c.validation)},
     };
 }
 
@@ -120,6 +133,11 @@ std::string comparisonJson(const Comparison& c, int indent) {
             if (k.available)
                 e.update({{"test", num(k.test)}, {"model", num(k.model)}, {"error_percent", num(k.error_percent)},
                           {"test_time_s", num(k.test_time)}, {"model_time_s", num(k.model_time)}, {"cfc", k.cfc}});
+            const CriterionValidation& v = k.validation;
+            if (v.verdict != ValidationVerdict::kNotAssessed || !v.note.empty())
+                e["validation"] = {{"verdict", toString(v.verdict)}, {"error", num(v.error)}, {"u_num", num(v.u_num)},
+                                   {"u_input", num(v.u_input)}, {"u_input_sampled", num(v.u_input_sampled)},
+                                   {"u_data", num(v.u_data)}, {"u_val", num(v.u_val)}, {"note", v.note}};
             criteria.push_back(e);
         }
         json quality = json::array();
@@ -149,6 +167,18 @@ std::string comparisonJson(const Comparison& c, int indent) {
                          {"unrated_channels", t.unrated_channels},
                          {"data_quality", quality},
                          {"repeats", repeats},
+                         {"validation", t.validation.done
+                                            ? json{{"standard", "ASME V&V 20-2009"},
+                                                   {"inputs", t.validation.inputs_source},
+                                                   {"parameters", t.validation.parameters},
+                                                   {"sigma", t.validation.sigma},
+                                                   {"k", num(t.validation.k)},
+                                                   {"samples", t.validation.samples},
+                                                   {"simulations", t.validation.simulations},
+                                                   {"numerical", t.validation.numerical},
+                                                   {"wall_s", num(t.validation.wall_s)},
+                                                   {"warnings", t.validation.warnings}}
+                                            : json()},
                          {"channels", channels}});
     }
     json ranking = json::array();

@@ -451,53 +451,9 @@ private:
     std::vector<double> values_;
 };
 
-// One channel's noise. A measurement coarser than the common base carries its noise at
-// its own instants only (the residual between them is interpolated): the noise is read
-// there, at the lab's rate, and each base sample gets its nearest lab instant's variance.
-NoiseEstimate spectralNoiseOf(const std::vector<double>& seg, const calibrate::CrashTestResidual::ChannelLayout& ch) {
-    if (ch.lab.n == 0) return estimateNoise(seg, ch.base.dt, ch.cfc);
-    const signal::TimeBase& lab = ch.lab;
-    const double first = ch.base.t0, last = ch.base.timeAt(ch.base.n - 1);
-    const double k0 = std::ceil((first - lab.t0) / lab.dt - 1e-9), k1 = std::floor((last - lab.t0) / lab.dt + 1e-9);
-    if (!(k1 >= k0)) return estimateNoise(seg, ch.base.dt, ch.cfc);
-    const signal::TimeBase in{lab.t0 + k0 * lab.dt, lab.dt, std::size_t(k1 - k0) + 1};
-    NoiseEstimate e = estimateNoise(signal::resampleLinear(ch.base, seg, in), lab.dt, ch.cfc, ch.base.dt);
-    std::vector<double> v(ch.base.n);
-    for (std::size_t i = 0; i < v.size(); ++i) {
-        const double j = std::round((ch.base.timeAt(i) - in.t0) / in.dt);
-        v[i] = e.variance[std::size_t(std::clamp(j, 0.0, double(in.n - 1)))];
-    }
-    e.variance = std::move(v);
-    return e;
-}
-
-// The noise the spectrum shows above the dynamics' band is white noise only; where the
-// measurement has a quiet pre-event segment whose scatter is well above that (more than
-// kPreEventExcess times: mains hum, drift, noise that is not white), the floor is that
-// scatter: what the lab's own record shows the channel does with no load on it.
-constexpr double kPreEventExcess = 1.5;
-
 NoiseEstimate channelNoiseOf(const std::vector<double>& seg, const calibrate::CrashTestResidual::ChannelLayout& ch,
                              std::string& method) {
-    NoiseEstimate e = spectralNoiseOf(seg, ch);
-    method = e.decimation > 1 ? "spectrum, decimated" : "spectrum";
-    const auto raiseTo = [&e](double sigma) {
-        const double scale = std::pow(sigma / e.sigma, 2);
-        for (double& v : e.variance) v *= scale;
-        e.white_sigma *= std::sqrt(scale);
-        e.sigma = sigma;
-    };
-    if (ch.pre_event_sigma > kPreEventExcess * e.sigma && e.sigma > 0) {
-        raiseTo(ch.pre_event_sigma);
-        e.from_pre_event = true;
-        method = "pre-event";
-    }
-    // The mean of repeats is no surer than their scatter says (repeats.h).
-    if (ch.repeat_sigma > e.sigma && e.sigma > 0) {
-        raiseTo(ch.repeat_sigma);
-        method = "repeats";
-    }
-    return e;
+    return channelNoise(seg, ch.base, ch.cfc, ch.lab, ch.pre_event_sigma, ch.repeat_sigma, &method);
 }
 
 // Each channel's noise, read from the base residual.

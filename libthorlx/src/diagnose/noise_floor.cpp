@@ -245,4 +245,45 @@ NoiseEstimate estimateNoise(const std::vector<double>& residual, double dt, int 
     return e;
 }
 
+NoiseEstimate channelNoise(const std::vector<double>& seg, const signal::TimeBase& base, int cfc,
+                           const signal::TimeBase& lab, double pre_event_sigma, double repeat_sigma,
+                           std::string* method) {
+    NoiseEstimate e;
+    double k0 = 0, k1 = -1;  // the lab's instants inside the base
+    if (lab.n > 0) {
+        k0 = std::ceil((base.t0 - lab.t0) / lab.dt - 1e-9);
+        k1 = std::floor((base.timeAt(base.n - 1) - lab.t0) / lab.dt + 1e-9);
+    }
+    if (!(k1 >= k0)) {
+        e = estimateNoise(seg, base.dt, cfc);
+    } else {
+        const signal::TimeBase in{lab.t0 + k0 * lab.dt, lab.dt, std::size_t(k1 - k0) + 1};
+        e = estimateNoise(signal::resampleLinear(base, seg, in), lab.dt, cfc, base.dt);
+        std::vector<double> v(base.n);
+        for (std::size_t i = 0; i < v.size(); ++i) {
+            const double j = std::round((base.timeAt(i) - in.t0) / in.dt);
+            v[i] = e.variance[std::size_t(std::clamp(j, 0.0, double(in.n - 1)))];
+        }
+        e.variance = std::move(v);
+    }
+    std::string how = e.decimation > 1 ? "spectrum, decimated" : "spectrum";
+    const auto raiseTo = [&e](double sigma) {
+        const double scale = std::pow(sigma / e.sigma, 2);
+        for (double& v : e.variance) v *= scale;
+        e.white_sigma *= std::sqrt(scale);
+        e.sigma = sigma;
+    };
+    if (pre_event_sigma > kPreEventExcess * e.sigma && e.sigma > 0) {
+        raiseTo(pre_event_sigma);
+        e.from_pre_event = true;
+        how = "pre-event";
+    }
+    if (repeat_sigma > e.sigma && e.sigma > 0) {
+        raiseTo(repeat_sigma);
+        how = "repeats";
+    }
+    if (method) *method = how;
+    return e;
+}
+
 }  // namespace thorlx::diagnose

@@ -94,7 +94,7 @@ bool isThorlx(const TiXmlElement* e) { return std::string(e->Value()).rfind(kNs,
 std::string localName(const TiXmlElement* e) { return std::string(e->Value()).substr(std::strlen(kNs)); }
 
 Parameter readParameter(const FileContext& f, const TiXmlElement* e) {
-    f.onlyAttributes(e, {"name", "value", "unit", "source"});
+    f.onlyAttributes(e, {"name", "value", "unit", "source", "sigma"});
     Parameter p;
     p.name = f.attr(e, "name");
     p.file_value = f.number(e, "value", f.attr(e, "value"));
@@ -104,6 +104,11 @@ Parameter readParameter(const FileContext& f, const TiXmlElement* e) {
     p.dimension = si.dimension;
     p.source = f.attr(e, "source");
     if (p.source.empty()) f.fail(e, "attribute 'source' is empty: say where the value came from");
+    if (e->Attribute("sigma")) {
+        const double s = f.number(e, "sigma", f.attr(e, "sigma"));
+        if (!(s > 0)) f.fail(e, "attribute 'sigma' = " + f.attr(e, "sigma") + ": a standard deviation, expected > 0 (in the value's unit, " + p.unit + ")");
+        p.sigma = s * std::fabs(si.factor);
+    }
     p.line = e->Row();
     return p;
 }

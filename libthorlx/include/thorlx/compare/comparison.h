@@ -13,6 +13,7 @@
 #include "thorlx/compare/data_quality.h"
 #include "thorlx/compare/injury_criteria.h"
 #include "thorlx/compare/repeats.h"
+#include "thorlx/compare/validation_result.h"
 
 #include "thorlx/signal/iso18571.h"
 #include "thorlx/signal/resample.h"
@@ -92,6 +93,8 @@ struct ChannelComparison {
     /// length of `sim`), drawn for comparison: (label, curve), e.g.
     /// {"before calibration", curve}. Not rated.
     std::vector<std::pair<std::string, std::vector<double>>> sim_references;
+    /// V&V 20: E = sim - test against u_val per sample (validate/validation.h); not assessed by default.
+    ChannelValidation validation;
 };
 
 /// A run's energy ledger (thorlx/energy.h) as the run wrote it: the five
@@ -133,6 +136,8 @@ struct CrashTestComparison {
     /// The simulation's energy ledger, for the report's energy-balance plot;
     /// empty when the run has no energy channels or the comparison was not rated.
     EnergyCurves energy;
+    /// What the channels' and criteria's validation uncertainty rests on (done false: none computed).
+    TestValidation validation;
 };
 
 struct Comparison {

@@ -25,6 +25,8 @@
 #include <string>
 #include <vector>
 
+#include "thorlx/compare/validation_result.h"
+
 #include "thorlx/channel_set.h"
 #include "thorlx/compare/measurement_set.h"
 
@@ -58,6 +60,7 @@ struct CriterionComparison {
     double test_time = 0, model_time = 0;  ///< s, when it occurs (common time base)
     double error_percent = 0;  ///< 100 (model - test) / |test|
     std::string note;
+    CriterionValidation validation;  ///< V&V 20 (validate/validation.h); not assessed by default
 };
 
 /// Curves on the common grid k dt by the measured-code key (compare::matchKey): the

@@ -39,7 +39,10 @@
 /// off, so both are tried and the flatter whitened spectrum decides.
 
 #include <cstddef>
+#include <string>
 #include <vector>
+
+#include "thorlx/signal/resample.h"
 
 namespace thorlx::diagnose {
 
@@ -75,5 +78,22 @@ struct NoiseEstimate {
 /// Throws thorlx::Error for fewer than 64 samples or kMinNoiseBins bins, dt_s <= 0
 /// or a non-finite sample.
 NoiseEstimate estimateNoise(const std::vector<double>& residual, double dt_s, int cfc, double fine_dt_s = 0);
+
+/// Where the measurement has a quiet pre-event segment whose scatter is more than this
+/// many times the spectral floor (mains hum, drift, noise that is not white), the floor is
+/// that scatter: what the lab's own record shows the channel does with no load on it.
+constexpr double kPreEventExcess = 1.5;
+
+/// One channel's noise as the diagnosis's floor and the validation's u_D read it: the
+/// spectral floor of @p residual on @p base (filter class @p cfc); a measurement coarser
+/// than the base (@p lab, n > 0) read at its own instants, each base sample given its
+/// nearest lab instant's variance; raised to @p pre_event_sigma where that exceeds
+/// kPreEventExcess times the spectral floor, and to @p repeat_sigma (the mean of repeats
+/// is no surer than their scatter / sqrt(n)) where that exceeds it (both -1: none).
+/// @p method, when given, says which: "spectrum", "spectrum, decimated", "pre-event",
+/// "repeats". Throws as estimateNoise does.
+NoiseEstimate channelNoise(const std::vector<double>& residual, const signal::TimeBase& base, int cfc,
+                           const signal::TimeBase& lab, double pre_event_sigma, double repeat_sigma,
+                           std::string* method = nullptr);
 
 }  // namespace thorlx::diagnose

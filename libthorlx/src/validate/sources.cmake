@@ -1,0 +1,2 @@
+list(APPEND THORLX_SOURCES
+  src/validate/validation.cpp)
