@@ -1,0 +1,1 @@
+thorlx_add_test(test_validation validate/validation_test.cpp)
