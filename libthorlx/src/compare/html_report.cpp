@@ -432,6 +432,7 @@ std::string channelJson(const CrashTestComparison& t, const ChannelComparison& c
                         StateTable& states) {
     const signal::Iso18571Options iso_defaults;
     const io::SiUnit shown = io::displayUnit(ch.unit);
+    const double k_of_validation = t.validation.k;
     std::string o = "{\"id\":";
     o += jsonString(channelId(ti, ci));
     o += ",\"label\":" + jsonString(channelLabel(ch));
@@ -470,7 +471,15 @@ std::string channelJson(const CrashTestComparison& t, const ChannelComparison& c
         o += "{\"id\":" + jsonString(channelId(ti, ci) + "-r" + std::to_string(r)) +
              ",\"state\":" + std::to_string(states.indexOf(ti, ch.residuals[r])) + '}';
     }
-    o += "],\"refs\":[";
+    if (ch.validation.verdict != ValidationVerdict::kNotAssessed && ch.validation.u_val.size() == ch.sim.size()) {
+        o += "],\"uval_k\":";
+        appendNumber(o, k_of_validation, 6);
+        o += ",\"uval\":";
+        appendCurve(o, ch.validation.u_val, shown.scale * k_of_validation);
+        o += ",\"refs\":[";
+    } else {
+        o += "],\"refs\":[";
+    }
     for (std::size_t r = 0; r < ch.sim_references.size(); ++r) {
         if (r) o += ',';
         o += "{\"label\":" + jsonString(ch.sim_references[r].first) + ",\"y\":";
@@ -842,6 +851,13 @@ function drawAll(D) {
       { x: t, y: c.meas, mode: 'lines', line: { color: '#111111', width: 2 }, name: 'measurement' },
       { x: t, y: c.sim, mode: 'lines', line: { color: '#1f5fbf', width: 2 }, name: 'simulation' }
     ];
+    if (c.uval) {  // V&V 20: the model +- k u_val, drawn under the curves
+      var lo = c.sim.map(function (y, i) { return y - c.uval[i]; }), hi = c.sim.map(function (y, i) { return y + c.uval[i]; });
+      traces.splice(4, 0,
+        { x: t, y: lo, mode: 'lines', line: { width: 0 }, hoverinfo: 'skip', showlegend: false, legendgroup: 'uval' },
+        { x: t, y: hi, mode: 'lines', line: { width: 0 }, fill: 'tonexty', fillcolor: 'rgba(31,95,191,0.22)',
+          hoverinfo: 'skip', name: 'model \u00b1 ' + c.uval_k + ' u_val (V&V 20)', legendgroup: 'uval' });
+    }
     (c.refs || []).forEach(function (r, k) {
       traces.push({ x: t, y: r.y, mode: 'lines', name: esc(r.label),
                     line: { color: REF_COLORS[k % REF_COLORS.length], width: 1.6, dash: 'dash' } });
@@ -1042,6 +1058,62 @@ std::string repeatsTable(const CrashTestComparison& t) {
            "<th class=\"num\">ISO 18571 between</th></tr>\n" + rows + "</table></details>\n";
 }
 
+// A validated test's V&V 20 table (validation_result.h): per channel and criterion the
+// comparison error against the validation uncertainty and the verdict.
+std::string validationTable(const CrashTestComparison& t) {
+    if (!t.validation.done) return "";
+    auto cell = [](double v) {
+        char b[40];
+        std::snprintf(b, sizeof b, "<td class=\"num\">%.3g</td>", v);
+        return std::string(b);
+    };
+    std::string rows;
+    for (const ChannelComparison& ch : t.channels) {
+        const ChannelValidation& v = ch.validation;
+        rows += "<tr><td><code>" + htmlEscape(ch.iso_code) + "</code></td><td>" + htmlEscape(ch.unit) + "</td>";
+        if (v.verdict == ValidationVerdict::kNotAssessed) {
+            rows += "<td colspan=\"8\">" + htmlEscape(v.note) + "</td></tr>\n";
+            continue;
+        }
+        char z[64];
+        std::snprintf(z, sizeof z, "<td class=\"num\">%.2f</td><td class=\"num\">%.1f %%</td>", v.normalized_rms, 100 * v.coverage);
+        rows += cell(v.error_rms) + cell(v.u_num_rms) + cell(v.u_input_rms) + cell(v.u_data_rms) + cell(v.u_val_rms) + z +
+                "<td class=\"" + (v.verdict == ValidationVerdict::kModelFormError ? "grade-poor" : "grade-excellent") + "\">" +
+                toString(v.verdict) + (v.note.empty() ? "" : " (" + htmlEscape(v.note) + ")") + "</td></tr>\n";
+    }
+    for (const CriterionComparison& k : t.criteria) {
+        const CriterionValidation& v = k.validation;
+        if (!k.available || v.verdict == ValidationVerdict::kNotAssessed) continue;
+        rows += "<tr><td>" + htmlEscape(k.name) + "</td><td>" + htmlEscape(k.unit) + "</td>" + cell(std::fabs(v.error)) +
+                cell(v.u_num) + cell(v.u_input) + cell(v.u_data) + cell(v.u_val);
+        char z[40];
+        std::snprintf(z, sizeof z, "<td class=\"num\">%.2f</td><td></td>", v.u_val > 0 ? std::fabs(v.error) / v.u_val : 0.0);
+        rows += std::string(z) + "<td class=\"" + (v.verdict == ValidationVerdict::kModelFormError ? "grade-poor" : "grade-excellent") +
+                "\">" + toString(v.verdict) + (v.note.empty() ? "" : " (" + htmlEscape(v.note) + ")") + "</td></tr>\n";
+    }
+    std::string params;
+    for (std::size_t i = 0; i < t.validation.parameters.size(); ++i) {
+        char b[48];
+        std::snprintf(b, sizeof b, " (&sigma; %.4g SI)", t.validation.sigma[i]);
+        params += (params.empty() ? "" : ", ") + ("<code>" + htmlEscape(t.validation.parameters[i]) + "</code>") + b;
+    }
+    char head[200];
+    std::snprintf(head, sizeof head, "k = %g; %d runs (%d sampled), %.1f s", t.validation.k, t.validation.simulations,
+                  t.validation.samples, t.validation.wall_s);
+    std::string warn;
+    for (const std::string& w : t.validation.warnings) warn += "<br>warning: " + htmlEscape(w);
+    return "<details class=\"quality\" id=\"validation-" + htmlEscape(t.test) + "\" open><summary>Validation uncertainty (ASME V&amp;V 20)</summary><p class=\"note\">"
+           "E = simulation &minus; measurement against u<sub>val</sub> = &radic;(u<sub>num</sub>&sup2; + u<sub>input</sub>&sup2; + "
+           "u<sub>D</sub>&sup2;); a channel is within the uncertainty when the RMS of E/u<sub>val</sub> is at most k, a "
+           "criterion when |E| &le; k u<sub>val</sub>; the overlays draw the model &plusmn; k u<sub>val</sub>. Numerical: " +
+           htmlEscape(t.validation.numerical) + ". Inputs: " + htmlEscape(t.validation.inputs_source) +
+           (params.empty() ? "" : ": " + params) + ". " + head + "." + warn +
+           "</p><table class=\"list\"><tr><th>channel or criterion</th><th>unit</th><th class=\"num\">|E| (RMS)</th>"
+           "<th class=\"num\">u<sub>num</sub></th><th class=\"num\">u<sub>input</sub></th><th class=\"num\">u<sub>D</sub></th>"
+           "<th class=\"num\">u<sub>val</sub></th><th class=\"num\">E/u<sub>val</sub></th><th class=\"num\">within k u<sub>val</sub></th>"
+           "<th>verdict</th></tr>\n" + rows + "</table></details>\n";
+}
+
 /// How a channel was matched and filtered.
 std::string channelProvenance(const ChannelComparison& ch) {
     std::vector<std::string> parts;
@@ -1156,7 +1228,7 @@ std::string buildPage(const Comparison& c, const HtmlReportOptions& o, const std
             h += "; measured but not simulated:";
             for (const auto& m : t.missing_channels) h += " <code>" + htmlEscape(m) + "</code>";
         }
-        h += ".</p>\n" + unratedSummary(t) + provenance(t) + qualityTable(t) + repeatsTable(t);
+        h += ".</p>\n" + unratedSummary(t) + provenance(t) + qualityTable(t) + repeatsTable(t) + validationTable(t);
         std::vector<std::size_t> order(t.channels.size());
         for (std::size_t ci = 0; ci < order.size(); ++ci) order[ci] = ci;
         std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
