@@ -35,6 +35,9 @@
 #include "thorlx/scenario.h"
 #include "thorlx/simulation.h"
 #include "thorlx/stream/lcm_channel_publisher.h"
+#include "thorlx/validate/certification.h"
+
+#include <nlohmann/json.hpp>
 
 namespace fs = std::filesystem;
 
@@ -77,6 +80,52 @@ void printPeaks(const std::vector<std::pair<thorlx::Scenario, thorlx::RunResult>
 
 }  // namespace
 
+// --certification: the certification corridors run on the model, each one's value and
+// its probability of being met under the inputs' uncertainty (validate/certification.h).
+int runCertification(const thorlx::ChannelTable& table, const std::string& out, const std::string& model_path,
+                     const std::string& uncertainty, int samples, int threads, bool quiet, bool& inputs_read) {
+    namespace v = thorlx::validate;
+    v::CertificationOptions o;
+    o.model_file = model_path;
+    if (uncertainty == "model")
+        o.inputs = v::inputUncertaintyFromModel(thorlx::readModelFile(
+            model_path.empty() ? thorlx::readScenarioFile(thorlx::findScenarioFile("ball1")).model_file : model_path));
+    else if (!uncertainty.empty())
+        o.inputs = v::readCalibrationUncertainty(uncertainty);
+    if (samples > 0 && o.inputs.empty()) throw thorlx::Error("--uncertainty-samples needs --uncertainty with at least one parameter");
+    o.samples = samples;
+    o.threads = threads;
+    if (!quiet) o.progress = [](const std::string& s) { std::fprintf(stderr, "%s\n", s.c_str()); };
+    thorlx::io::OutputFolder folder(out, "thorlx-sim");
+    inputs_read = true;  // from here, a failure is the runs' (exit status 1)
+    const std::vector<v::CorridorProbability> r = v::certificationProbabilities(table, o);
+    nlohmann::json rows = nlohmann::json::array();
+    auto num = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); };
+    std::printf("%-52s %-5s %9s %9s %9s %9s %12s %10s\n", "certification corridor", "unit", "lower", "upper", "model", "sd",
+                "P (linear.)", "P (sampled)");
+    for (const auto& c : r) {
+        std::printf("%-52s %-5s %9.4g %9.4g %9.4g %9.3g %12.3f %10s\n", c.corridor.name.c_str(), c.corridor.unit.c_str(),
+                    c.corridor.lower, c.corridor.upper, c.nominal, c.sd, c.probability_linearized,
+                    std::isfinite(c.probability_sampled) ? std::to_string(c.probability_sampled).substr(0, 5).c_str() : "-");
+        rows.push_back({{"id", c.corridor.id}, {"name", c.corridor.name}, {"scenario", c.corridor.scenario},
+                        {"unit", c.corridor.unit}, {"lower", c.corridor.lower}, {"upper", c.corridor.upper},
+                        {"source", c.corridor.source}, {"model", num(c.nominal)}, {"sd_linearized", num(c.sd)},
+                        {"probability_linearized", num(c.probability_linearized)},
+                        {"probability_sampled", num(c.probability_sampled)}, {"sampled_mean", num(c.sampled_mean)},
+                        {"sampled_sd", num(c.sampled_sd)}, {"samples", c.samples}});
+    }
+    std::printf("inputs: %s (%zu parameters)\n", o.inputs.empty() ? "none" : o.inputs.source.c_str(), o.inputs.paths.size());
+    const nlohmann::json j = {{"format", "libthorlx-certification-1"},
+                              {"inputs", o.inputs.source},
+                              {"parameters", o.inputs.paths},
+                              {"sigma", o.inputs.sigma},
+                              {"samples", samples},
+                              {"corridors", rows}};
+    folder.write("certification.json", j.dump(2) + "\n");
+    folder.commit();
+    return thorlx::cli::kDone;
+}
+
 int main(int argc, char** argv) {
     return thorlx::cli::runTool("thorlx-sim", [&](bool& inputs_read) -> int {
         std::vector<std::string> scenarios;
@@ -85,7 +134,9 @@ int main(int argc, char** argv) {
         int lcm_every = 1;
         bool lcm = false;  // --lcm given (an empty URL is then an error, not "no streaming")
         double accuracy = -1, fixed_step = -1;
-        bool quiet = false;
+        bool quiet = false, certification = false;
+        std::string uncertainty;
+        int samples = 0, threads = 2;
         thorlx::cli::CommandLine cl("thorlx-sim", "Runs scenarios and writes each run's channels (ISO-MME and CSV), its "
                                                   "Tibia Index channels and a JSON summary.");
         cl.usage("SCENARIO [SCENARIO ...] --out DIR [options]")
@@ -108,6 +159,17 @@ int main(int argc, char** argv) {
             .option("--channels", "TABLE.csv", "channel table (default: the bundled one)",
                     [&](const std::string& v) { table_path = v; })
             .flag("--quiet", "no progress or result lines on stderr (warnings still)", [&] { quiet = true; })
+            .flag("--certification", "instead of SCENARIOs: run the certification corridors (inversion/eversion angles, "
+                                     "Ball 1 peaks), print each one's value and probability of being met under "
+                                     "--uncertainty, write DIR/certification.json",
+                  [&] { certification = true; })
+            .option("--uncertainty", "model|CALIBRATION.json", "with --certification: the inputs' uncertainty, from the model "
+                                                                "file's sigma attributes or a thorlx-calibrate result",
+                    [&](const std::string& v) { uncertainty = v; })
+            .option("--uncertainty-samples", "N", "with --certification: also N Latin-hypercube draws (default 0)",
+                    [&](const std::string& v) { samples = int(thorlx::cli::wholeOption("--uncertainty-samples", v, 0, 100000)); })
+            .option("--threads", "N", "with --certification: runs in parallel (default 2)",
+                    [&](const std::string& v) { threads = int(thorlx::cli::wholeOption("--threads", v, 1, 256)); })
             .option("--lcm", "URL", "stream the channels as LCM messages: memq://, tcpq://127.0.0.1:PORT (a hub: java -cp "
                                     "/usr/share/java/lcm.jar lcm.lcm.TCPService PORT) or file:///PATH?mode=w; udpm:// and "
                                     "non-loopback addresses are refused (docs/streaming.md)",
@@ -115,6 +177,14 @@ int main(int argc, char** argv) {
             .option("--lcm-every", "K", "stream every K-th output sample (default 1: every sample)",
                     [&](const std::string& v) { lcm_every = int(thorlx::cli::wholeOption("--lcm-every", v, 1, 1000000000)); });
         if (!cl.parse(argc, argv)) return thorlx::cli::kDone;
+        if (certification) {
+            if (!scenarios.empty()) throw thorlx::Error("--certification runs its own scenarios: give no SCENARIO");
+            if (out.empty()) throw thorlx::Error("--certification needs --out DIR (certification.json)");
+            if (samples == 1) throw thorlx::Error("--uncertainty-samples 1: give 0 (linearized only) or at least 2");
+            const thorlx::ChannelTable table = thorlx::readChannelTable(table_path);
+            return runCertification(table, out, model_path, uncertainty, samples, threads, quiet, inputs_read);
+        }
+        if (!uncertainty.empty() || samples) throw thorlx::Error("--uncertainty applies to --certification only");
         if (scenarios.empty() || out.empty()) throw thorlx::Error("need at least one SCENARIO and --out DIR (see --help)");
 
         const thorlx::ChannelTable table = thorlx::readChannelTable(table_path);

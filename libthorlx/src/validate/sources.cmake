@@ -1,2 +1,3 @@
 list(APPEND THORLX_SOURCES
+  src/validate/certification.cpp
   src/validate/validation.cpp)

@@ -166,6 +166,27 @@ std::vector<std::vector<double>> latinHypercubeNormal(std::size_t n, std::size_t
 
 }  // namespace
 
+std::vector<std::vector<double>> parameterDraws(const InputUncertainty& u, int n, std::uint64_t seed) {
+    const std::size_t p = u.paths.size();
+    const Eigen::MatrixXd L = correlationFactor(u.correlation, p);
+    std::vector<std::vector<double>> out;
+    for (const auto& z : latinHypercubeNormal(std::size_t(std::max(0, n)), p, seed)) {
+        const Eigen::VectorXd y = L * Eigen::Map<const Eigen::VectorXd>(z.data(), Eigen::Index(p));
+        std::vector<double> d(p);
+        for (std::size_t i = 0; i < p; ++i) d[i] = u.sigma[i] * y(Eigen::Index(i));
+        out.push_back(d);
+    }
+    return out;
+}
+
+double linearizedSd(const std::vector<double>& half, const InputUncertainty& u) {
+    double s = 0;
+    for (std::size_t i = 0; i < half.size(); ++i)
+        for (std::size_t j = 0; j < half.size(); ++j)
+            s += half[i] * half[j] * (u.correlation.empty() ? double(i == j) : u.correlation[i][j]);
+    return std::sqrt(std::max(0.0, s));
+}
+
 InputUncertainty inputUncertaintyFromModel(const ModelDescription& model) {
     InputUncertainty u;
     u.source = "model file " + model.file + " (sigma attributes, independent)";
@@ -289,15 +310,11 @@ void validateCrashTest(cmp::CrashTestComparison& tc, const Scenario& sc, const c
             runs.push_back(std::move(v));
         }
     }
-    const Eigen::MatrixXd L = correlationFactor(in.correlation, p);
     if (o.samples > 0 && p > 0) {
-        const auto z = latinHypercubeNormal(std::size_t(o.samples), p, o.seed);
+        const auto draws = parameterDraws(in, o.samples, o.seed);
         for (int s = 0; s < o.samples; ++s) {
             Variant v{"sample " + std::to_string(s + 1), sc, {}, {}, false, ""};
-            const Eigen::VectorXd zs = Eigen::Map<const Eigen::VectorXd>(z[std::size_t(s)].data(), Eigen::Index(p));
-            const Eigen::VectorXd y = L * zs;
-            for (std::size_t i = 0; i < p; ++i)
-                v.scenario.leg.parameters[in.paths[i]] = nominal[i] + in.sigma[i] * y(Eigen::Index(i));
+            for (std::size_t i = 0; i < p; ++i) v.scenario.leg.parameters[in.paths[i]] = nominal[i] + draws[std::size_t(s)][i];
             runs.push_back(std::move(v));
         }
     }
@@ -318,14 +335,10 @@ void validateCrashTest(cmp::CrashTestComparison& tc, const Scenario& sc, const c
     if (o.samples > 0 && p > 0 && samples.size() < 2)
         throw Error(where + ": fewer than two of the " + std::to_string(o.samples) + " sampled runs completed");
 
-    // The correlation as a matrix, for u_input^2 = d^T R d with d the +-1 sigma half-differences.
-    Eigen::MatrixXd R = Eigen::MatrixXd::Identity(Eigen::Index(p), Eigen::Index(p));
-    for (std::size_t i = 0; i < p && !in.correlation.empty(); ++i)
-        for (std::size_t j = 0; j < p; ++j) R(Eigen::Index(i), Eigen::Index(j)) = in.correlation[i][j];
+    // u_input = sqrt(d^T R d), d the +-1 sigma half differences; and the samples' standard deviation.
     auto inputSd = [&](const std::function<double(const Variant&)>& value, double& sampled) {
-        Eigen::VectorXd d = Eigen::VectorXd::Zero(Eigen::Index(p));
-        for (std::size_t i = 0; i < p; ++i)
-            d(Eigen::Index(i)) = 0.5 * (value(runs[1 + 2 * i]) - value(runs[2 + 2 * i]));
+        std::vector<double> d(p);
+        for (std::size_t i = 0; i < p; ++i) d[i] = 0.5 * (value(runs[1 + 2 * i]) - value(runs[2 + 2 * i]));
         sampled = NAN;
         if (samples.size() >= 2) {
             double mean = 0, sq = 0;
@@ -334,7 +347,7 @@ void validateCrashTest(cmp::CrashTestComparison& tc, const Scenario& sc, const c
             for (const Variant* v : samples) sq += std::pow(value(*v) - mean, 2);
             sampled = std::sqrt(sq / double(samples.size() - 1));
         }
-        return p == 0 ? 0.0 : std::sqrt(std::max(0.0, d.dot(R * d)));
+        return linearizedSd(d, in);
     };
 
     std::map<std::string, const cmp::ChannelComparison*> by_key;

@@ -65,6 +65,16 @@ void validateCrashTest(compare::CrashTestComparison& compared, const Scenario& s
                        const compare::MeasurementSet& measurement, const ChannelTable& table,
                        const compare::CompareOptions& options, const ValidationOptions& v);
 
+/// @p n draws of the parameters' deviations from their nominal values (SI, n x p) from
+/// N(0, diag(sigma) R diag(sigma)): a Latin hypercube in the standard normal space (one
+/// draw in each of n equally probable strata per parameter, the strata's order shuffled),
+/// correlated by a factor of R from its eigen decomposition (a rank-deficient R too).
+std::vector<std::vector<double>> parameterDraws(const InputUncertainty& u, int n, std::uint64_t seed);
+
+/// The standard deviation of a quantity from its half differences d_i = (q(+sigma_i) -
+/// q(-sigma_i)) / 2: sqrt(d^T R d), R the correlation (identity when empty).
+double linearizedSd(const std::vector<double>& half_differences, const InputUncertainty& u);
+
 /// The standard normal quantile (Acklam's rational approximation refined by one Halley
 /// step: relative error below 1e-15); p in (0, 1).
 double normalQuantile(double p);
