@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "thorlx/validate/validation.h"
 #include "thorlx/calibrate/calibration_parameter.h"
 #include "thorlx/calibrate/calibrator.h"
 #include "thorlx/calibrate/crash_test_residual.h"
@@ -173,9 +174,12 @@ py::dict runScenario(const std::string& scenario_path, const std::string& model_
 }
 
 // Plain values of the comparison (what Python tabulates); the report, if asked, written as the tools write it.
+// uncertainty: "" (none), "model" (the model file's sigma attributes), "sigmas" (the map,
+// independent) or a thorlx-calibrate calibration.json (validate/validation.h).
 py::dict compareWithMeasurement(const std::string& scenario_path, const std::string& model_path,
                                 const std::map<std::string, double>& parameters, const std::string& measurement_dir,
-                                const std::string& report_path) {
+                                const std::string& report_path, const std::string& uncertainty,
+                                const std::map<std::string, double>& sigmas, int samples, int threads) {
     thorlx::compare::Comparison c;
     {
         Interruptible released;
@@ -184,25 +188,71 @@ py::dict compareWithMeasurement(const std::string& scenario_path, const std::str
         if (!r.completed) throw thorlx::Error("scenario '" + sc.name + "': the run failed: " + r.failure);
         const thorlx::compare::MeasurementSet m = thorlx::compare::readMeasurementSet(measurement_dir);
         c.tests.push_back(thorlx::compare::compareCrashTest(m, thorlx::compare::simulationFromRun(sc.name, sc.file, r)));
+        if (!uncertainty.empty()) {
+            thorlx::validate::ValidationOptions vo;
+            if (uncertainty == "model") {
+                vo.inputs = thorlx::validate::inputUncertaintyFromModel(thorlx::readModelFile(sc.model_file));
+            } else if (uncertainty == "sigmas") {
+                vo.inputs.source = "thorlx.compare(uncertainty=...) (independent)";
+                for (const auto& [path, sd] : sigmas) {
+                    vo.inputs.paths.push_back(path);
+                    vo.inputs.sigma.push_back(sd);
+                }
+            } else {
+                vo.inputs = thorlx::validate::readCalibrationUncertainty(uncertainty);
+            }
+            vo.samples = samples;
+            vo.threads = threads;
+            thorlx::validate::validateCrashTest(c.tests.back(), sc, m, channelTable(), {}, vo);
+        }
         thorlx::compare::computeTotals(c);
         if (!report_path.empty()) thorlx::compare::writeHtmlReport(c, report_path);
     }
     raiseIfInterrupted();
     const thorlx::compare::CrashTestComparison& t = c.tests.front();
     py::list channels, criteria;
-    for (const auto& ch : t.channels)
-        channels.append(py::dict(py::arg("code") = ch.iso_code, py::arg("name") = ch.name, py::arg("unit") = ch.unit,
-                                 py::arg("iso18571") = ch.iso.overall, py::arg("cora") = ch.cora.overall,
-                                 py::arg("cfc") = ch.cfc, py::arg("test") = doubles(ch.test.data(), ch.test.size()),
-                                 py::arg("sim") = doubles(ch.sim.data(), ch.sim.size()), py::arg("t0") = ch.t0,
-                                 py::arg("dt") = ch.dt));
-    for (const auto& k : t.criteria)
-        criteria.append(py::dict(py::arg("id") = k.id, py::arg("name") = k.name, py::arg("unit") = k.unit,
-                                 py::arg("available") = k.available, py::arg("measured") = k.test, py::arg("model") = k.model,
-                                 py::arg("error_percent") = k.error_percent, py::arg("cfc") = k.cfc, py::arg("note") = k.note));
-    return py::dict(py::arg("test") = t.test, py::arg("iso18571") = t.iso_total, py::arg("cora") = t.cora_total,
-                    py::arg("channels") = channels, py::arg("criteria") = criteria,
-                    py::arg("missing_channels") = t.missing_channels, py::arg("unrated_channels") = t.unrated_channels);
+    using thorlx::compare::ValidationVerdict;
+    for (const auto& ch : t.channels) {
+        py::dict d(py::arg("code") = ch.iso_code, py::arg("name") = ch.name, py::arg("unit") = ch.unit,
+                   py::arg("iso18571") = ch.iso.overall, py::arg("cora") = ch.cora.overall,
+                   py::arg("cfc") = ch.cfc, py::arg("test") = doubles(ch.test.data(), ch.test.size()),
+                   py::arg("sim") = doubles(ch.sim.data(), ch.sim.size()), py::arg("t0") = ch.t0,
+                   py::arg("dt") = ch.dt);
+        const auto& v = ch.validation;
+        if (t.validation.done)
+            d["validation"] = py::dict(
+                py::arg("verdict") = thorlx::compare::toString(v.verdict), py::arg("note") = v.note,
+                py::arg("error_rms") = v.error_rms, py::arg("u_num_rms") = v.u_num_rms, py::arg("u_input_rms") = v.u_input_rms,
+                py::arg("u_input_sampled_rms") = v.u_input_sampled_rms, py::arg("u_data_rms") = v.u_data_rms,
+                py::arg("u_val_rms") = v.u_val_rms, py::arg("normalized_rms") = v.normalized_rms,
+                py::arg("coverage") = v.coverage, py::arg("data_method") = v.data_method,
+                py::arg("u_num") = doubles(v.u_num.data(), v.u_num.size()),
+                py::arg("u_input") = doubles(v.u_input.data(), v.u_input.size()),
+                py::arg("u_data") = doubles(v.u_data.data(), v.u_data.size()),
+                py::arg("u_val") = doubles(v.u_val.data(), v.u_val.size()));
+        channels.append(d);
+    }
+    for (const auto& k : t.criteria) {
+        py::dict d(py::arg("id") = k.id, py::arg("name") = k.name, py::arg("unit") = k.unit,
+                   py::arg("available") = k.available, py::arg("measured") = k.test, py::arg("model") = k.model,
+                   py::arg("error_percent") = k.error_percent, py::arg("cfc") = k.cfc, py::arg("note") = k.note);
+        const auto& v = k.validation;
+        if (t.validation.done)
+            d["validation"] = py::dict(py::arg("verdict") = thorlx::compare::toString(v.verdict), py::arg("note") = v.note,
+                                       py::arg("error") = v.error, py::arg("u_num") = v.u_num, py::arg("u_input") = v.u_input,
+                                       py::arg("u_input_sampled") = v.u_input_sampled, py::arg("u_data") = v.u_data,
+                                       py::arg("u_val") = v.u_val);
+        criteria.append(d);
+    }
+    py::dict out(py::arg("test") = t.test, py::arg("iso18571") = t.iso_total, py::arg("cora") = t.cora_total,
+                 py::arg("channels") = channels, py::arg("criteria") = criteria,
+                 py::arg("missing_channels") = t.missing_channels, py::arg("unrated_channels") = t.unrated_channels);
+    if (t.validation.done)
+        out["validation"] = py::dict(py::arg("inputs") = t.validation.inputs_source, py::arg("parameters") = t.validation.parameters,
+                                     py::arg("sigma") = t.validation.sigma, py::arg("k") = t.validation.k,
+                                     py::arg("samples") = t.validation.samples, py::arg("simulations") = t.validation.simulations,
+                                     py::arg("numerical") = t.validation.numerical, py::arg("warnings") = t.validation.warnings);
+    return out;
 }
 
 py::list parameterResults(const std::vector<thorlx::calibrate::ParameterResult>& params) {
@@ -300,7 +350,8 @@ PYBIND11_MODULE(_core, m) {
           "model-file paths to SI values); returns the channels and figures as a dict. With out, a "
           "completed run's files go there as thorlx-sim writes them, naming the origins given.");
     m.def("compare", &compareWithMeasurement, py::arg("scenario_path"), py::arg("model_path"), py::arg("parameters"),
-          py::arg("measurement_dir"), py::arg("report_path") = "",
+          py::arg("measurement_dir"), py::arg("report_path") = "", py::arg("uncertainty") = "",
+          py::arg("sigmas") = std::map<std::string, double>{}, py::arg("samples") = 0, py::arg("threads") = 2,
           "Runs the scenario and compares it with the measurement set (ISO/TS 18571, CORA, injury criteria).");
     m.def("calibrate", &calibrateModel, py::arg("model_path"), py::arg("measurement_dirs"), py::arg("parameters"),
           py::arg("scenario_dir") = "", py::arg("max_iterations") = 0,

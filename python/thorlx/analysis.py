@@ -19,18 +19,52 @@ from .descriptions import Model, RunRequest
 from .run import materialized, named_as_given
 
 
-def compare(request: RunRequest | str, measurement_dir: str, report: str = "") -> dict:
+def compare(request: RunRequest | str, measurement_dir: str, report: str = "", uncertainty=None,
+            uncertainty_samples: int = 0, threads: int = 2) -> dict:
     """Runs the request and rates it against ``measurement_dir``: ``iso18571`` and ``cora``
     totals, per channel (``code``, ratings, the processed ``test``/``sim`` curves, NumPy), the
-    injury ``criteria`` (measured, model, error in %). ``report``: also write the HTML report there."""
+    injury ``criteria`` (measured, model, error in %). ``report``: also write the HTML report there.
+
+    ``uncertainty`` adds the ASME V&V 20 validation (``validation`` in the result, each channel
+    and criterion): ``"model"`` (the model file's ``sigma`` attributes), a path to a
+    thorlx-calibrate ``calibration.json`` (its standard errors and correlation), or a dict of
+    parameter paths to standard deviations (SI, independent). ``uncertainty_samples``: also
+    that many Latin-hypercube draws. Each channel's ``u_num``, ``u_input``, ``u_data`` and
+    ``u_val`` curves are NumPy arrays on its time base."""
     if isinstance(request, str):
         request = RunRequest.of(request)
+    kind, sigmas = "", {}
+    if isinstance(uncertainty, dict):
+        kind = "sigmas"
+        for path, sd in uncertainty.items():
+            if not isinstance(path, str):
+                raise _core.Error(f"uncertainty: keys are parameter paths (strings), got {path!r}")
+            try:
+                sigmas[path] = float(sd)
+            except (TypeError, ValueError):
+                raise _core.Error(f"uncertainty['{path}']: expected a standard deviation (a number), got {sd!r}") from None
+        if not sigmas:
+            raise _core.Error("uncertainty: an empty dict; give parameter paths and standard deviations")
+    elif isinstance(uncertainty, (str, os.PathLike)):
+        kind = "model" if str(uncertainty) == "model" else os.path.abspath(uncertainty)
+    elif uncertainty is not None:
+        raise _core.Error(f"uncertainty: expected 'model', a calibration.json path or a dict, got {type(uncertainty).__name__}")
+    if not isinstance(uncertainty_samples, (int, np.integer)) or isinstance(uncertainty_samples, bool) or \
+            uncertainty_samples < 0 or uncertainty_samples == 1:
+        raise _core.Error(f"uncertainty_samples: expected 0 or a whole number >= 2, got {uncertainty_samples!r}")
+    if uncertainty_samples and not kind:
+        raise _core.Error("uncertainty_samples needs uncertainty")
+    if not isinstance(threads, (int, np.integer)) or isinstance(threads, bool) or not 1 <= threads <= 256:
+        raise _core.Error(f"threads: expected a whole number from 1 to 256, got {threads!r}")
     with materialized(request) as (scenario_path, model_path), named_as_given(request, scenario_path):
         c = _core.compare(scenario_path, model_path, request.all_parameters(), os.path.abspath(measurement_dir),
-                          os.path.abspath(report) if report else "")
+                          os.path.abspath(report) if report else "", kind, sigmas, int(uncertainty_samples), int(threads))
     for ch in c["channels"]:
         for k in ("test", "sim"):
             ch[k] = np.frombuffer(ch[k], dtype=np.float64)
+        for k in ("u_num", "u_input", "u_data", "u_val"):
+            if "validation" in ch:
+                ch["validation"][k] = np.frombuffer(ch["validation"][k], dtype=np.float64)
     return c
 
 

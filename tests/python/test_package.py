@@ -148,6 +148,35 @@ def test_compare_equals_thorlx_compare(tmp_path):
     assert (tmp_path / "report.html").stat().st_size > 100000
 
 
+def test_compare_with_uncertainty_equals_thorlx_compare(tmp_path):
+    # The V&V 20 validation as data: the same figures as thorlx-compare --uncertainty writes.
+    tool = os.path.join(os.path.dirname(os.environ["THORLX_SIM"]), "thorlx-compare")
+    cal = tmp_path / "calibration.json"
+    cal.write_text('{"params": {"heel_pad.stiffness": {"stderr": 40000}, "tibia_compliance_spring.K0": {"stderr": 50000}},'
+                   ' "correlation": {"params": ["heel_pad.stiffness", "tibia_compliance_spring.K0"],'
+                   ' "matrix": [[1, 0.2], [0.2, 1]]}}')
+    subprocess.run([tool, "--scenarios", "heel1", "--measurements", MEAS, "--out", str(tmp_path / "c"), "--quiet",
+                    "--uncertainty", str(cal)], check=True, stdout=subprocess.DEVNULL)
+    with open(tmp_path / "c" / "comparison.json") as f:
+        j = __import__("json").load(f)["tests"][0]
+    c = thorlx.compare("heel1", os.path.join(MEAS, "heel1"), uncertainty=str(cal))
+    assert c["validation"]["simulations"] == j["validation"]["simulations"] == 5
+    for ch, jc in zip(c["channels"], j["channels"]):
+        v = ch["validation"]
+        assert v["verdict"] == jc["validation"]["verdict"]
+        assert v["u_val_rms"] == pytest.approx(jc["validation"]["u_val_rms"], rel=1e-12)
+        assert v["u_val"].shape == ch["sim"].shape and np.all(v["u_val"] >= v["u_data"])
+    # Independent standard deviations as a dict; bad ones named.
+    d = thorlx.compare("heel1", os.path.join(MEAS, "heel1"), uncertainty={"heel_pad.stiffness": 40000.0})
+    assert d["validation"]["parameters"] == ["heel_pad.stiffness"]
+    with pytest.raises(thorlx.Error, match="heel_pad.stifness"):
+        thorlx.compare("heel1", os.path.join(MEAS, "heel1"), uncertainty={"heel_pad.stifness": 1.0})
+    with pytest.raises(thorlx.Error, match="expected a standard deviation"):
+        thorlx.compare("heel1", os.path.join(MEAS, "heel1"), uncertainty={"heel_pad.stiffness": "wide"})
+    with pytest.raises(thorlx.Error, match="uncertainty_samples"):
+        thorlx.compare("heel1", os.path.join(MEAS, "heel1"), uncertainty="model", uncertainty_samples=1)
+
+
 def test_calibrate_returns_the_fit_as_data():
     f = thorlx.calibrate(os.path.join(SOURCE, "models", "thorlx_left.urdf"),
                          [os.path.join(MEAS, "ball1"), os.path.join(MEAS, "heel1")], ["heel_pad.stiffness"],

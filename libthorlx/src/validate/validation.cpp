@@ -394,8 +394,8 @@ void validateCrashTest(cmp::CrashTestComparison& tc, const Scenario& sc, const c
         v.normalized_rms = n ? std::sqrt(z2 / double(n)) : 0;
         v.coverage = n ? double(covered) / double(n) : 0;
         v.verdict = v.normalized_rms <= o.k ? cmp::ValidationVerdict::kWithinUncertainty : cmp::ValidationVerdict::kModelFormError;
-        if (std::isfinite(v.u_input_sampled_rms) &&
-            std::fabs(v.u_input_sampled_rms - v.u_input_rms) > 0.25 * std::max(v.u_input_sampled_rms, v.u_input_rms)) {
+        const double larger = std::max(v.u_input_sampled_rms, v.u_input_rms);  // NaN without samples: false below
+        if (larger > 0.1 * v.u_val_rms && std::fabs(v.u_input_sampled_rms - v.u_input_rms) > 0.25 * larger) {
             v.note = "linearized and sampled u_input differ (" + num(v.u_input_rms) + " and " + num(v.u_input_sampled_rms) +
                      " rms): the response is not linear over the inputs' spread";
             tc.validation.warnings.push_back(c.iso_code + ": " + v.note);
@@ -438,8 +438,12 @@ void validateCrashTest(cmp::CrashTestComparison& tc, const Scenario& sc, const c
             u2 += std::pow(ud * scale, 2);
         }
         v.u_data = std::sqrt(u2);
-        if (!missing.empty())
-            v.note = "u_D without " + missing + " (not rated: constant, its noise not read)";
+        if (!missing.empty() && !(u2 > 0)) {
+            v = cmp::CriterionValidation{};
+            v.note = "not assessed: " + missing + " not rated (constant), so the data's noise is not read";
+            continue;
+        }
+        if (!missing.empty()) v.note = "u_D without " + missing + " (not rated: constant, its noise not read)";
         v.u_val = std::sqrt(v.u_num * v.u_num + v.u_input * v.u_input + v.u_data * v.u_data);
         v.verdict = std::fabs(v.error) <= o.k * v.u_val ? cmp::ValidationVerdict::kWithinUncertainty
                                                           : cmp::ValidationVerdict::kModelFormError;
