@@ -19,6 +19,7 @@
 #include "thorlx/io/iso_mme.h"
 #include "thorlx/simulation.h"
 #include "thorlx/synthetic_measurement.h"
+#include "thorlx/validate/certification.h"
 #include "thorlx/validate/validation.h"
 
 using namespace thorlx;
@@ -251,4 +252,33 @@ TEST(Validation, NormalQuantileInvertsTheNormalDistribution) {
     }
     EXPECT_NEAR(validate::normalQuantile(0.975), 1.959963984540054, 1e-12);
     EXPECT_THROW(validate::normalQuantile(0), Error);
+}
+
+TEST(Certification, CorridorProbabilitiesOfTheBundledModel) {
+    validate::CertificationOptions o;
+    o.inputs = inputs();
+    o.samples = 40;
+    const std::vector<validate::CorridorProbability> r = validate::certificationProbabilities(table(), o);
+    ASSERT_EQ(r.size(), 6u);
+    for (const auto& c : r) {
+        std::printf("%-52s %9.4g (sd %.3g) in [%g, %g]: P %.3f linearized, %.3f sampled\n", c.corridor.name.c_str(),
+                    c.nominal, c.sd, c.corridor.lower, c.corridor.upper, c.probability_linearized, c.probability_sampled);
+        // The bundled model meets every corridor (tests/sim/leg_physics_test.cpp, Certification).
+        EXPECT_GE(c.nominal, c.corridor.lower) << c.corridor.id;
+        EXPECT_LE(c.nominal, c.corridor.upper) << c.corridor.id;
+        EXPECT_EQ(c.samples, 40);
+        EXPECT_NEAR(c.probability_linearized, c.probability_sampled, 0.1) << c.corridor.id;
+        EXPECT_NEAR(c.sampled_sd, c.sd, 0.25 * c.sd + 1e-6) << c.corridor.id;
+    }
+    // The ball test's compression rises with the tibia spring: its spread is visible, the
+    // inversion/eversion angles (no tibia load) do not move.
+    EXPECT_GT(r[4].sd, 10.0);
+    EXPECT_LT(r[0].sd, 1e-3);
+
+    // A spread as wide as the corridor: the probability falls below one, and the two agree.
+    o.inputs.sigma = {0.3 * 1e6, 0.3 * 5e6};
+    o.samples = 60;
+    const std::vector<validate::CorridorProbability> wide = validate::certificationProbabilities(table(), o);
+    EXPECT_LT(wide[4].probability_linearized, 0.95);
+    EXPECT_NEAR(wide[4].probability_linearized, wide[4].probability_sampled, 0.15);
 }
