@@ -194,10 +194,12 @@ int main(int argc, char** argv) {
                         {"residual_kind", {{"kind", d.residual_kind.kind}, {"where", d.residual_kind.where},
                                            {"share", d.residual_kind.share},
                                            {"floor_multiple", num(d.residual_kind.floor_multiple)},
+                                           {"validation_multiple", num(d.residual_kind.validation_multiple)},
                                            {"test", d.residual_kind.test}, {"channel", d.residual_kind.channel},
                                            {"window_s", {d.residual_kind.window_start, d.residual_kind.window_end}},
                                            {"window_multiple", num(d.residual_kind.window_multiple)}}},
-                        {"noise_floor", d.noise_floor}, {"noise_threshold", d.noise_threshold},
+                        {"noise_floor", d.noise_floor}, {"validation_floor", d.validation_floor},
+                        {"noise_threshold", d.noise_threshold},
                         {"floor_ratio_sd", d.floor_ratio_sd}, {"noise", noise}, {"model_entries", entries}, {"located", located},
                         {"model_out", model_out.string()}, {"steps", steps}, {"simulations", d.simulations},
                         {"effective_samples", d.effective_samples}, {"wall_s", d.wall_s}};
@@ -213,6 +215,9 @@ int main(int argc, char** argv) {
             std::printf("model entry for %s (in the diagnosed model file):\n%s", e["effect"].get<std::string>().c_str(),
                         e["model_entry"].get<std::string>().c_str());
         std::printf("what remains: %s: %s\n", d.residual_kind.kind.c_str(), d.residual_kind.where.c_str());
+        std::printf("final cost against the validation uncertainty (ASME V&V 20: the noise floor %.6g plus the fitted "
+                    "parameters' uncertainty %.6g): %.2f times it\n",
+                    d.noise_floor, d.validation_floor - d.noise_floor, d.residual_kind.validation_multiple);
         for (std::size_t i = 0; i < std::min<std::size_t>(3, d.located.size()); ++i) {
             const auto& l = d.located[i];
             std::printf("  a force on joint %-16s explains %5.1f %% of %s's residual%s%s\n", l.joint.c_str(), 100 * l.explained_share,

@@ -324,7 +324,8 @@ py::dict diagnoseModel(const std::string& model_path, const std::vector<std::str
     }
     return py::dict(py::arg("accepted") = d.accepted, py::arg("steps") = steps, py::arg("rounds") = rounds,
                     py::arg("remains") = d.residual_kind.kind, py::arg("where") = d.residual_kind.where,
-                    py::arg("noise_floor") = d.noise_floor, py::arg("parameters") = parameterResults(d.final_parameters),
+                    py::arg("noise_floor") = d.noise_floor, py::arg("validation_floor") = d.validation_floor,
+                    py::arg("parameters") = parameterResults(d.final_parameters),
                     py::arg("simulations") = d.simulations, py::arg("wall_s") = d.wall_s);
 }
 

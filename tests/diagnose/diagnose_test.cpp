@@ -49,4 +49,9 @@ TEST(Diagnose, AcceptsNothingWhenNothingIsHidden) {
     // A residual at the floor is called noise, and the floor is read from the data.
     EXPECT_EQ(d.residual_kind.kind, "noise") << d.residual_kind.where;
     EXPECT_LT(d.residual_kind.floor_multiple, 1.5);
+    // The validation floor (V&V 20) adds the base fit's parameter uncertainty: about p noise
+    // variances for parameters fitted to these data, a small share of the floor.
+    EXPECT_GT(d.validation_floor, d.noise_floor);
+    EXPECT_LT(d.validation_floor, 1.05 * d.noise_floor);
+    EXPECT_NEAR(d.residual_kind.validation_multiple, d.residual_kind.floor_multiple * d.noise_floor / d.validation_floor, 1e-12);
 }

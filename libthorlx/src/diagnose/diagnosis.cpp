@@ -456,6 +456,23 @@ NoiseEstimate channelNoiseOf(const std::vector<double>& seg, const calibrate::Cr
     return channelNoise(seg, ch.base, ch.cfc, ch.lab, ch.pre_event_sigma, ch.repeat_sigma, &method);
 }
 
+// The cost the fitted parameters' uncertainty leaves: 1/2 trace(J C J^T), C = D R D from
+// the fit's standard errors and correlation (0 when its covariance failed).
+double inputUncertaintyCost(const calibrate::CalibrationResult& fit) {
+    const std::size_t p = fit.params.size();
+    if (!fit.covariance_ok || p == 0 || fit.jacobian_si.empty() || fit.correlation.size() != p) return 0;
+    const Eigen::Index n = Eigen::Index(fit.jacobian_si.size() / p);
+    const Eigen::Map<const Eigen::MatrixXd> J(fit.jacobian_si.data(), n, Eigen::Index(p));
+    Eigen::MatrixXd C = Eigen::MatrixXd::Zero(Eigen::Index(p), Eigen::Index(p));
+    for (std::size_t i = 0; i < p; ++i)
+        for (std::size_t j = 0; j < p; ++j) {
+            const double c = fit.correlation[i][j] * fit.params[i].stderr_si * fit.params[j].stderr_si;
+            if (!std::isfinite(c)) return 0;
+            C(Eigen::Index(i), Eigen::Index(j)) = c;
+        }
+    return 0.5 * (C * (J.transpose() * J)).trace();  // trace(J C J^T), without the n x n matrix
+}
+
 // Each channel's noise, read from the base residual.
 std::vector<ChannelNoise> channelNoise(const Blocks& blocks, const std::vector<double>& r0) {
     std::vector<ChannelNoise> out;
@@ -861,6 +878,8 @@ Diagnosis diagnose(const ModelDescription& model, const std::vector<calibrate::M
     // What remains: noise only at the floor; else described by what explains most of it.
     ResidualDescription& rk = d.residual_kind;
     rk.floor_multiple = multiple(cost_base);
+    d.validation_floor = d.noise_floor + inputUncertaintyCost(fit);
+    rk.validation_multiple = d.validation_floor > 0 ? cost_base / d.validation_floor : kNaN;
     locateWorst(base_blocks, r0, d.noise, rk);
     const std::string size = rk.test + " " + rk.channel + ", t = " + fixed(1e3 * rk.window_start, 1) + "-" +
                              fixed(1e3 * rk.window_end, 1) + " ms, " + fixed(rk.window_multiple, 1) + " times its noise";

@@ -86,7 +86,9 @@ compare::ReportSection diagnosisReportSection(const Diagnosis& d) {
                                             : "Accepted, in order: " + accepted + ".");
     s.paragraphs.push_back("What remains: " + d.residual_kind.kind + " \u2014 " + d.residual_kind.where + ".");
     s.paragraphs.push_back("Noise floor (the cost noise alone leaves, read from the data): " + num(d.noise_floor, 6) +
-                           "; " + std::to_string(d.simulations) + " simulations in " + fixed(d.wall_s, 1) +
+                           "; validation floor (ASME V&V 20: the noise plus the fitted parameters' uncertainty): " +
+                           num(d.validation_floor, 6) + ", the final cost " + fixed(d.residual_kind.validation_multiple, 2) +
+                           " times it; " + std::to_string(d.simulations) + " simulations in " + fixed(d.wall_s, 1) +
                            " s of wall time.");
     s.tables.push_back(stepsTable(d));
     for (const DiagnosisRound& r : d.rounds) s.tables.push_back(roundTable(r));

@@ -173,6 +173,9 @@ struct ResidualDescription {
     std::string where;  ///< joint, element or channel, whether the model lacks or overdoes it
     double share = 0;   ///< of the residual the description explains (projected share)
     double floor_multiple = 0;  ///< the final cost over the noise floor
+    /// The final cost over the validation floor (Diagnosis::validation_floor): at or below
+    /// 1 + the noise's own spread, what remains is within the validation uncertainty.
+    double validation_multiple = 0;
     /// Where the residual is largest against its own noise: test, channel, the time
     /// window (s, on the comparison's base) and its mean square there in noise units.
     std::string test, channel;
@@ -226,6 +229,12 @@ struct Diagnosis {
     /// first; empty when what remains is noise or locate is off).
     std::vector<LocatedDiscrepancy> located;
     double noise_floor = 0;                   ///< the cost noise alone leaves (sum of n sigma^2 / 2)
+    /// The cost the validation uncertainty leaves (ASME V&V 20; validate/validation.h): the
+    /// noise floor (u_D) plus the final fit's parameter uncertainty (u_input: its covariance
+    /// through the Jacobian at the optimum, trace(J C J^T) / 2; for parameters fitted to
+    /// these very data about p noise variances). The residuals' fixed-step solver error
+    /// (u_num) is not in it: thorlx-compare --uncertainty measures it per run.
+    double validation_floor = 0;
     /// The spread of cost / floor that noise alone gives, one standard deviation: the
     /// noise's own chi-square spread (each channel's effective samples) and the floor's
     /// estimation error (each channel's periodogram bins), sqrt(sum_c F_c^2 (2 / n_c +
