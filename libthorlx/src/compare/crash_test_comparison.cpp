@@ -176,7 +176,7 @@ CrashTestComparison compareCrashTest(const MeasurementSet& m, const SimulationDa
         c.dt = cc.base.dt;
         c.test = std::move(cc.test);
         c.sim = std::move(cc.sim);
-        if (o.rate) {
+        if (o.rate || o.criteria) {
             criterion_pairs[matchKey(c.iso_code)] = {c.test, c.sim, c.cfc, c.t0};
             criterion_curves.dt = c.dt;
             const std::string fine1 = c.iso_code.size() == 16 ? c.iso_code.substr(6, 2) : "";
@@ -193,7 +193,7 @@ CrashTestComparison compareCrashTest(const MeasurementSet& m, const SimulationDa
         }
         tc.channels.push_back(std::move(c));
     }
-    if (o.rate && !side.empty()) {
+    if ((o.rate || o.criteria) && !side.empty()) {
         criterion_curves.find = [&](const std::string& k) -> const CriterionCurves::Pair* {
             auto it = criterion_pairs.find(k);
             return it == criterion_pairs.end() ? nullptr : &it->second;

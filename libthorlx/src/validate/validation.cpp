@@ -282,7 +282,8 @@ void validateCrashTest(cmp::CrashTestComparison& tc, const Scenario& sc, const c
 
     cmp::CompareOptions co = options;
     co.t0 = tc.time_shift;  // every variant at the nominal run's time zero
-    co.rate = true;
+    co.rate = false;        // the curves and the criteria, not the ratings
+    co.criteria = true;
 
     // The runs: the finer one, +-1 sigma per parameter, the samples.
     std::vector<Variant> runs;

@@ -31,6 +31,8 @@ struct CompareOptions {
     /// false: stop after processing (curves on the common base, no ratings,
     /// windows or residuals): what a calibration's inner loop needs.
     bool rate = true;
+    /// With rate false: the injury criteria all the same (a validation's variant runs).
+    bool criteria = false;
 };
 
 /// @throws thorlx::Error (file, channel, line) for a measurement none of whose
