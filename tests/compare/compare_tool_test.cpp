@@ -405,3 +405,38 @@ TEST(CompareTool, TheBundledLabExampleIsComparedAsTheMeanOfItsRepeatsWithItsData
     EXPECT_HAS(page, "Data quality");
     EXPECT_HAS(page, "Repeats: the mean of 2 tests");
 }
+
+// --uncertainty (docs/validation.md): the V&V 20 table on the terminal and in
+// comparison.json, inputs from a calibration result; refused with --runs, named when bad.
+TEST(CompareTool, UncertaintyWritesTheValidationOfEveryChannelAndCriterion) {
+    TempDir d;
+    writeMeasurement(d / "meas" / "ball1", 0.0);
+    writeText(d / "calibration.json",
+              R"({"params": {"tibia_compliance_spring.K0": {"stderr": 50000}}, "correlation": {"params": ["tibia_compliance_spring.K0"], "matrix": [[1]]}})");
+    ToolRun r = tool(d, "--scenarios " + q(kScenario) + " --measurements " + q(d / "meas") + " --out " + q(d / "out") +
+                            " --uncertainty " + q(d / "calibration.json") + " --uncertainty-samples 4 --quiet");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_HAS(r.out, "validation uncertainty (ASME V&V 20");
+    const json j = json::parse(readText(d / "out" / "comparison.json"));
+    const json& v = j["tests"][0]["validation"];
+    EXPECT_EQ(v["simulations"], 1 + 2 + 4);
+    EXPECT_EQ(v["samples"], 4);
+    EXPECT_EQ(v["parameters"][0], "tibia_compliance_spring.K0");
+    for (const auto& ch : j["tests"][0]["channels"]) {
+        ASSERT_TRUE(ch["validation"].is_object()) << ch["iso_code"];
+        EXPECT_GT(ch["validation"]["u_val_rms"].get<double>(), 0) << ch["iso_code"];
+    }
+    EXPECT_HAS(readText(d / "out" / "report.html"), "Validation uncertainty (ASME V&amp;V 20)");
+
+    r = tool(d, "--runs " + q(d / "out") + " --measurements " + q(d / "meas") + " --out " + q(d / "o2") +
+                    " --uncertainty model");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_HAS(r.err, "--uncertainty needs --scenarios");
+    writeText(d / "bad.json", R"({"params": {"tibia_compliance_spring.K0": {"stderr": null}}})");
+    r = tool(d, "--scenarios " + q(kScenario) + " --measurements " + q(d / "meas") + " --out " + q(d / "o3") +
+                    " --uncertainty " + q(d / "bad.json"));
+    EXPECT_EQ(r.status, 2);
+    EXPECT_HAS(r.err, "bad.json");
+    EXPECT_HAS(r.err, "stderr");
+    EXPECT_FALSE(fs::exists(d / "o3" / "comparison.json"));
+}
