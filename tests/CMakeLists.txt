@@ -11,7 +11,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 function(thorlx_add_test name)
-  cmake_parse_arguments(T "" "LABEL" "" ${ARGN})
+  cmake_parse_arguments(T "" "LABEL;PREFIX" "" ${ARGN})
   add_executable(${name} ${T_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE thorlx::thorlx GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/libthorlx/src ${CMAKE_CURRENT_SOURCE_DIR})
@@ -20,7 +20,13 @@ function(thorlx_add_test name)
   if(T_LABEL)
     set(labels LABELS ${T_LABEL})
   endif()
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 900 ${labels})
+  # PREFIX: a second build of the same tests (a matrix's every case) gets names of its own;
+  # ctest sets a test's properties by name, so two tests of one name share one label.
+  set(prefix)
+  if(T_PREFIX)
+    set(prefix TEST_PREFIX ${T_PREFIX})
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 DISCOVERY_MODE PRE_TEST ${prefix} PROPERTIES TIMEOUT 900 ${labels})
 endfunction()
 
 include(model/tests.cmake OPTIONAL)

@@ -37,6 +37,11 @@ TEST(Diagnose, FindsTwoHiddenEffectsAtOnce) {
     HiddenCase c{perturbedBase(), {"ball3", "achilles2", "heel1", "heel2"}};
     c.hidden["achilles_cable.hysteresis_force"] = 150;
     c.hidden["tibia_slider_friction.coulomb"] = 150;
+    // Two catalogue effects: the catalogue alone (the families beside a catalogue effect are
+    // DiagnoseFamilies.FindsACatalogueEffectBesideAnUncataloguedOne's; with them this case
+    // took 168 s of the test budget, issue 23).
+    c.families = false;
+    c.learn_laws = false;
     const diagnose::Diagnosis d = runHiddenCase(c, "two");
     ASSERT_EQ(d.accepted.size(), 2u) << (d.accepted.empty() ? "nothing" : d.accepted.front());
     EXPECT_TRUE(std::count(d.accepted.begin(), d.accepted.end(), "achilles_hysteresis"));

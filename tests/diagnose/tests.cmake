@@ -21,7 +21,7 @@ add_dependencies(test_diagnose_learned_law thorlx_bushing_damper)
 # Each matrix builds twice: every case (label long: scripts/diagnose_benchmark.sh, not
 # CI) and a subset of classes apart (THORLX_CASES; label diagnosis: CI runs it).
 function(thorlx_add_matrix_test name source ci_cases)
-  thorlx_add_test(${name}_all ${source} LABEL long)
+  thorlx_add_test(${name}_all ${source} LABEL long PREFIX all.)  # its own names: else CI ran the subset twice
   thorlx_add_test(${name} ${source} LABEL diagnosis)
   target_compile_definitions(${name} PRIVATE THORLX_CASES="${ci_cases}")
   foreach(t ${name} ${name}_all)
