@@ -4,6 +4,10 @@
 // --opt value, an unknown option is refused (exit 2) and --version answers.
 
 #include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
 
 #include <cstdlib>
 #include <fstream>
@@ -147,4 +151,24 @@ TEST(ToolCommandLines, EveryToolAcceptsWhatItsHelpListsAndNothingElse) {
         EXPECT_EQ(version.status, 0);
         EXPECT_NE(version.out.find("(libthorlx "), std::string::npos) << version.out;
     }
+}
+
+// thorlx-sim --certification (docs/validation.md): the corridors, their probabilities and
+// certification.json; an uncertainty without the mode, and a SCENARIO with it, refused.
+TEST(ToolCommandLines, SimCertificationWritesTheCorridorsAndTheirProbabilities) {
+    const std::string dir = ::testing::TempDir() + "/cert_" + std::to_string(::getpid());
+    const std::string cal = ::testing::TempDir() + "/cert_cal_" + std::to_string(::getpid()) + ".json";
+    { std::ofstream(cal) << R"({"params": {"tibia_compliance_spring.K0": {"stderr": 100000}}})"; }
+    const ToolRun r = runTool(THORLX_SIM_EXE, "--certification --uncertainty '" + cal + "' --uncertainty-samples 8 --out '" + dir + "' --quiet");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("peak lower tibia compression, ball-of-foot impact"), std::string::npos) << r.out;
+    const std::string j = slurp(dir + "/certification.json");
+    EXPECT_NE(j.find("\"probability_linearized\""), std::string::npos);
+    EXPECT_NE(j.find("\"samples\": 8"), std::string::npos) << j;
+    EXPECT_EQ(runTool(THORLX_SIM_EXE, "ball1 --out '" + dir + "2' --uncertainty model").status, 2);
+    const ToolRun both = runTool(THORLX_SIM_EXE, "ball1 --certification --out '" + dir + "3'");
+    EXPECT_EQ(both.status, 2);
+    EXPECT_NE(both.err.find("give no SCENARIO"), std::string::npos) << both.err;
+    std::filesystem::remove_all(dir);
+    std::remove(cal.c_str());
 }
