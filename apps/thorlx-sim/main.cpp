@@ -134,7 +134,7 @@ int main(int argc, char** argv) {
         int lcm_every = 1;
         bool lcm = false;  // --lcm given (an empty URL is then an error, not "no streaming")
         double accuracy = -1, fixed_step = -1;
-        bool quiet = false, certification = false;
+        bool quiet = false, certification = false, numerical = false;
         std::string uncertainty;
         int samples = 0, threads = 2;
         thorlx::cli::CommandLine cl("thorlx-sim", "Runs scenarios and writes each run's channels (ISO-MME and CSV), its "
@@ -159,6 +159,9 @@ int main(int argc, char** argv) {
             .option("--channels", "TABLE.csv", "channel table (default: the bundled one)",
                     [&](const std::string& v) { table_path = v; })
             .flag("--quiet", "no progress or result lines on stderr (warnings still)", [&] { quiet = true; })
+            .flag("--numerical-uncertainty", "also run each scenario at a tenth of its accuracy (a fixed step halved) and "
+                                             "state each channel's u_num = |x - x_fine| in summary.json (docs/validation.md)",
+                  [&] { numerical = true; })
             .flag("--certification", "instead of SCENARIOs: run the certification corridors (inversion/eversion angles, "
                                      "Ball 1 peaks), print each one's value and probability of being met under "
                                      "--uncertainty, write DIR/certification.json",
@@ -241,12 +244,27 @@ int main(int argc, char** argv) {
             }
             for (const std::string& w : r.warnings) std::fprintf(stderr, "thorlx-sim: warning: %s: %s\n", sc.name.c_str(), w.c_str());
             const std::string prefix = scenarios.size() == 1 ? "" : sc.name + "/";
-            thorlx::stageRunOutputs(sc, r, folder, prefix, {"thorlx-sim", "", ""});
+            thorlx::RunOrigin origin{"thorlx-sim", "", ""};
+            thorlx::RunResult finer;
+            if (numerical) {
+                const thorlx::Scenario f = thorlx::validate::finerScenario(sc, 10, &origin.finer_what);
+                finer = thorlx::runScenario(f, table);
+                if (!finer.completed) {
+                    std::cerr << "thorlx-sim: " << sc.file << ": the run at " << origin.finer_what << " failed: " << finer.failure << "\n";
+                    ++failures;
+                    continue;
+                }
+                origin.finer = &finer;
+            }
+            thorlx::stageRunOutputs(sc, r, folder, prefix, origin);
             if (!quiet)
                 std::fprintf(stderr, "%s: %zu channels, %ld steps, %.1f ms wall (real-time factor %.3g), energy error %.2e -> %s\n",
                              sc.name.c_str(), r.channels.channels.size(), r.steps, r.wall_s * 1e3,
                              r.wall_s > 0 ? sc.duration / r.wall_s : 0.0,
                              r.energy_error, (fs::path(folder.folder()) / prefix).c_str());
+            if (numerical && !quiet)
+                std::fprintf(stderr, "%s: numerical uncertainty against a run at %s: in summary.json\n", sc.name.c_str(),
+                             origin.finer_what.c_str());
             runs.emplace_back(std::move(sc), std::move(r));
         }
         if (failures) {

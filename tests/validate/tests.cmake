@@ -1,1 +1,2 @@
 thorlx_add_test(test_validation validate/validation_test.cpp)
+target_link_libraries(test_validation PRIVATE nlohmann_json::nlohmann_json)

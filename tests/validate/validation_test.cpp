@@ -10,6 +10,7 @@
 #include <random>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 #include <unistd.h>
 
 #include "thorlx/compare/crash_test_comparison.h"
@@ -17,6 +18,7 @@
 #include "thorlx/compare/simulation_data.h"
 #include "thorlx/error.h"
 #include "thorlx/io/iso_mme.h"
+#include "thorlx/run_outputs.h"
 #include "thorlx/simulation.h"
 #include "thorlx/synthetic_measurement.h"
 #include "thorlx/validate/certification.h"
@@ -281,4 +283,31 @@ TEST(Certification, CorridorProbabilitiesOfTheBundledModel) {
     const std::vector<validate::CorridorProbability> wide = validate::certificationProbabilities(table(), o);
     EXPECT_LT(wide[4].probability_linearized, 0.95);
     EXPECT_NEAR(wide[4].probability_linearized, wide[4].probability_sampled, 0.15);
+}
+
+TEST(Validation, ARunStatesItsNumericalUncertaintyInItsSummary) {
+    const Scenario sc = readScenarioFile(src("data/scenarios/ball3.json"));
+    std::string what;
+    const Scenario fine = validate::finerScenario(sc, 10, &what);
+    EXPECT_EQ(fine.solver.accuracy, sc.solver.accuracy / 10);
+    EXPECT_NE(what.find("the scenario's 1e-05"), std::string::npos) << what;
+    const RunResult r = runScenario(sc, table()), f = runScenario(fine, table());
+    ASSERT_TRUE(r.completed && f.completed);
+    const fs::path dir = fs::temp_directory_path() / ("thorlx_validation_unum_" + std::to_string(::getpid()));
+    RunOrigin origin{"test", "", ""};
+    origin.finer = &f;
+    origin.finer_what = what;
+    writeRunOutputs(sc, r, dir.string(), origin);
+    std::ifstream in(dir / "summary.json");
+    const nlohmann::json j = nlohmann::json::parse(in);
+    fs::remove_all(dir);
+    const auto& n = j.at("numerical_uncertainty");
+    EXPECT_EQ(n.at("finer_run"), what);
+    // Dense output at 1e-5 holds every channel within 2e-3 of its peak (docs/model.md#speed).
+    EXPECT_GT(n.at("largest_of_peak").get<double>(), 0);
+    EXPECT_LT(n.at("largest_of_peak").get<double>(), 2e-3);
+    const auto& fz = j.at("channels").at("11TIBILELOTHFOZ0").at("u_num");
+    EXPECT_GT(fz.at("max").get<double>(), 0);
+    EXPECT_LE(fz.at("rms").get<double>(), fz.at("max").get<double>());
+    EXPECT_THROW(validate::finerScenario(sc, 1), Error);
 }

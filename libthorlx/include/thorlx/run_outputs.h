@@ -9,7 +9,8 @@
 ///     <prefix>criteria/      the Tibia Index channels (ISO-MME), from the load cells at CFC 600;
 ///                            absent when the leg has no tibia load cells
 ///     <prefix>summary.json   scenario, model, solver, wall time, energy error, warnings,
-///                            the Tibia Index maxima and each channel's min/max and when
+///                            the Tibia Index maxima and each channel's min/max and when,
+///                            with RunOrigin::finer its numerical uncertainty
 ///
 /// Everything is staged in an io::OutputFolder, so it appears together or not at all.
 
@@ -29,6 +30,11 @@ struct RunOrigin {
     std::string writer;         ///< e.g. "thorlx-sim", "thorlx.run (Python)"
     std::string scenario_file;  ///< "" = the scenario's file
     std::string model_file;     ///< "" = the scenario's model file
+    /// The same scenario run at a finer accuracy (validate/validation.h finerScenario), for the
+    /// run's numerical uncertainty in summary.json: per channel u_num = |x - x_fine| (largest
+    /// and RMS, and the largest over the channel's peak). Null: not stated.
+    const RunResult* finer = nullptr;
+    std::string finer_what;     ///< e.g. "accuracy 1e-06 (the scenario's 1e-05)"
 };
 
 /// The smallest and largest sample of one channel and their times (s).

@@ -1,5 +1,8 @@
 #include "thorlx/run_outputs.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include <nlohmann/json.hpp>
 
 #include "thorlx/compare/injury_criteria.h"
@@ -48,6 +51,37 @@ json summaryOf(const Scenario& sc, const RunResult& r, const ChannelSet& tibia_i
     }
     json overrides = json::object();
     for (const auto& [path, value] : sc.leg.parameters) overrides[path] = value;
+    json numerical = nullptr;
+    if (origin.finer) {
+        const RunResult& f = *origin.finer;
+        double largest = 0;
+        std::string where;
+        for (std::size_t k = 0; k < r.channels.channels.size(); ++k) {
+            const Channel& c = r.channels.channels[k];
+            const Channel* fc = nullptr;
+            for (const Channel& x : f.channels.channels)
+                if (x.iso_code == c.iso_code) fc = &x;
+            if (!fc || fc->values.size() != c.values.size())
+                throw Error("scenario " + sc.name + ": the finer run lacks channel " + c.iso_code + " or its samples");
+            double mx = 0, sq = 0, peak = 0;
+            for (std::size_t i = 0; i < c.values.size(); ++i) {
+                const double d = std::fabs(c.values[i] - fc->values[i]);
+                mx = std::max(mx, d);
+                sq += d * d;
+                peak = std::max(peak, std::fabs(c.values[i]));
+            }
+            const double of_peak = peak > 0 ? mx / peak : 0;
+            ch[c.iso_code]["u_num"] = {{"max", mx}, {"rms", c.values.empty() ? 0.0 : std::sqrt(sq / double(c.values.size()))},
+                                       {"max_of_peak", of_peak}};
+            if (of_peak > largest && r.channel_quantities[k].rfind("energy.", 0) != 0) {
+                largest = of_peak;
+                where = c.iso_code;
+            }
+        }
+        numerical = {{"finer_run", origin.finer_what}, {"largest_of_peak", largest}, {"channel", where},
+                     {"method", "u_num = |x - x_fine| per sample, x_fine the scenario at the finer accuracy (energies "
+                                "left out of the largest)"}};
+    }
     return {{"scenario", sc.name},
             {"scenario_file", origin.scenario_file},
             {"model", origin.model_file},
@@ -66,6 +100,7 @@ json summaryOf(const Scenario& sc, const RunResult& r, const ChannelSet& tibia_i
             {"energy_error", r.energy_error},
             {"warnings", r.warnings},
             {"tibia_index", criteria},
+            {"numerical_uncertainty", numerical},
             {"channels", ch}};
 }
 

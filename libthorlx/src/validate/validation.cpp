@@ -187,6 +187,22 @@ double linearizedSd(const std::vector<double>& half, const InputUncertainty& u) 
     return std::sqrt(std::max(0.0, s));
 }
 
+Scenario finerScenario(const Scenario& sc, double refinement, std::string* what) {
+    if (!(refinement > 1) || !std::isfinite(refinement))
+        throw Error("scenario '" + sc.name + "': accuracy refinement " + num(refinement) + ", expected a number > 1");
+    Scenario f = sc;
+    std::string w;
+    if (f.solver.fixed_step > 0) {
+        f.solver.fixed_step /= 2;
+        w = "fixed step " + num(f.solver.fixed_step) + " s (the scenario's " + num(sc.solver.fixed_step) + " s)";
+    } else {
+        f.solver.accuracy /= refinement;
+        w = "accuracy " + num(f.solver.accuracy) + " (the scenario's " + num(sc.solver.accuracy) + ")";
+    }
+    if (what) *what = w;
+    return f;
+}
+
 InputUncertainty inputUncertaintyFromModel(const ModelDescription& model) {
     InputUncertainty u;
     u.source = "model file " + model.file + " (sigma attributes, independent)";
@@ -288,15 +304,7 @@ void validateCrashTest(cmp::CrashTestComparison& tc, const Scenario& sc, const c
     // The runs: the finer one, +-1 sigma per parameter, the samples.
     std::vector<Variant> runs;
     {
-        Variant fine{"", sc, {}, {}, false, ""};
-        SolverOptions& s = fine.scenario.solver;
-        if (s.fixed_step > 0) {
-            s.fixed_step /= 2;
-            tc.validation.numerical = "fixed step " + num(s.fixed_step) + " s (the scenario's " + num(sc.solver.fixed_step) + " s)";
-        } else {
-            s.accuracy /= o.accuracy_refinement;
-            tc.validation.numerical = "accuracy " + num(s.accuracy) + " (the scenario's " + num(sc.solver.accuracy) + ")";
-        }
+        Variant fine{"", finerScenario(sc, o.accuracy_refinement, &tc.validation.numerical), {}, {}, false, ""};
         fine.label = "the finer run (" + tc.validation.numerical + ")";
         runs.push_back(std::move(fine));
     }

@@ -65,6 +65,11 @@ void validateCrashTest(compare::CrashTestComparison& compared, const Scenario& s
                        const compare::MeasurementSet& measurement, const ChannelTable& table,
                        const compare::CompareOptions& options, const ValidationOptions& v);
 
+/// The scenario at a finer accuracy, for u_num: its accuracy divided by @p refinement
+/// (> 1), a fixed step halved; @p what (when given) says which, e.g. "accuracy 1e-06 (the
+/// scenario's 1e-05)". @throws thorlx::Error for a refinement <= 1.
+Scenario finerScenario(const Scenario& scenario, double refinement, std::string* what = nullptr);
+
 /// @p n draws of the parameters' deviations from their nominal values (SI, n x p) from
 /// N(0, diag(sigma) R diag(sigma)): a Latin hypercube in the standard normal space (one
 /// draw in each of n equally probable strata per parameter, the strata's order shuffled),
