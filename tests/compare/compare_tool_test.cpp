@@ -419,7 +419,7 @@ TEST(CompareTool, UncertaintyWritesTheValidationOfEveryChannelAndCriterion) {
     EXPECT_HAS(r.out, "validation uncertainty (ASME V&V 20");
     const json j = json::parse(readText(d / "out" / "comparison.json"));
     const json& v = j["tests"][0]["validation"];
-    EXPECT_EQ(v["simulations"], 1 + 2 + 4);
+    EXPECT_EQ(v["simulations"], 1 + 1 + 4);
     EXPECT_EQ(v["samples"], 4);
     EXPECT_EQ(v["parameters"][0], "tibia_compliance_spring.K0");
     for (const auto& ch : j["tests"][0]["channels"]) {

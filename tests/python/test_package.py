@@ -160,7 +160,7 @@ def test_compare_with_uncertainty_equals_thorlx_compare(tmp_path):
     with open(tmp_path / "c" / "comparison.json") as f:
         j = __import__("json").load(f)["tests"][0]
     c = thorlx.compare("heel1", os.path.join(MEAS, "heel1"), uncertainty=str(cal))
-    assert c["validation"]["simulations"] == j["validation"]["simulations"] == 5
+    assert c["validation"]["simulations"] == j["validation"]["simulations"] == 3
     for ch, jc in zip(c["channels"], j["channels"]):
         v = ch["validation"]
         assert v["verdict"] == jc["validation"]["verdict"]

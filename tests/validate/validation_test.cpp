@@ -135,15 +135,20 @@ TEST(Validation, LinearizedAndSampledBandsAgreeWhereTheResponseIsNearLinear) {
     validate::ValidationOptions vo;
     vo.inputs = inputs();
     vo.samples = 48;
-    const compare::CrashTestComparison c = validatedReplicate("ball3", {}, 7, vo);
+    const compare::CrashTestComparison c = validatedReplicate("ball3", {}, 7, vo);  // forward differences
     EXPECT_EQ(c.validation.samples, 48);
-    EXPECT_EQ(c.validation.simulations, 1 + 4 + 48);
+    EXPECT_EQ(c.validation.simulations, 1 + 2 + 48);
+    vo.central = true;
+    vo.samples = 0;
+    const compare::CrashTestComparison central = validatedReplicate("ball3", {}, 7, vo);
+    EXPECT_EQ(central.validation.simulations, 1 + 4);
     int compared = 0;
-    for (const auto& ch : c.channels) {
-        const auto& v = ch.validation;
+    for (std::size_t i = 0; i < c.channels.size(); ++i) {
+        const auto& v = c.channels[i].validation;
         if (v.verdict == compare::ValidationVerdict::kNotAssessed || !(v.u_input_rms > 2 * v.u_data_rms)) continue;
         ++compared;
-        EXPECT_NEAR(v.u_input_sampled_rms / v.u_input_rms, 1.0, 0.15) << ch.iso_code;
+        EXPECT_NEAR(v.u_input_sampled_rms / v.u_input_rms, 1.0, 0.15) << c.channels[i].iso_code;
+        EXPECT_NEAR(central.channels[i].validation.u_input_rms / v.u_input_rms, 1.0, 0.1) << c.channels[i].iso_code;
     }
     EXPECT_GE(compared, 3) << "channels whose input uncertainty dominates";
 }

@@ -301,7 +301,8 @@ void validateCrashTest(cmp::CrashTestComparison& tc, const Scenario& sc, const c
     co.rate = false;        // the curves and the criteria, not the ratings
     co.criteria = true;
 
-    // The runs: the finer one, +-1 sigma per parameter, the samples.
+    // The runs: the finer one, +1 (and -1) sigma per parameter, the samples.
+    const std::size_t runs_per = o.central ? 2 : 1;
     std::vector<Variant> runs;
     {
         Variant fine{"", finerScenario(sc, o.accuracy_refinement, &tc.validation.numerical), {}, {}, false, ""};
@@ -312,6 +313,7 @@ void validateCrashTest(cmp::CrashTestComparison& tc, const Scenario& sc, const c
     for (std::size_t i = 0; i < p; ++i) {
         nominal[i] = parameterValue(sc, model, in.paths[i]);
         for (int sgn : {+1, -1}) {
+            if (sgn < 0 && !o.central) continue;
             Variant v{"", sc, {}, {}, false, ""};
             const double x = nominal[i] + sgn * in.sigma[i];
             v.scenario.leg.parameters[in.paths[i]] = x;
@@ -329,10 +331,10 @@ void validateCrashTest(cmp::CrashTestComparison& tc, const Scenario& sc, const c
     }
     if (o.progress)
         o.progress(tc.test + ": " + std::to_string(runs.size()) + " runs for the validation uncertainty (1 finer, " +
-                   std::to_string(2 * p) + " at +-1 sigma, " + std::to_string(o.samples > 0 && p > 0 ? o.samples : 0) + " sampled)");
+                   std::to_string(runs_per * p) + (o.central ? " at +-1 sigma, " : " at +1 sigma, ") + std::to_string(o.samples > 0 && p > 0 ? o.samples : 0) + " sampled)");
     parallelFor(std::max(1, o.threads), runs.size(),
                 [&](std::size_t i) { runVariant(runs[i], m, table, co, tc); });
-    const std::size_t first_sample = 1 + 2 * p;
+    const std::size_t first_sample = 1 + runs_per * p;
     for (std::size_t i = 0; i < first_sample; ++i)
         if (!runs[i].ok) throw Error(where + ": the run at " + runs[i].label + " failed: " + runs[i].failure);
     std::vector<const Variant*> samples;
@@ -344,10 +346,15 @@ void validateCrashTest(cmp::CrashTestComparison& tc, const Scenario& sc, const c
     if (o.samples > 0 && p > 0 && samples.size() < 2)
         throw Error(where + ": fewer than two of the " + std::to_string(o.samples) + " sampled runs completed");
 
-    // u_input = sqrt(d^T R d), d the +-1 sigma half differences; and the samples' standard deviation.
+    Variant nominal_run{"nominal", sc, {}, {}, true, ""};  // the compared run itself, for forward differences
+    for (const auto& c : tc.channels) nominal_run.sim[c.iso_code] = c.sim;
+    for (const auto& k : tc.criteria)
+        if (k.available) nominal_run.criteria[k.id] = k.model;
+    // u_input = sqrt(d^T R d), d the response to 1 sigma of each parameter; and the samples' standard deviation.
     auto inputSd = [&](const std::function<double(const Variant&)>& value, double& sampled) {
         std::vector<double> d(p);
-        for (std::size_t i = 0; i < p; ++i) d[i] = 0.5 * (value(runs[1 + 2 * i]) - value(runs[2 + 2 * i]));
+        for (std::size_t i = 0; i < p; ++i)
+            d[i] = o.central ? 0.5 * (value(runs[1 + 2 * i]) - value(runs[2 + 2 * i])) : value(runs[1 + i]) - value(nominal_run);
         sampled = NAN;
         if (samples.size() >= 2) {
             double mean = 0, sq = 0;

@@ -6,11 +6,11 @@
 /// says what each number is).
 ///
 /// Runs, all of the test's scenario, in parallel on `threads`: one at a tenth of the
-/// accuracy (u_num); two per uncertain parameter, at +-1 standard deviation (u_input,
-/// linearized); `samples` drawn from the parameters' normal distribution by a Latin
-/// hypercube (u_input, sampled). Each is compared with the measurement exactly as the
+/// accuracy (u_num); one per uncertain parameter at +1 standard deviation (two, at +-1,
+/// with `central`) (u_input, linearized); `samples` drawn from the parameters' normal
+/// distribution by a Latin hypercube (u_input, sampled). Each is compared with the measurement exactly as the
 /// nominal run was, at the nominal run's time zero (the bands are the model's, not the
-/// alignment's). Cost: 1 + 2p + samples simulations a test.
+/// alignment's). Cost: 1 + p (central: 1 + 2p) + samples simulations a test.
 
 #include <cstdint>
 #include <functional>
@@ -51,6 +51,9 @@ struct ValidationOptions {
     InputUncertainty inputs;  ///< may be empty: u_input is then 0 (stated in the result)
     double k = 2;             ///< coverage factor of the verdicts (2: about 95 %)
     int samples = 0;          ///< Latin-hypercube draws for the sampled propagation (0: linearized only)
+    /// The sensitivities: forward (false: a run at +1 sigma of each parameter against the
+    /// nominal, p runs) or central (true: +-1 sigma, 2p runs, second-order exact).
+    bool central = false;
     std::uint64_t seed = 1;
     int threads = 2;
     /// The finer run's accuracy is the scenario's divided by this (a fixed step: halved).
