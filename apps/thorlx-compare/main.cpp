@@ -70,6 +70,7 @@ struct Args {
     std::optional<double> t0, filter;
     bool quiet = false;
     std::string uncertainty;  // "model" or a calibration.json
+    std::string uncertainty_runs;  // the draws as runs made elsewhere
     int uncertainty_samples = 0, threads = 2;
 };
 
@@ -115,6 +116,10 @@ thorlx::cli::CommandLine commandLine(Args& a) {
         .option("--uncertainty-samples", "N",
                 "also propagate the inputs by N Latin-hypercube draws and compare with the linearized bands (default 0)",
                 [&](const std::string& v) { a.uncertainty_samples = int(thorlx::cli::wholeOption("--uncertainty-samples", v, 0, 100000)); })
+        .option("--uncertainty-runs", "DIR",
+                "the sampled draws as runs made elsewhere: thorlx-sim folders below DIR (a thorlx.sweep's runs/ with "
+                "channels=True over thorlx.input_draws), each test's own; instead of --uncertainty-samples",
+                [&](const std::string& v) { a.uncertainty_runs = v; })
         .option("--threads", "N", "simulations in parallel for --uncertainty (default 2)",
                 [&](const std::string& v) { a.threads = int(thorlx::cli::wholeOption("--threads", v, 1, 256)); })
         .flag("--quiet", "no progress lines on stderr", [&] { a.quiet = true; })
@@ -323,16 +328,16 @@ void printSummary(const cmp::Comparison& c) {
 
 // The run folders of --runs: RUNDIR itself if it is one, else its subfolders
 // holding summary.json, by name.
-std::vector<std::string> runFolders(const std::string& dir) {
+std::vector<std::string> runFolders(const std::string& dir, const std::string& option = "--runs") {
     std::error_code ec;
     if (fs::is_regular_file(fs::path(dir) / "summary.json", ec)) return {dir};
-    if (!fs::is_directory(dir, ec)) throw Error("--runs '" + dir + "': no such folder");
+    if (!fs::is_directory(dir, ec)) throw Error(option + " '" + dir + "': no such folder");
     std::vector<std::string> out;
     for (const auto& e : fs::directory_iterator(dir))
         if (e.is_directory() && fs::is_regular_file(e.path() / "summary.json", ec)) out.push_back(e.path().string());
     std::sort(out.begin(), out.end());
     if (out.empty())
-        throw Error("--runs '" + dir + "': no thorlx-sim run (a folder with summary.json) in it or below it");
+        throw Error(option + " '" + dir + "': no thorlx-sim run (a folder with summary.json) in it or below it");
     return out;
 }
 
@@ -373,6 +378,11 @@ int runComparison(const Args& a) {
         throw Error("--uncertainty needs --scenarios: the runs at other parameters and a finer accuracy are simulated");
     if (a.uncertainty_samples == 1) throw Error("--uncertainty-samples 1: give 0 (linearized only) or at least 2");
     if (a.uncertainty_samples > 0 && a.uncertainty.empty()) throw Error("--uncertainty-samples needs --uncertainty");
+    if (!a.uncertainty_runs.empty() && a.uncertainty.empty()) throw Error("--uncertainty-runs needs --uncertainty");
+    if (!a.uncertainty_runs.empty() && a.uncertainty_samples > 0)
+        throw Error("give --uncertainty-samples (simulated here) or --uncertainty-runs (made elsewhere), not both");
+    const std::vector<std::string> sample_runs =
+        a.uncertainty_runs.empty() ? std::vector<std::string>{} : runFolders(a.uncertainty_runs, "--uncertainty-runs");
     std::optional<thorlx::validate::InputUncertainty> inputs;
     if (!a.uncertainty.empty() && a.uncertainty != "model") inputs = thorlx::validate::readCalibrationUncertainty(a.uncertainty);
 
@@ -391,6 +401,7 @@ int runComparison(const Args& a) {
             thorlx::validate::ValidationOptions vo;
             vo.inputs = inputs ? *inputs : thorlx::validate::inputUncertaintyFromModel(thorlx::readModelFile(sc->model_file));
             vo.samples = a.uncertainty_samples;
+            vo.sample_runs = sample_runs;
             vo.threads = a.threads;
             vo.progress = note;
             thorlx::validate::validateCrashTest(t, *sc, m, table, opt, vo);

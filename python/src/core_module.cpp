@@ -368,6 +368,29 @@ PYBIND11_MODULE(_core, m) {
         thorlx::calibrate::writeModelFileWithUpdates(in_path, updates, out_path);
     }, py::arg("in_path"), py::arg("values"), py::arg("out_path"), py::arg("source"),
           "Writes a copy of the model file with these parameters (paths to SI values) changed, their source set.");
+    m.def("default_model_path", [] { return thorlx::readScenarioFile(thorlx::findScenarioFile("ball1")).model_file; },
+          "The bundled model file (the one the bundled scenarios name).");
+    // The inputs' uncertainty as the validation reads it, and draws from it (validate/validation.h).
+    m.def("input_uncertainty", [](const std::string& source, const std::string& model_path) {
+        const thorlx::validate::InputUncertainty u =
+            source == "model" ? thorlx::validate::inputUncertaintyFromModel(thorlx::readModelFile(model_path))
+                              : thorlx::validate::readCalibrationUncertainty(source);
+        return py::make_tuple(u.paths, u.sigma, u.correlation, u.source);
+    }, py::arg("source"), py::arg("model_path"),
+          "(paths, sigma, correlation, source) from 'model' (the model file's sigma attributes) or a calibration.json.");
+    m.def("parameter_draws", [](const std::vector<std::string>& paths, const std::vector<double>& sigma,
+                                const std::vector<std::vector<double>>& correlation, const std::string& model_path,
+                                int n, std::uint64_t seed) {
+        thorlx::validate::InputUncertainty u;
+        u.paths = paths;
+        u.sigma = sigma;
+        u.correlation = correlation;
+        u.source = "thorlx.input_draws";
+        thorlx::validate::checkInputUncertainty(u, thorlx::readModelFile(model_path), "thorlx.input_draws");
+        if (n < 2) throw thorlx::Error("thorlx.input_draws: n = " + std::to_string(n) + ", expected at least 2");
+        return thorlx::validate::parameterDraws(u, n, seed);
+    }, py::arg("paths"), py::arg("sigma"), py::arg("correlation"), py::arg("model_path"), py::arg("n"), py::arg("seed"),
+          "n Latin-hypercube draws of the parameters' deviations (SI), correlated, as the validation draws them.");
     m.def("find_scenario_file", &thorlx::findScenarioFile, py::arg("name_or_path"),
           "The scenario file a path or a bundled scenario name (\"ball1\") stands for.");
     m.def("model_parameters", [](const std::string& model_path) {

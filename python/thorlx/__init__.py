@@ -13,7 +13,7 @@ sends to its workers. Errors are thorlx.Error with the library's message.
 from ._core import Error, version as __version__
 from .descriptions import Model, RunRequest, Scenario
 from .run import Result, run
-from .analysis import calibrate, compare, diagnose
+from .analysis import calibrate, compare, diagnose, input_draws
 
-__all__ = ["Error", "Model", "Scenario", "RunRequest", "Result", "run", "compare", "calibrate", "diagnose",
+__all__ = ["Error", "Model", "Scenario", "RunRequest", "Result", "run", "compare", "calibrate", "diagnose", "input_draws",
            "__version__"]

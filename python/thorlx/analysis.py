@@ -68,6 +68,39 @@ def compare(request: RunRequest | str, measurement_dir: str, report: str = "", u
     return c
 
 
+def input_draws(uncertainty, n: int, seed: int = 1, model=None) -> list[dict]:
+    """``n`` parameter sets drawn from the inputs' uncertainty, as design points for
+    ``thorlx.sweep`` (Latin hypercube in the normal space, correlated; the draws the library's
+    validation makes itself): each a dict ``{"param:<path>": SI value}``, a sweep's factor names. ``uncertainty``:
+    ``"model"`` (the sigma attributes of ``model``), a thorlx-calibrate ``calibration.json``
+    (centred on its fitted values) or a dict of paths to standard deviations (centred on the
+    model's values). ``model``: a path or a ``Model`` (default: the bundled model). Run them
+    with ``sweep(base, draws, out, channels=True)`` on any cluster, then give ``out/runs`` to
+    ``thorlx-compare --uncertainty ... --uncertainty-runs`` for the sampled bands."""
+    if not isinstance(n, (int, np.integer)) or isinstance(n, bool) or n < 2:
+        raise _core.Error(f"input_draws: n: expected a whole number >= 2, got {n!r}")
+    with _model_file(model if model is not None else _core.default_model_path()) as model_path:
+        nominal = {p: v["value"] for p, v in _core.model_parameters(model_path).items()}
+        if isinstance(uncertainty, dict):
+            paths, sigma = list(uncertainty), [float(uncertainty[p]) for p in uncertainty]
+            correlation = []
+        elif isinstance(uncertainty, (str, os.PathLike)):
+            source = "model" if str(uncertainty) == "model" else os.path.abspath(uncertainty)
+            paths, sigma, correlation, _ = _core.input_uncertainty(source, model_path)
+            if source != "model":
+                import json
+                with open(source, encoding="utf-8") as f:
+                    fitted = json.load(f).get("params", {})
+                for p in paths:
+                    if isinstance(fitted.get(p), dict) and isinstance(fitted[p].get("value"), (int, float)):
+                        nominal[p] = float(fitted[p]["value"])
+        else:
+            raise _core.Error(f"input_draws: uncertainty: expected 'model', a calibration.json path or a dict, "
+                              f"got {type(uncertainty).__name__}")
+        deltas = _core.parameter_draws(paths, sigma, correlation, model_path, int(n), int(seed))
+    return [{"param:" + p: nominal[p] + d for p, d in zip(paths, row)} for row in deltas]
+
+
 @contextlib.contextmanager
 def _model_file(model) -> Iterator[str]:
     """``model`` (a path or a ``Model``) as a file the library reads: a ``Model``'s text as it

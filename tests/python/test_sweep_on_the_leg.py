@@ -189,3 +189,31 @@ def test_cli_sweep_on_a_scheduler_and_workers_started_apart(tmp_path):
             if proc is not None:
                 proc.terminate()
                 proc.wait(30)
+
+
+def test_sampled_bands_from_draws_run_on_dask(tmp_path):
+    # The validation's sampled propagation on any engine: draws from the inputs' uncertainty,
+    # run as a Dask sweep with channels, read back by thorlx-compare --uncertainty-runs.
+    sigmas = {"heel_pad.stiffness": 40000.0, "tibia_compliance_spring.K0": 50000.0}
+    draws = thorlx.input_draws(sigmas, n=8, seed=3)
+    assert len(draws) == 8 and set(draws[0]) == {"param:heel_pad.stiffness", "param:tibia_compliance_spring.K0"}
+    k0 = [d["param:tibia_compliance_spring.K0"] for d in draws]
+    assert abs(sum(k0) / 8 - 1e6) < 3e4 and min(k0) < 1e6 < max(k0)  # centred on the model's value
+    df = sw.sweep(thorlx.RunRequest.of("heel1"), draws, tmp_path / "draws", channels=True, n_workers=2)
+    assert list(df["status"]) == ["ok"] * 8
+    cal = tmp_path / "calibration.json"
+    cal.write_text(json.dumps({"params": {p: {"stderr": s} for p, s in sigmas.items()}}))
+    tool = os.path.join(os.path.dirname(os.environ["THORLX_SIM"]), "thorlx-compare")
+    source = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+    subprocess.run([tool, "--scenarios", "heel1", "--measurements", os.path.join(source, "data", "measurements"),
+                    "--out", str(tmp_path / "c"), "--quiet", "--uncertainty", str(cal),
+                    "--uncertainty-runs", str(tmp_path / "draws" / "runs")], check=True, stdout=subprocess.DEVNULL)
+    with open(tmp_path / "c" / "comparison.json") as f:
+        v = json.load(f)["tests"][0]
+    assert v["validation"]["samples"] == 8 and v["validation"]["simulations"] == 1 + 2 + 8
+    fz = next(c["validation"] for c in v["channels"] if c["iso_code"].startswith("11TIBILELOTHFOZ"))
+    assert 0.5 < fz["u_input_sampled_rms"] / fz["u_input_rms"] < 2  # 8 draws: the same size, not the same digits
+    with pytest.raises(thorlx.Error, match="n: expected"):
+        thorlx.input_draws(sigmas, n=1)
+    with pytest.raises(thorlx.Error, match="heel_pad.stifness"):
+        thorlx.input_draws({"heel_pad.stifness": 1.0}, n=4)

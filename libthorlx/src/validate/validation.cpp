@@ -116,16 +116,33 @@ struct Variant {
     std::map<std::string, double> criteria;          // by id
     bool ok = false;
     std::string failure;
+    std::string run_folder;  // a run made elsewhere (ValidationOptions::sample_runs)
+    bool other_test = false;  // such a run of another scenario: not a draw of this test
 };
 
 void runVariant(Variant& v, const cmp::MeasurementSet& m, const ChannelTable& table, const cmp::CompareOptions& co,
                 const cmp::CrashTestComparison& nominal) {
-    const RunResult r = runScenario(v.scenario, table);
-    if (!r.completed) {
-        v.failure = r.failure;
-        return;
+    cmp::SimulationData sim;
+    if (!v.run_folder.empty()) {  // made elsewhere: read, not simulated
+        try {
+            sim = cmp::readSimulationRun(v.run_folder, table);
+        } catch (const std::exception& e) {
+            v.failure = e.what();
+            return;
+        }
+        if (sim.name != v.scenario.name) {  // another test's draw: not this one's
+            v.other_test = true;
+            return;
+        }
+    } else {
+        const RunResult r = runScenario(v.scenario, table);
+        if (!r.completed) {
+            v.failure = r.failure;
+            return;
+        }
+        sim = cmp::simulationFromRun(v.scenario.name, v.scenario.file, r);
     }
-    const cmp::CrashTestComparison c = cmp::compareCrashTest(m, cmp::simulationFromRun(v.scenario.name, v.scenario.file, r), co);
+    const cmp::CrashTestComparison c = cmp::compareCrashTest(m, sim, co);
     for (const auto& ch : c.channels) v.sim[ch.iso_code] = ch.sim;
     for (const auto& k : c.criteria)
         if (k.available) v.criteria[k.id] = k.model;
@@ -321,6 +338,13 @@ void validateCrashTest(cmp::CrashTestComparison& tc, const Scenario& sc, const c
             runs.push_back(std::move(v));
         }
     }
+    if (o.samples > 0 && !o.sample_runs.empty())
+        throw Error(where + ": give either samples to simulate or sample runs made elsewhere, not both");
+    for (const std::string& dir : o.sample_runs) {
+        Variant v{"sample run " + dir, sc, {}, {}, false, ""};
+        v.run_folder = dir;
+        runs.push_back(std::move(v));
+    }
     if (o.samples > 0 && p > 0) {
         const auto draws = parameterDraws(in, o.samples, o.seed);
         for (int s = 0; s < o.samples; ++s) {
@@ -338,13 +362,18 @@ void validateCrashTest(cmp::CrashTestComparison& tc, const Scenario& sc, const c
     for (std::size_t i = 0; i < first_sample; ++i)
         if (!runs[i].ok) throw Error(where + ": the run at " + runs[i].label + " failed: " + runs[i].failure);
     std::vector<const Variant*> samples;
-    for (std::size_t i = first_sample; i < runs.size(); ++i)
+    std::size_t asked = o.sample_runs.empty() ? std::size_t(p > 0 ? o.samples : 0) : 0;
+    for (std::size_t i = first_sample; i < runs.size(); ++i) {
+        if (runs[i].other_test) continue;
+        asked += !runs[i].run_folder.empty();
         if (runs[i].ok)
             samples.push_back(&runs[i]);
         else
             tc.validation.warnings.push_back(runs[i].label + " failed (" + runs[i].failure + "): left out");
-    if (o.samples > 0 && p > 0 && samples.size() < 2)
-        throw Error(where + ": fewer than two of the " + std::to_string(o.samples) + " sampled runs completed");
+    }
+    if (asked > 0 && samples.size() < 2)
+        throw Error(where + ": fewer than two of the " + std::to_string(asked) + " sampled runs completed" +
+                    (tc.validation.warnings.empty() ? "" : " (" + tc.validation.warnings.front() + ")"));
 
     Variant nominal_run{"nominal", sc, {}, {}, true, ""};  // the compared run itself, for forward differences
     for (const auto& c : tc.channels) nominal_run.sim[c.iso_code] = c.sim;

@@ -51,6 +51,11 @@ struct ValidationOptions {
     InputUncertainty inputs;  ///< may be empty: u_input is then 0 (stated in the result)
     double k = 2;             ///< coverage factor of the verdicts (2: about 95 %)
     int samples = 0;          ///< Latin-hypercube draws for the sampled propagation (0: linearized only)
+    /// Runs made elsewhere as the sampled propagation's draws (thorlx-sim output folders: a
+    /// Dask sweep's runs/<key>/ with channels, another cluster, another tool), each compared
+    /// as a simulated draw would be; instead of `samples` (give one or the other). Their
+    /// parameters must be draws from the same uncertainty (Python: thorlx.input_draws).
+    std::vector<std::string> sample_runs;
     /// The sensitivities: forward (false: a run at +1 sigma of each parameter against the
     /// nominal, p runs) or central (true: +-1 sigma, 2p runs, second-order exact).
     bool central = false;
