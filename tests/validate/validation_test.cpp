@@ -316,3 +316,59 @@ TEST(Validation, ARunStatesItsNumericalUncertaintyInItsSummary) {
     EXPECT_LE(fz.at("rms").get<double>(), fz.at("max").get<double>());
     EXPECT_THROW(validate::finerScenario(sc, 1), Error);
 }
+
+TEST(Validation, ATransducersStatedAccuracyEntersTheDataUncertainty) {
+    // The lab states the lower load cell's Fz to 1 % of the reading ("Sensor accuracy", a
+    // line libthorlx reads in an ISO-MME channel file): u_D^2 grows by (0.01 D)^2 there only.
+    const Scenario sc = readScenarioFile(src("data/scenarios/ball3.json"));
+    const RunResult r = runScenario(sc, table());
+    ASSERT_TRUE(r.completed);
+    const fs::path dir = fs::temp_directory_path() / ("thorlx_validation_acc_" + std::to_string(::getpid())) / "ball3";
+    io::IsoMmeHeader h;
+    h.test_number = "ball3";
+    io::writeIsoMme(synthesizeMeasurement(r.channels, SyntheticMeasurementOptions{}), dir.string(), h);
+    auto validate = [&] {
+        const compare::MeasurementSet m = compare::readMeasurementSet(dir.string());
+        compare::CrashTestComparison c = compare::compareCrashTest(m, compare::simulationFromRun(sc.name, sc.file, r));
+        validate::validateCrashTest(c, sc, m, table(), {}, validate::ValidationOptions{});
+        return c;
+    };
+    const compare::CrashTestComparison before = validate();
+    std::string fz_file;
+    for (const auto& e : fs::directory_iterator(dir / "Channel")) {
+        std::ifstream in(e.path());
+        const std::string text((std::istreambuf_iterator<char>(in)), {});
+        if (text.find("11TIBILELOTHFOZ") != std::string::npos && e.path().extension() != ".chn") fz_file = e.path().string();
+    }
+    ASSERT_FALSE(fz_file.empty());
+    auto withLine = [&](const std::string& line) {
+        std::ifstream in(fz_file);
+        std::string text((std::istreambuf_iterator<char>(in)), {});
+        if (const std::size_t old = text.find("Sensor accuracy"); old != std::string::npos)  // one statement a file
+            text.erase(old, text.find('\n', old) + 1 - old);
+        const std::size_t at = text.find("Data status");
+        std::string out = text.substr(0, at) + line + "\n" + text.substr(at);
+        std::ofstream(fz_file + ".tmp") << out;
+        fs::rename(fz_file + ".tmp", fz_file);
+    };
+    withLine("Sensor accuracy             :1 %");
+    const compare::CrashTestComparison after = validate();
+    for (std::size_t i = 0; i < before.channels.size(); ++i) {
+        const auto& a = after.channels[i];
+        const auto& b = before.channels[i];
+        if (a.iso_code.rfind("11TIBILELOTHFOZ", 0) == 0) {
+            EXPECT_NE(a.validation.data_method.find("stated sensor accuracy"), std::string::npos);
+            double expect = 0;
+            for (std::size_t t = 0; t < a.test.size(); ++t)
+                expect += std::pow(b.validation.u_data[t], 2) + std::pow(0.01 * a.test[t], 2);
+            EXPECT_NEAR(a.validation.u_data_rms, std::sqrt(expect / double(a.test.size())), 1e-9 * a.validation.u_data_rms);
+        } else {
+            EXPECT_EQ(a.validation.u_data_rms, b.validation.u_data_rms) << a.iso_code;
+        }
+    }
+    withLine("Sensor accuracy             :2 m");  // not a force: named with its file and line
+    const std::string e = errorOf([&] { compare::readMeasurementSet(dir.string()); });
+    EXPECT_NE(e.find(fs::path(fz_file).filename().string()), std::string::npos) << e;
+    EXPECT_NE(e.find("Sensor accuracy"), std::string::npos) << e;
+    fs::remove_all(dir.parent_path());
+}

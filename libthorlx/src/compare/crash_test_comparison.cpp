@@ -170,6 +170,8 @@ CrashTestComparison compareCrashTest(const MeasurementSet& m, const SimulationDa
         c.sim_rest_before = w.sim_rest_before;
         c.pre_event_sigma = w.pre_event_sigma;
         c.repeat_sigma = w.mc->repeat_sigma;
+        c.accuracy_fraction = w.mc->accuracy_fraction;
+        c.accuracy = w.mc->accuracy;
         CommonCurves cc = toCommonBase(w.test, z.shift, w.sim, w.where, o.dt);
         c.t0 = cc.base.t0;
         c.lab = cc.lab;

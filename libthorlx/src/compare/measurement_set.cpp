@@ -63,6 +63,8 @@ MeasurementSet readIsoMmeSet(const fs::path& data_dir, const std::string& dir, c
         m.source_name = s.channel.name;
         m.file = s.file;
         m.data_status = s.data_status;
+        m.accuracy_fraction = s.accuracy_fraction;
+        m.accuracy = s.accuracy;
         m.time.resize(s.channel.values.size());
         for (std::size_t i = 0; i < m.time.size(); ++i) m.time[i] = s.timeAt(i);
         m.channel = std::move(s.channel);

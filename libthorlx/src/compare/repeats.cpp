@@ -232,6 +232,8 @@ RepeatedMeasurement readRepeats(const std::vector<std::string>& folders, const s
         mc.time = std::move(t);
         mc.channel.values = std::move(v);
         mc.data_status = base.data_status;
+        mc.accuracy_fraction = base.accuracy_fraction;  // one transducer's statement (a calibration's)
+        mc.accuracy = base.accuracy;
         mc.file = base.file;
 
         RepeatScatter rs;

@@ -331,6 +331,25 @@ SampledChannel readChannelFile(const fs::path& path, const ChnEntry& entry, cons
         sc.data_source = it->second.value;
     if (auto it = hdr.find("data status"); it != hdr.end() && !isNoValue(it->second.value))
         sc.data_status = it->second.value;
+    if (auto it = hdr.find("sensor accuracy"); it != hdr.end() && !isNoValue(it->second.value)) {
+        const std::string& text = it->second.value;
+        const std::size_t sp = text.find_first_of(" %");
+        const std::string number = text.substr(0, sp), rest = sp == std::string::npos ? "" : text.substr(sp);
+        const std::string unit_text = rest.substr(std::min(rest.find_first_not_of(' '), rest.size()));
+        double v = 0;
+        if (parseDouble(number, v) != NumberStatus::ok || !(v > 0) || unit_text.empty())
+            throw Error(where(file, it->second.line, code) + ": 'Sensor accuracy' is " + quote(text) +
+                        "; expected a standard uncertainty > 0 with '%' (of the reading) or a unit, e.g. '0.5 %' or '2 N'");
+        if (unit_text == "%") {
+            sc.accuracy_fraction = v / 100;
+        } else {
+            const SiUnit au = toSi(unit_text, where(file, it->second.line, code) + ": 'Sensor accuracy'");
+            if (au.unit != si.unit)
+                throw Error(where(file, it->second.line, code) + ": 'Sensor accuracy' is in " + quote(unit_text) +
+                            ", not a unit of the channel's " + quote(unit.value) + " (or give '%')");
+            sc.accuracy = v * au.scale;
+        }
+    }
     if (auto it = hdr.find("channel frequency class"); it != hdr.end() && !isNoValue(it->second.value)) {
         double cfc = 0;
         if (parseDouble(it->second.value, cfc) != NumberStatus::ok || cfc < 0 || cfc != std::floor(cfc) ||

@@ -417,7 +417,12 @@ void validateCrashTest(cmp::CrashTestComparison& tc, const Scenario& sc, const c
         try {
             const diagnose::NoiseEstimate ne = diagnose::channelNoise(e, signal::TimeBase{c.t0, c.dt, n}, c.cfc, c.lab,
                                                                       c.pre_event_sigma, c.repeat_sigma, &v.data_method);
-            for (std::size_t t = 0; t < n; ++t) v.u_data[t] = std::sqrt(std::max(0.0, ne.variance[t]));
+            // The transducer's stated accuracy beside its noise (independent of it).
+            const bool stated = c.accuracy > 0 || c.accuracy_fraction > 0;
+            for (std::size_t t = 0; t < n; ++t)
+                v.u_data[t] = std::sqrt(std::max(0.0, ne.variance[t]) + std::pow(std::max(0.0, c.accuracy), 2) +
+                                        std::pow(std::max(0.0, c.accuracy_fraction) * c.test[t], 2));
+            if (stated) v.data_method += " + stated sensor accuracy";
         } catch (const Error& x) {
             v.note = std::string("not assessed: the data's noise cannot be read (") + x.what() + ")";
             continue;

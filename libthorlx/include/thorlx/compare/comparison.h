@@ -73,6 +73,9 @@ struct ChannelComparison {
     double pre_event_sigma = -1;
     /// The measurement is the mean of repeats: its uncertainty, scatter / sqrt(n) (SI; -1 otherwise).
     double repeat_sigma = -1;
+    /// The transducer's stated standard uncertainty (measurement_set.h): fraction of the
+    /// reading, absolute SI value; -1 when not stated. Part of the validation's u_D.
+    double accuracy_fraction = -1, accuracy = -1;
     double weight = 1;            ///< the channel's weight in its test's total
     double t0 = 0, dt = 1e-4;     ///< the common time base
     /// A measurement coarser than the base: the lab's instants the simulation was read

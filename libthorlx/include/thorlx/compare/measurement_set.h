@@ -44,6 +44,9 @@ struct MeasuredChannel {
     /// The mean of repeated tests (repeats.h): its own uncertainty, the repeats' scatter /
     /// sqrt(n), SI; -1 for one record.
     double repeat_sigma = -1;
+    /// The transducer's stated standard uncertainty (io/iso_mme.h "Sensor accuracy"): a
+    /// fraction of the reading and an absolute SI value; -1 when not stated.
+    double accuracy_fraction = -1, accuracy = -1;
 };
 
 struct MeasurementSet {

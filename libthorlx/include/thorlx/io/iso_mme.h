@@ -122,6 +122,10 @@ struct SampledChannel {
     std::string source_unit;  ///< the unit as written in the file
     std::string data_source;  ///< "Data source" (empty when NOVALUE or absent)
     std::string data_status;  ///< "Data status" as written, e.g. "ok", "defect" (empty when NOVALUE or absent)
+    /// "Sensor accuracy" (not an ISO/TS 13499 field; libthorlx reads it when a lab writes it):
+    /// the transducer's stated standard uncertainty, "0.5 %" (of the reading: a fraction here)
+    /// or "2 N" (a value in a unit of the channel's dimension: SI here); -1 when absent.
+    double accuracy_fraction = -1, accuracy = -1;
     std::string file;         ///< the channel file read
     double timeAt(std::size_t i) const { return t0 + static_cast<double>(i) * dt; }
 };
