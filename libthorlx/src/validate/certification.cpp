@@ -13,14 +13,15 @@ namespace thorlx::validate {
 
 namespace {
 
-const char* kSource = "THOR-LX certification (manufacturer's mandatory requirements), docs/reference.md section 1";
-
-std::string num(double v) {
+std::string num(double v) {  // 6 significant digits, for messages
     std::ostringstream os;
     os.precision(6);
     os << v;
     return os.str();
 }
+
+
+const char* kSource = "THOR-LX certification (manufacturer's mandatory requirements), docs/reference.md section 1";
 
 const std::vector<double>& channel(const RunResult& r, const std::string& quantity, const CertificationCorridor& c) {
     for (std::size_t i = 0; i < r.channel_quantities.size() && i < r.channels.channels.size(); ++i)
@@ -95,10 +96,7 @@ std::vector<CorridorProbability> certificationProbabilities(const ChannelTable& 
         const ModelDescription model = readModelFile(sc.model_file);
         checkInputUncertainty(in, model, "certification, inputs from " + in.source);
         std::vector<double> nominal(p);
-        for (std::size_t i = 0; i < p; ++i) {
-            auto it = sc.leg.parameters.find(in.paths[i]);
-            nominal[i] = it != sc.leg.parameters.end() ? it->second : model.parameterByPath(in.paths[i]).value;
-        }
+        for (std::size_t i = 0; i < p; ++i) nominal[i] = nominalValue(sc, model, in.paths[i]);
         runs.push_back({name, "nominal", sc, {}});
         for (std::size_t i = 0; i < p; ++i)
             for (int sgn : {+1, -1}) {

@@ -55,12 +55,13 @@ double normalQuantile(double p) {
 
 namespace {
 
-std::string num(double v) {
+std::string num(double v) {  // 6 significant digits, for messages
     std::ostringstream os;
     os.precision(6);
     os << v;
     return os.str();
 }
+
 
 // The correlation matrix's checks, shared by the calibration reader and the model check.
 void checkCorrelation(const std::vector<std::vector<double>>& r, std::size_t p, const std::string& where) {
@@ -157,11 +158,6 @@ void runVariant(Variant& v, const cmp::MeasurementSet& m, const ChannelTable& ta
     v.ok = true;
 }
 
-double parameterValue(const Scenario& sc, const ModelDescription& model, const std::string& path) {
-    auto it = sc.leg.parameters.find(path);
-    return it != sc.leg.parameters.end() ? it->second : model.parameterByPath(path).value;
-}
-
 // Latin hypercube in the standard normal space: per dimension one draw in each of the n
 // strata of probability, the strata's order shuffled.
 std::vector<std::vector<double>> latinHypercubeNormal(std::size_t n, std::size_t p, std::uint64_t seed) {
@@ -202,6 +198,11 @@ double linearizedSd(const std::vector<double>& half, const InputUncertainty& u) 
         for (std::size_t j = 0; j < half.size(); ++j)
             s += half[i] * half[j] * (u.correlation.empty() ? double(i == j) : u.correlation[i][j]);
     return std::sqrt(std::max(0.0, s));
+}
+
+double nominalValue(const Scenario& sc, const ModelDescription& model, const std::string& path) {
+    auto it = sc.leg.parameters.find(path);
+    return it != sc.leg.parameters.end() ? it->second : model.parameterByPath(path).value;
 }
 
 Scenario finerScenario(const Scenario& sc, double refinement, std::string* what) {
@@ -328,7 +329,7 @@ void validateCrashTest(cmp::CrashTestComparison& tc, const Scenario& sc, const c
     }
     std::vector<double> nominal(p);
     for (std::size_t i = 0; i < p; ++i) {
-        nominal[i] = parameterValue(sc, model, in.paths[i]);
+        nominal[i] = nominalValue(sc, model, in.paths[i]);
         for (int sgn : {+1, -1}) {
             if (sgn < 0 && !o.central) continue;
             Variant v{"", sc, {}, {}, false, ""};

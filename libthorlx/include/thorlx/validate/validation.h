@@ -73,6 +73,9 @@ void validateCrashTest(compare::CrashTestComparison& compared, const Scenario& s
                        const compare::MeasurementSet& measurement, const ChannelTable& table,
                        const compare::CompareOptions& options, const ValidationOptions& v);
 
+/// A parameter's value in a run of @p scenario: its override there, else the model file's.
+double nominalValue(const Scenario& scenario, const ModelDescription& model, const std::string& path);
+
 /// The scenario at a finer accuracy, for u_num: its accuracy divided by @p refinement
 /// (> 1), a fixed step halved; @p what (when given) says which, e.g. "accuracy 1e-06 (the
 /// scenario's 1e-05)". @throws thorlx::Error for a refinement <= 1.
