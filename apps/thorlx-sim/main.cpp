@@ -37,8 +37,6 @@
 #include "thorlx/stream/lcm_channel_publisher.h"
 #include "thorlx/validate/certification.h"
 
-#include <nlohmann/json.hpp>
-
 namespace fs = std::filesystem;
 
 namespace {
@@ -99,29 +97,14 @@ int runCertification(const thorlx::ChannelTable& table, const std::string& out, 
     thorlx::io::OutputFolder folder(out, "thorlx-sim");
     inputs_read = true;  // from here, a failure is the runs' (exit status 1)
     const std::vector<v::CorridorProbability> r = v::certificationProbabilities(table, o);
-    nlohmann::json rows = nlohmann::json::array();
-    auto num = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); };
     std::printf("%-52s %-5s %9s %9s %9s %9s %12s %10s\n", "certification corridor", "unit", "lower", "upper", "model", "sd",
                 "P (linear.)", "P (sampled)");
-    for (const auto& c : r) {
+    for (const auto& c : r)
         std::printf("%-52s %-5s %9.4g %9.4g %9.4g %9.3g %12.3f %10s\n", c.corridor.name.c_str(), c.corridor.unit.c_str(),
                     c.corridor.lower, c.corridor.upper, c.nominal, c.sd, c.probability_linearized,
                     std::isfinite(c.probability_sampled) ? std::to_string(c.probability_sampled).substr(0, 5).c_str() : "-");
-        rows.push_back({{"id", c.corridor.id}, {"name", c.corridor.name}, {"scenario", c.corridor.scenario},
-                        {"unit", c.corridor.unit}, {"lower", c.corridor.lower}, {"upper", c.corridor.upper},
-                        {"source", c.corridor.source}, {"model", num(c.nominal)}, {"sd_linearized", num(c.sd)},
-                        {"probability_linearized", num(c.probability_linearized)},
-                        {"probability_sampled", num(c.probability_sampled)}, {"sampled_mean", num(c.sampled_mean)},
-                        {"sampled_sd", num(c.sampled_sd)}, {"samples", c.samples}});
-    }
     std::printf("inputs: %s (%zu parameters)\n", o.inputs.empty() ? "none" : o.inputs.source.c_str(), o.inputs.paths.size());
-    const nlohmann::json j = {{"format", "libthorlx-certification-1"},
-                              {"inputs", o.inputs.source},
-                              {"parameters", o.inputs.paths},
-                              {"sigma", o.inputs.sigma},
-                              {"samples", samples},
-                              {"corridors", rows}};
-    folder.write("certification.json", j.dump(2) + "\n");
+    folder.write("certification.json", v::certificationJson(r, o));
     folder.commit();
     return thorlx::cli::kDone;
 }

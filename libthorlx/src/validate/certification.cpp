@@ -5,6 +5,8 @@
 #include <map>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 #include "thorlx/error.h"
 #include "thorlx/parallel.h"
 #include "thorlx/scenario.h"
@@ -159,6 +161,23 @@ std::vector<CorridorProbability> certificationProbabilities(const ChannelTable& 
         out.push_back(cp);
     }
     return out;
+}
+
+std::string certificationJson(const std::vector<CorridorProbability>& result, const CertificationOptions& o) {
+    using nlohmann::json;
+    auto n = [](double x) { return std::isfinite(x) ? json(x) : json(nullptr); };
+    json rows = json::array();
+    for (const auto& c : result)
+        rows.push_back({{"id", c.corridor.id}, {"name", c.corridor.name}, {"scenario", c.corridor.scenario},
+                        {"unit", c.corridor.unit}, {"lower", c.corridor.lower}, {"upper", c.corridor.upper},
+                        {"source", c.corridor.source}, {"model", n(c.nominal)}, {"sd_linearized", n(c.sd)},
+                        {"probability_linearized", n(c.probability_linearized)},
+                        {"probability_sampled", n(c.probability_sampled)}, {"sampled_mean", n(c.sampled_mean)},
+                        {"sampled_sd", n(c.sampled_sd)}, {"samples", c.samples}});
+    const json j = {{"format", "libthorlx-certification-1"}, {"model", o.model_file}, {"inputs", o.inputs.source},
+                    {"parameters", o.inputs.paths},          {"sigma", o.inputs.sigma},
+                    {"samples", o.samples},                  {"corridors", rows}};
+    return j.dump(2) + "\n";
 }
 
 }  // namespace thorlx::validate

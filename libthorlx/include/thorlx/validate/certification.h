@@ -63,4 +63,9 @@ struct CertificationOptions {
 /// thorlx::Error naming the run (scenario, parameter and value) that failed.
 std::vector<CorridorProbability> certificationProbabilities(const ChannelTable& table, const CertificationOptions& o);
 
+/// The result as certification.json ("libthorlx-certification-1": the inputs, their
+/// sigma, the draws, and per corridor its bounds, source, value and probabilities; null
+/// where a figure is not a number). The one serializer thorlx-sim and Python use.
+std::string certificationJson(const std::vector<CorridorProbability>& result, const CertificationOptions& o);
+
 }  // namespace thorlx::validate
