@@ -536,3 +536,22 @@ TEST_F(IsoMme, EmptySetRoundTrips) {
 }
 
 }  // namespace
+
+// A field given twice with two values is refused (which one did the lab mean?); the same
+// value twice and repeated comments are read.
+TEST_F(IsoMmeBad, AFieldGivenTwiceWithTwoValuesIsRefused) {
+    const std::string unit_line = [&] {
+        std::istringstream in(readText(chan(2)));
+        std::string l;
+        while (std::getline(in, l))
+            if (l.rfind("Unit", 0) == 0) return l.substr(0, l.find_last_not_of('\r') + 1);
+        return std::string();
+    }();
+    ASSERT_FALSE(unit_line.empty());
+    editLine(chan(2), "Unit", unit_line + "\r\n" + unit_line + "\r\nComments                    :one\r\nComments                    :two");
+    EXPECT_NO_THROW(readIsoMme(dir().string()));
+    reset();
+    editLine(chan(2), "Unit", unit_line + "\r\nUnit                        :kN");
+    expectMentions(readError(), {"T001.002", "'Unit' given twice", "line " + std::to_string(lineOf(chan(2), "Unit") + 1),
+                                 "expected one value"});
+}

@@ -271,7 +271,13 @@ SampledChannel readChannelFile(const fs::path& path, const ChnEntry& entry, cons
         if (!splitKeyValue(t, k, v)) break;  // first line without ':' starts the data
         const std::string nk = normKey(k);
         if (nk == "comments") comments.push_back(v);
-        hdr.emplace(nk, HeaderValue{v, lines[i].number});
+        const auto [it, fresh] = hdr.emplace(nk, HeaderValue{v, lines[i].number});
+        // A field given twice with two values: which one the lab meant is not for the reader to
+        // guess (comments may repeat; the same value twice is harmless).
+        if (!fresh && nk != "comments" && trim(it->second.value) != trim(v))
+            throw Error(where(file, lines[i].number, entry.code) + ": '" + trim(k) + "' given twice, " +
+                        quote(it->second.value) + " on line " + std::to_string(it->second.line) + " and " + quote(v) +
+                        " here; expected one value");
     }
     const std::size_t data_line = i < lines.size() ? lines[i].number : lines.size() + 1;
 
