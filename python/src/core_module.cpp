@@ -28,6 +28,7 @@
 #include "thorlx/compare/html_report.h"
 #include "thorlx/compare/injury_criteria.h"
 #include "thorlx/compare/measurement_set.h"
+#include "thorlx/compare/repeats.h"
 #include "thorlx/compare/simulation_data.h"
 #include "thorlx/compare/totals.h"
 #include "thorlx/diagnose/candidate_effect.h"
@@ -177,7 +178,8 @@ py::dict runScenario(const std::string& scenario_path, const std::string& model_
 // uncertainty: "" (none), "model" (the model file's sigma attributes), "sigmas" (the map,
 // independent) or a thorlx-calibrate calibration.json (validate/validation.h).
 py::dict compareWithMeasurement(const std::string& scenario_path, const std::string& model_path,
-                                const std::map<std::string, double>& parameters, const std::string& measurement_dir,
+                                const std::map<std::string, double>& parameters,
+                                const std::vector<std::string>& measurement_dirs,
                                 const std::string& report_path, const std::string& uncertainty,
                                 const std::map<std::string, double>& sigmas, int samples, int threads) {
     thorlx::compare::Comparison c;
@@ -186,8 +188,11 @@ py::dict compareWithMeasurement(const std::string& scenario_path, const std::str
         const thorlx::Scenario sc = prepared(scenario_path, model_path, parameters);
         const thorlx::RunResult r = thorlx::runScenario(sc, channelTable());
         if (!r.completed) throw thorlx::Error("scenario '" + sc.name + "': the run failed: " + r.failure);
-        const thorlx::compare::MeasurementSet m = thorlx::compare::readMeasurementSet(measurement_dir);
+        // One folder, or a test's repeats (compare/repeats.h: aligned, averaged, their scatter).
+        thorlx::compare::RepeatedMeasurement rm = thorlx::compare::readRepeats(measurement_dirs, sc.name);
+        const thorlx::compare::MeasurementSet& m = rm.set;
         c.tests.push_back(thorlx::compare::compareCrashTest(m, thorlx::compare::simulationFromRun(sc.name, sc.file, r)));
+        c.tests.back().repeats = std::move(rm.repeats);
         if (!uncertainty.empty()) {
             thorlx::validate::ValidationOptions vo;
             if (uncertainty == "model") {
@@ -247,6 +252,16 @@ py::dict compareWithMeasurement(const std::string& scenario_path, const std::str
     py::dict out(py::arg("test") = t.test, py::arg("iso18571") = t.iso_total, py::arg("cora") = t.cora_total,
                  py::arg("channels") = channels, py::arg("criteria") = criteria,
                  py::arg("missing_channels") = t.missing_channels, py::arg("unrated_channels") = t.unrated_channels);
+    if (t.repeats.grouped()) {
+        py::list scatter;
+        for (const auto& rs : t.repeats.channels)
+            scatter.append(py::dict(py::arg("code") = rs.code, py::arg("unit") = rs.unit, py::arg("repeats") = rs.repeats,
+                                    py::arg("scatter_rms") = rs.scatter_rms, py::arg("scatter_fraction") = rs.scatter_fraction,
+                                    py::arg("iso_between") = rs.iso_between));
+        out["repeats"] = py::dict(py::arg("folders") = t.repeats.folders, py::arg("onset_channel") = t.repeats.onset_channel,
+                                  py::arg("shifts_s") = t.repeats.shifts, py::arg("channels") = scatter,
+                                  py::arg("findings") = t.repeats.findings);
+    }
     if (t.validation.done)
         out["validation"] = py::dict(py::arg("inputs") = t.validation.inputs_source, py::arg("parameters") = t.validation.parameters,
                                      py::arg("sigma") = t.validation.sigma, py::arg("k") = t.validation.k,
@@ -351,7 +366,7 @@ PYBIND11_MODULE(_core, m) {
           "model-file paths to SI values); returns the channels and figures as a dict. With out, a "
           "completed run's files go there as thorlx-sim writes them, naming the origins given.");
     m.def("compare", &compareWithMeasurement, py::arg("scenario_path"), py::arg("model_path"), py::arg("parameters"),
-          py::arg("measurement_dir"), py::arg("report_path") = "", py::arg("uncertainty") = "",
+          py::arg("measurement_dirs"), py::arg("report_path") = "", py::arg("uncertainty") = "",
           py::arg("sigmas") = std::map<std::string, double>{}, py::arg("samples") = 0, py::arg("threads") = 2,
           "Runs the scenario and compares it with the measurement set (ISO/TS 18571, CORA, injury criteria).");
     m.def("calibrate", &calibrateModel, py::arg("model_path"), py::arg("measurement_dirs"), py::arg("parameters"),

@@ -19,11 +19,14 @@ from .descriptions import Model, RunRequest
 from .run import materialized, named_as_given
 
 
-def compare(request: RunRequest | str, measurement_dir: str, report: str = "", uncertainty=None,
+def compare(request: RunRequest | str, measurement_dir, report: str = "", uncertainty=None,
             uncertainty_samples: int = 0, threads: int = 2) -> dict:
     """Runs the request and rates it against ``measurement_dir``: ``iso18571`` and ``cora``
     totals, per channel (``code``, ratings, the processed ``test``/``sim`` curves, NumPy), the
     injury ``criteria`` (measured, model, error in %). ``report``: also write the HTML report there.
+
+    ``measurement_dir`` may be a list of folders: one test's repeats, aligned by the impactor's
+    onset and averaged as thorlx-compare does (``repeats`` in the result: the scatter per channel).
 
     ``uncertainty`` adds the ASME V&V 20 validation (``validation`` in the result, each channel
     and criterion): ``"model"`` (the model file's ``sigma`` attributes), a path to a
@@ -56,8 +59,11 @@ def compare(request: RunRequest | str, measurement_dir: str, report: str = "", u
         raise _core.Error("uncertainty_samples needs uncertainty")
     if not isinstance(threads, (int, np.integer)) or isinstance(threads, bool) or not 1 <= threads <= 256:
         raise _core.Error(f"threads: expected a whole number from 1 to 256, got {threads!r}")
+    dirs = _names(measurement_dir, "measurement_dir") if not isinstance(measurement_dir, os.PathLike) else [measurement_dir]
+    if not dirs:
+        raise _core.Error("measurement_dir: an empty list; give a measurement folder or a test's repeats")
     with materialized(request) as (scenario_path, model_path), named_as_given(request, scenario_path):
-        c = _core.compare(scenario_path, model_path, request.all_parameters(), os.path.abspath(measurement_dir),
+        c = _core.compare(scenario_path, model_path, request.all_parameters(), [os.path.abspath(d) for d in dirs],
                           os.path.abspath(report) if report else "", kind, sigmas, int(uncertainty_samples), int(threads))
     for ch in c["channels"]:
         for k in ("test", "sim"):

@@ -177,6 +177,21 @@ def test_compare_with_uncertainty_equals_thorlx_compare(tmp_path):
         thorlx.compare("heel1", os.path.join(MEAS, "heel1"), uncertainty="model", uncertainty_samples=1)
 
 
+def test_compare_takes_a_tests_repeats_as_thorlx_compare_does(tmp_path):
+    lab = os.path.join(MEAS, "lab")
+    tool = os.path.join(os.path.dirname(os.environ["THORLX_SIM"]), "thorlx-compare")
+    subprocess.run([tool, "--scenarios", "ball3", "--measurements", lab, "--out", str(tmp_path / "c"), "--quiet"],
+                   check=True, stdout=subprocess.DEVNULL)
+    with open(tmp_path / "c" / "comparison.json") as f:
+        j = __import__("json").load(f)["tests"][0]
+    c = thorlx.compare("ball3", [os.path.join(lab, "ball3_1"), os.path.join(lab, "ball3_2")])
+    assert c["iso18571"] == j["iso_total"]
+    assert len(c["repeats"]["folders"]) == 2 and c["repeats"]["onset_channel"] == j["repeats"]["onset_channel"]
+    assert all(ch["repeats"] == 2 for ch in c["repeats"]["channels"])
+    with pytest.raises(thorlx.Error, match="measurement_dir: an empty list"):
+        thorlx.compare("ball3", [])
+
+
 def test_calibrate_returns_the_fit_as_data():
     f = thorlx.calibrate(os.path.join(SOURCE, "models", "thorlx_left.urdf"),
                          [os.path.join(MEAS, "ball1"), os.path.join(MEAS, "heel1")], ["heel_pad.stiffness"],
