@@ -349,3 +349,19 @@ TEST(MeasurementSet, ReadsCrLfAndLoneCrLineEnds) {
     ASSERT_EQ(c.channels.size(), 1u);
     EXPECT_EQ(c.channels[0].channel.values, (std::vector<double>{1000, 2000, 3000}));
 }
+
+// A mapping file with CR LF or lone CR line ends (a lab's spreadsheet export): every line's
+// '-' is found (a lone CR hid the second line's before), line numbers as an LF file's.
+TEST(MeasurementSet, MappingFileWithCrOrCrLfLineEndsNegatesEveryLine) {
+    TempDir d;
+    for (const std::string end : {"\r\n", "\r"}) {
+        writeText(d / "map.csv", "name,iso_code" + end + "Impactor acc, -D0IMPA000000ACXD" + end +
+                                     "\"Tibia, lower\",-11TIBILELOTHFOZD" + end);
+        const ChannelMap map = readChannelMap((d / "map.csv").string());
+        ASSERT_EQ(map.entries.size(), 2u);
+        EXPECT_TRUE(map.entries.at("Impactor acc").negate);
+        EXPECT_TRUE(map.entries.at("Tibia, lower").negate) << (end == "\r" ? "CR" : "CRLF");
+        EXPECT_EQ(map.entries.at("Tibia, lower").line, 3);
+        EXPECT_EQ(map.entries.at("Tibia, lower").iso_code, "11TIBILELOTHFOZD");
+    }
+}

@@ -218,3 +218,15 @@ TEST(ComparisonJson, HoldsEveryScoreWindowTotalAndTheRanking) {
     for (const auto& e : fs::directory_iterator(d.path)) EXPECT_EQ(e.path().filename(), "comparison.json");
     EXPECT_HAS(errorOf([&] { writeComparisonJson(c, (d / "no" / "such" / "c.json").string()); }), "c.json");
 }
+
+TEST(Totals, WeightsFilesWithCrLfOrLoneCrLineEndsReadTheSame) {
+    TempDir d;
+    for (const std::string end : {"\r\n", "\r"}) {
+        writeText(d / "w.txt", "# weights" + end + "ball1 3" + end + end + "heel1/11ANKLLE00THANYD\t0" + end);
+        const Weights w = readWeights((d / "w.txt").string());
+        ASSERT_EQ(w.entries.size(), 2u) << (end == "\r" ? "CR" : "CRLF");
+        EXPECT_EQ(w.entries[0].weight, 3);
+        EXPECT_EQ(w.entries[1].line, 4);
+        EXPECT_EQ(w.entries[1].channel, "11ANKLLE00THANYD");
+    }
+}

@@ -98,11 +98,14 @@ ChannelMap readChannelMap(const std::string& file) {
     ss << in.rdbuf();
     std::string all = ss.str();
 
-    // Split keeping the line ends, so the copy has the file's lines exactly.
+    // Split keeping the line ends, so the copy has the file's lines exactly: LF, CR LF or a
+    // lone CR, as io::text::splitLines (the name map's reader) counts them.
     std::vector<std::string> lines;
     for (std::size_t pos = 0; pos < all.size();) {
-        std::size_t end = all.find('\n', pos);
-        end = end == std::string::npos ? all.size() : end + 1;
+        std::size_t end = all.find_first_of("\r\n", pos);
+        if (end == std::string::npos) end = all.size();
+        else if (all[end] == '\r' && end + 1 < all.size() && all[end + 1] == '\n') end += 2;
+        else ++end;
         lines.push_back(all.substr(pos, end - pos));
         pos = end;
     }

@@ -9,6 +9,7 @@
 #include <map>
 #include <sstream>
 
+#include "../io/text.h"
 #include "thorlx/compare/channel_matching.h"
 #include "thorlx/error.h"
 
@@ -31,10 +32,11 @@ Weights readWeights(const std::string& file) {
     Weights w;
     w.file = file;
     std::map<std::string, int> seen;
-    std::string line;
-    int number = 0;
-    while (std::getline(in, line)) {
-        ++number;
+    std::ostringstream all;
+    all << in.rdbuf();
+    for (const io::text::TextLine& tl : io::text::splitLines(all.str())) {  // LF, CR LF or a lone CR
+        const int number = int(tl.number);
+        std::string line = tl.text;
         if (const auto hash = line.find('#'); hash != std::string::npos) line.erase(hash);
         std::istringstream ss(line);
         std::vector<std::string> f;
