@@ -383,8 +383,8 @@ int runComparison(const Args& a) {
         throw Error("give --uncertainty-samples (simulated here) or --uncertainty-runs (made elsewhere), not both");
     const std::vector<std::string> sample_runs =
         a.uncertainty_runs.empty() ? std::vector<std::string>{} : runFolders(a.uncertainty_runs, "--uncertainty-runs");
-    std::optional<thorlx::validate::InputUncertainty> inputs;
-    if (!a.uncertainty.empty() && a.uncertainty != "model") inputs = thorlx::validate::readCalibrationUncertainty(a.uncertainty);
+    std::optional<thorlx::validate::InputUncertainty> inputs;  // a calibration's, read once (the model's: per scenario)
+    if (!a.uncertainty.empty() && a.uncertainty != "model") inputs = thorlx::validate::readInputUncertainty(a.uncertainty, "");
 
     cmp::Comparison c;
     auto compareOne = [&](const cmp::SimulationData& sim, const thorlx::Scenario* sc) {
@@ -399,7 +399,7 @@ int runComparison(const Args& a) {
         t.repeats = std::move(rm.repeats);
         if (!a.uncertainty.empty()) {
             thorlx::validate::ValidationOptions vo;
-            vo.inputs = inputs ? *inputs : thorlx::validate::inputUncertaintyFromModel(thorlx::readModelFile(sc->model_file));
+            vo.inputs = inputs ? *inputs : thorlx::validate::readInputUncertainty("model", sc->model_file);
             vo.samples = a.uncertainty_samples;
             vo.sample_runs = sample_runs;
             vo.threads = a.threads;

@@ -85,11 +85,9 @@ int runCertification(const thorlx::ChannelTable& table, const std::string& out, 
     namespace v = thorlx::validate;
     v::CertificationOptions o;
     o.model_file = model_path;
-    if (uncertainty == "model")
-        o.inputs = v::inputUncertaintyFromModel(thorlx::readModelFile(
-            model_path.empty() ? thorlx::readScenarioFile(thorlx::findScenarioFile("ball1")).model_file : model_path));
-    else if (!uncertainty.empty())
-        o.inputs = v::readCalibrationUncertainty(uncertainty);
+    if (!uncertainty.empty())
+        o.inputs = v::readInputUncertainty(
+            uncertainty, model_path.empty() ? thorlx::readScenarioFile(thorlx::findScenarioFile("ball1")).model_file : model_path);
     if (samples > 0 && o.inputs.empty()) throw thorlx::Error("--uncertainty-samples needs --uncertainty with at least one parameter");
     o.samples = samples;
     o.threads = threads;

@@ -195,16 +195,14 @@ py::dict compareWithMeasurement(const std::string& scenario_path, const std::str
         c.tests.back().repeats = std::move(rm.repeats);
         if (!uncertainty.empty()) {
             thorlx::validate::ValidationOptions vo;
-            if (uncertainty == "model") {
-                vo.inputs = thorlx::validate::inputUncertaintyFromModel(thorlx::readModelFile(sc.model_file));
-            } else if (uncertainty == "sigmas") {
+            if (uncertainty == "sigmas") {
                 vo.inputs.source = "thorlx.compare(uncertainty=...) (independent)";
                 for (const auto& [path, sd] : sigmas) {
                     vo.inputs.paths.push_back(path);
                     vo.inputs.sigma.push_back(sd);
                 }
             } else {
-                vo.inputs = thorlx::validate::readCalibrationUncertainty(uncertainty);
+                vo.inputs = thorlx::validate::readInputUncertainty(uncertainty, sc.model_file);
             }
             vo.samples = samples;
             vo.threads = threads;
@@ -387,9 +385,7 @@ PYBIND11_MODULE(_core, m) {
           "The bundled model file (the one the bundled scenarios name).");
     // The inputs' uncertainty as the validation reads it, and draws from it (validate/validation.h).
     m.def("input_uncertainty", [](const std::string& source, const std::string& model_path) {
-        const thorlx::validate::InputUncertainty u =
-            source == "model" ? thorlx::validate::inputUncertaintyFromModel(thorlx::readModelFile(model_path))
-                              : thorlx::validate::readCalibrationUncertainty(source);
+        const thorlx::validate::InputUncertainty u = thorlx::validate::readInputUncertainty(source, model_path);
         return py::make_tuple(u.paths, u.sigma, u.correlation, u.source);
     }, py::arg("source"), py::arg("model_path"),
           "(paths, sigma, correlation, source) from 'model' (the model file's sigma attributes) or a calibration.json.");

@@ -437,12 +437,17 @@ TEST(Processing, ACoarserMeasurementIsComparedWithTheSimulationReadAtItsInstants
     EXPECT_EQ(compareCrashTest(set({fine}), simulation({s}, {"q"}), o).channels.at(0).lab.n, 0u);
 }
 
-TEST(TimeZero, TwoBadSamplesAreNeitherThePeakNorTheOnset) {
-    std::vector<double> t, x;
+// pulse() at 10 kHz over 120 ms.
+static void pulseRecord(std::vector<double>& t, std::vector<double>& x) {
     for (int i = 0; i < 1200; ++i) {
         t.push_back(1e-4 * i);
         x.push_back(pulse(1e-4 * i));
     }
+}
+
+TEST(TimeZero, TwoBadSamplesAreNeitherThePeakNorTheOnset) {
+    std::vector<double> t, x;
+    pulseRecord(t, x);
     const double clean = onsetTime(t, x);
     x[300] = x[301] = -1e5;  // 30 ms: two samples 100 times the peak, before the impact's own peak
     EXPECT_DOUBLE_EQ(onsetTime(t, x), clean);
@@ -453,10 +458,7 @@ TEST(TimeZero, PreRingingOfTheOtherSignIsNoOnset) {
     // A zero-phase CFC 60 filter puts a lobe of the opposite sign before a sharp onset (7 % of
     // the peak ahead of an Achilles test's impactor pulse): the onset is the pulse's own.
     std::vector<double> t, x;
-    for (int i = 0; i < 1200; ++i) {
-        t.push_back(1e-4 * i);
-        x.push_back(pulse(1e-4 * i));
-    }
+    pulseRecord(t, x);
     const double clean = onsetTime(t, x);
     double peak = 0;
     for (double v : x) peak = std::max(peak, std::fabs(v));

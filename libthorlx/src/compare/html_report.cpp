@@ -471,15 +471,14 @@ std::string channelJson(const CrashTestComparison& t, const ChannelComparison& c
         o += "{\"id\":" + jsonString(channelId(ti, ci) + "-r" + std::to_string(r)) +
              ",\"state\":" + std::to_string(states.indexOf(ti, ch.residuals[r])) + '}';
     }
+    o += ']';
     if (ch.validation.verdict != ValidationVerdict::kNotAssessed && ch.validation.u_val.size() == ch.sim.size()) {
-        o += "],\"uval_k\":";
+        o += ",\"uval_k\":";  // V&V 20: k u_val around the simulation
         appendNumber(o, k_of_validation, 6);
         o += ",\"uval\":";
         appendCurve(o, ch.validation.u_val, shown.scale * k_of_validation);
-        o += ",\"refs\":[";
-    } else {
-        o += "],\"refs\":[";
     }
+    o += ",\"refs\":[";
     for (std::size_t r = 0; r < ch.sim_references.size(); ++r) {
         if (r) o += ',';
         o += "{\"label\":" + jsonString(ch.sim_references[r].first) + ",\"y\":";

@@ -189,6 +189,7 @@ std::vector<const CriterionCurves::Pair*> pairsFor(CriterionComparison& c, const
     std::vector<const CriterionCurves::Pair*> out;
     for (const std::string& k : codes) {
         c.channels += (c.channels.empty() ? "" : " ") + k;
+        c.inputs.push_back(k);
         const CriterionCurves::Pair* p = curves.find ? curves.find(k) : nullptr;
         if (!p && c.note.empty()) c.note = "not available: the comparison has no channel " + k;
         out.push_back(p);

@@ -451,11 +451,6 @@ private:
     std::vector<double> values_;
 };
 
-NoiseEstimate channelNoiseOf(const std::vector<double>& seg, const calibrate::CrashTestResidual::ChannelLayout& ch,
-                             std::string& method) {
-    return channelNoise(seg, ch.base, ch.cfc, ch.lab, ch.pre_event_sigma, ch.repeat_sigma, &method);
-}
-
 // The cost the fitted parameters' uncertainty leaves: 1/2 trace(J C J^T), C = D R D from
 // the fit's standard errors and correlation (0 when its covariance failed).
 double inputUncertaintyCost(const calibrate::CalibrationResult& fit) {
@@ -483,7 +478,7 @@ std::vector<ChannelNoise> channelNoise(const Blocks& blocks, const std::vector<d
             NoiseEstimate e;
             std::string method;
             try {
-                e = channelNoiseOf(seg, ch, method);
+                e = diagnose::channelNoise(seg, ch.base, ch.cfc, ch.lab, ch.pre_event_sigma, ch.repeat_sigma, &method);
             } catch (const Error& x) {
                 throw Error("test " + b->name() + ", channel " + ch.code + ": " + x.what());
             }

@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
-#include <sstream>
 
 #include <nlohmann/json.hpp>
 
+#include "message_number.h"
 #include "thorlx/error.h"
 #include "thorlx/parallel.h"
 #include "thorlx/scenario.h"
@@ -15,12 +15,7 @@ namespace thorlx::validate {
 
 namespace {
 
-std::string num(double v) {  // 6 significant digits, for messages
-    std::ostringstream os;
-    os.precision(6);
-    os << v;
-    return os.str();
-}
+std::string num(double v) { return messageNumber(v); }
 
 
 const char* kSource = "THOR-LX certification (manufacturer's mandatory requirements), docs/reference.md section 1";

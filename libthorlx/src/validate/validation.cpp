@@ -6,7 +6,6 @@
 #include <map>
 #include <numeric>
 #include <random>
-#include <sstream>
 
 #include <Eigen/Dense>
 
@@ -14,6 +13,7 @@
 #include "thorlx/compare/channel_matching.h"
 #include "thorlx/compare/simulation_data.h"
 #include "thorlx/diagnose/noise_floor.h"
+#include "message_number.h"
 #include "thorlx/error.h"
 #include "thorlx/parallel.h"
 #include "thorlx/simulation.h"
@@ -55,12 +55,7 @@ double normalQuantile(double p) {
 
 namespace {
 
-std::string num(double v) {  // 6 significant digits, for messages
-    std::ostringstream os;
-    os.precision(6);
-    os << v;
-    return os.str();
-}
+std::string num(double v) { return messageNumber(v); }
 
 
 // The correlation matrix's checks, shared by the calibration reader and the model check.
@@ -282,6 +277,10 @@ InputUncertainty readCalibrationUncertainty(const std::string& path) {
     return u;
 }
 
+InputUncertainty readInputUncertainty(const std::string& source, const std::string& model_file) {
+    return source == "model" ? inputUncertaintyFromModel(readModelFile(model_file)) : readCalibrationUncertainty(source);
+}
+
 void checkInputUncertainty(const InputUncertainty& u, const ModelDescription& model, const std::string& where) {
     if (u.sigma.size() != u.paths.size())
         throw Error(where + ": " + std::to_string(u.paths.size()) + " parameters but " + std::to_string(u.sigma.size()) +
@@ -471,11 +470,10 @@ void validateCrashTest(cmp::CrashTestComparison& tc, const Scenario& sc, const c
         v.error = k.model - k.test;
         v.u_num = std::fabs(fine->second - k.model);
         v.u_input = inputSd([&](const Variant& r) { return r.criteria.at(k.id); }, v.u_input_sampled);
-        std::istringstream codes(k.channels.substr(k.channels.find(" from ") == std::string::npos ? 0 : k.channels.find(" from ") + 6));
         double u2 = 0;
         std::string missing;
         const bool ti = k.id.rfind("tibia_index", 0) == 0;
-        for (std::string key; codes >> key;) {
+        for (const std::string& key : k.inputs) {
             auto it = by_key.find(key);
             if (it == by_key.end() || it->second->validation.u_data.empty()) {
                 missing += (missing.empty() ? "" : ", ") + key;

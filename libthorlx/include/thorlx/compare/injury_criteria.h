@@ -53,7 +53,8 @@ struct CriterionComparison {
     std::string name;          ///< e.g. "Tibia Index, lower tibia"
     std::string unit;          ///< "1", "N", "N*m", "deg"
     std::string how;           ///< e.g. "max TI(t)", "minimum (peak compression, J211 -)"
-    std::string channels;      ///< the ISO codes it is computed from
+    std::string channels;      ///< the ISO codes it is computed from, as text
+    std::vector<std::string> inputs;  ///< the same as channel keys (matchKey), in order
     int cfc = 0;               ///< the filter class the inputs were at (0: unfiltered)
     bool available = false;    ///< false: `note` says why (a channel the measurement lacks)
     double test = 0, model = 0;            ///< the criterion's value

@@ -42,6 +42,10 @@ InputUncertainty inputUncertaintyFromModel(const ModelDescription& model);
 /// unit diagonal and entries in [-1, 1], or not positive semi-definite).
 InputUncertainty readCalibrationUncertainty(const std::string& path);
 
+/// The inputs' uncertainty a tool's --uncertainty (or Python's uncertainty=) names: "model",
+/// the sigma attributes of @p model_file; anything else, a calibration.json path.
+InputUncertainty readInputUncertainty(const std::string& source, const std::string& model_file);
+
 /// Checks an uncertainty against a model: every path a parameter of it, every sigma
 /// finite and > 0, the correlation as readCalibrationUncertainty requires. @throws
 /// thorlx::Error naming @p where, the path or the entry.
