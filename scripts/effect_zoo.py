@@ -265,6 +265,55 @@ def tilted_axis(joint, angle_rad):
     return edit
 
 
+def loose_part(link, component, axis, offset_mm, f, zeta):
+    """A part of `link` that rings (URDF structure and the example plugin): the component
+    `component` taken out of the link's mass (its inertia as filed) and made a link of its
+    own on a prismatic joint along `axis` (link frame) at `offset_mm` from the link's centre
+    of mass, held by the plugin's bushing_spring (a linear curve, k = m (2 pi f)^2) and
+    bushing_damper (c = 2 zeta m 2 pi f)."""
+    def edit(s):
+        i = s.index(f'<link name="{link}">')
+        o = s.index('<origin xyz="', i) + len('<origin xyz="')
+        com = [float(x) for x in s[o:s.index('"', o)].split()]
+        j = s.index('<mass value="', i) + len('<mass value="')
+        k = s.index('"', j)
+        m = float(s[j:k])
+        c = re.search(r'<thorlx:component name="' + re.escape(component) + r'" mass="([^"]+)"[^>]*/>\n?', s)
+        mc = float(c.group(1))
+        s = s[:c.start()] + s[c.end():]
+        s = s[:j] + repr(round(m - mc, 9)) + s[k:]
+        p = [com[q] + offset_mm[q] / 1e3 for q in range(3)]
+        I = mc * 2 / 5 * 0.01 ** 2
+        w = 2 * math.pi * f
+        kk, cc = mc * w * w, 2 * zeta * mc * w
+        xs = [x * 1e-3 for x in range(-10, 11)]
+        pts = "".join(f'      <thorlx:point x="{x:.6g}" y="{kk * x:.6g}"/>\n' for x in xs)
+        part = (f'  <link name="zoo_loose_part">\n    <inertial>\n      <origin xyz="0 0 0" rpy="0 0 0"/>\n'
+                f'      <mass value="{mc!r}"/>\n      <inertia ixx="{I:.6g}" ixy="0" ixz="0" iyy="{I:.6g}" iyz="0" izz="{I:.6g}"/>\n'
+                f'    </inertial>\n  </link>\n'
+                f'  <thorlx:link name="zoo_loose_part" mass_source="sum of the components below" inertia_source="hidden: a 1 cm sphere">\n'
+                f'    <thorlx:component name="{component}" mass="{mc!r}" unit="kg" source="hidden effect"/>\n  </thorlx:link>\n'
+                f'  <joint name="zoo_loose_joint" type="prismatic">\n    <parent link="{link}"/>\n    <child link="zoo_loose_part"/>\n'
+                f'    <origin xyz="{p[0]:.6g} {p[1]:.6g} {p[2]:.6g}" rpy="0 0 0"/>\n    <axis xyz="{axis}"/>\n'
+                f'    <limit lower="-0.01" upper="0.01" effort="1e5" velocity="100"/>\n  </joint>\n')
+        forces = (f'  <thorlx:force type="bushing_spring" name="zoo_part_spring" joint="zoo_loose_joint">\n'
+                  f'    <thorlx:param name="scale" value="1" unit="1" source="hidden"/>\n'
+                  f'    <thorlx:curve name="force" x_unit="m" y_unit="N" source="hidden">\n{pts}    </thorlx:curve>\n  </thorlx:force>\n'
+                  f'  <thorlx:force type="bushing_damper" name="zoo_part_damper" joint="zoo_loose_joint">\n'
+                  f'    <thorlx:param name="damping" value="{cc:.6g}" unit="N*s/m" source="hidden"/>\n  </thorlx:force>\n')
+        s = s.replace("</robot>", part + PLUGIN + forces + "</robot>")
+        return s
+    return edit
+
+
+def bottoming(contact, site, f_ref, d_ref_mm, n):
+    """The example plugin's pad_bottoming: a force f_ref (d / d_ref)^n beside the pad's Hertz contact."""
+    return (f'  <thorlx:force type="pad_bottoming" name="zoo_bottoming" contact="{contact}" site="{site}">\n'
+            f'    <thorlx:param name="force_at_reference" value="{f_ref:.6g}" unit="N" source="hidden"/>\n'
+            f'    <thorlx:param name="reference_penetration" value="{d_ref_mm}" unit="mm" source="hidden"/>\n'
+            f'    <thorlx:param name="exponent" value="{n}" unit="1" source="hidden"/>\n  </thorlx:force>\n')
+
+
 def param_edit(element, name, value):
     """A parameter of the force element `element` as built (not of a site or link of that name)."""
     def edit(s):
@@ -455,6 +504,27 @@ def cases(rng):
     k = math.exp(u(math.log(1e4), math.log(5e4)))
     case("pivot_y", "fixture", ["ball3", "achilles1", "heel1"], "knee mount (ry)", {"series stiffness"}, 1 / k,
          "pivot_compliance", model=model_with(pivot("y", k)), note=f"plugin knee_pivot about y, {k / 1e3:.1f} kN m/rad")
+    # A contact stiffer than Hertz's (the example plugin's pad_bottoming: a power law of
+    # the pad's own penetration beside the contact), and a part that rings (URDF structure:
+    # a component on a spring of its own, off its link's centre of mass).
+    f_ref, n = u(150, 400), rng.choice([2.5, 3, 4])
+    case("stiffening_heel", "contact law", HEEL, "contact heel_pad", {"stiffening"}, None, "contact_stiffening",
+         model=model_with(bottoming("heel_pad", "heel_pad", f_ref, 5, n)),
+         note=f"plugin pad_bottoming {f_ref:.0f} N (d / 5 mm)^{n} beside the heel pad")
+    f_ref, n = u(100, 300), rng.choice([2.5, 3, 4])
+    case("stiffening_ball", "contact law", ["ball1", "ball2", "ball3"], "contact ball_of_foot_skin", {"stiffening"}, None,
+         "contact_stiffening", model=model_with(bottoming("ball_of_foot_skin", "ball_of_foot", f_ref, 5, n)),
+         note=f"plugin pad_bottoming {f_ref:.0f} N (d / 5 mm)^{n} beside the ball-of-foot skin")
+    f, z = u(150, 350), u(0.05, 0.15)
+    case("ringing_tibia_guard", "structure", HEEL, "link lower_tibia", {"oscillator"}, None, "attached_oscillator",
+         model=model_with(edit=loose_part("lower_tibia", "Tibia_Guard", "0 0 1", [30, 0, 0], f, z)),
+         note=f"URDF: the lower tibia's guard (0.243 kg) on a spring of its own along z, 30 mm in front of the centre "
+              f"of mass, {f:.0f} Hz, damping {z:.2f} (plugin spring and damper)")
+    f, z = u(150, 350), u(0.05, 0.15)
+    case("ringing_foot_sole", "structure", ["ball1", "ball3", "heel1"], "link foot", {"oscillator"}, None, "attached_oscillator",
+         model=model_with(edit=loose_part("foot", "Foot_Composite_Sole", "0 0 1", [0, 0, 20], f, z)),
+         note=f"URDF: the foot's sole (0.177 kg) on a spring of its own along z, 20 mm below the centre of mass, "
+              f"{f:.0f} Hz, damping {z:.2f} (plugin spring and damper)")
     return out
 
 

@@ -149,10 +149,10 @@ TEST(EffectPlugin, MistakesAreErrorsNamingTheFileAndLine) {
         {replaced(damperBlock(0), "type=\"bushing_damper\"", "type=\"bushing_dampr\""),
          "unknown force element type (expected tibia_compliance_spring, ankle_soft_stop, achilles_cable, pad_contact, "
          "tibia_skin, joint_friction, joint_spring, sensor_calibration, sensor_cross_talk, sensor_dynamics, "
-         "soft_stop_deviation, mount_compliance, mount_pivot_compliance, link_mass_error, link_point_mass, contact_deviation, "
-         "impactor_deviation, impactor_scale_error, "
+         "soft_stop_deviation, mount_compliance, mount_pivot_compliance, link_mass_error, link_point_mass, attached_oscillator, "
+         "contact_deviation, contact_stiffening, impactor_deviation, impactor_scale_error, "
          "joint_axis_tilt, learned_joint_law, "
-         "amplifier_saturation, bushing_damper, bushing_spring, knee_fixture, knee_pivot "
+         "amplifier_saturation, bushing_damper, bushing_spring, knee_fixture, knee_pivot, pad_bottoming "
          "from the file's plugins)"},
         {damperBlock(-5), "outside its valid range"},
     };

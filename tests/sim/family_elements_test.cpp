@@ -80,6 +80,7 @@ TEST(FamilyElements, EveryFamilyAtItsProbeChangesSomethingAndKeepsTheBalance) {
         if ((f.family == "mass_error" || f.family == "point_mass") && f.where != "link foot" && f.where.find("ankle") == std::string::npos)
             continue;
         if (f.where.find("heel_pad") != std::string::npos) continue;
+        if (f.where.find("tibia_skin") != std::string::npos) continue;  // not fitted in the ball tests
         const ForceElementDescription& fe = f.adds.front();
         const std::string param = f.strength.substr(fe.name.size() + 1);
         const RunResult r = runWith(ball, {withStrength(fe, param, f.probe)}, 0.02);
@@ -390,4 +391,99 @@ TEST(LearnedJointLaw, ALawThatFeedsEnergyInIsRefusedByName) {
     l.law = {{"dq/dt", 1e9, 0, 0}};
     l.law_r2 = 0.9;
     EXPECT_FALSE(diagnose::learnedLawEffect(l, readModelFile(sourcePath("models/thorlx_left.urdf"))).has_value());
+}
+
+namespace {
+ForceElementDescription entry(const std::string& type, const std::string& name, std::map<std::string, std::string> refs,
+                              const std::vector<std::tuple<const char*, double, const char*>>& params) {
+    ForceElementDescription fe;
+    fe.type = type;
+    fe.name = name;
+    fe.refs = std::move(refs);
+    for (const auto& [n, v, unit] : params) {
+        Parameter p;
+        p.name = n;
+        p.value = p.file_value = v;
+        p.unit = p.dimension = unit;
+        p.source = "test";
+        fe.params[n] = p;
+    }
+    return fe;
+}
+ForceElementDescription oscillator(const std::string& link, const std::string& axis, double fraction, double hz, double zeta) {
+    return entry("attached_oscillator", "osc", {{"link", link}, {"axis", axis}},
+                 {{"mass_fraction", fraction, "1"}, {"frequency", hz, "1/s"}, {"damping_ratio", zeta, "1"}});
+}
+ForceElementDescription stiffening(const std::string& contact, double s, double d_ref, double power) {
+    return entry("contact_stiffening", "stiff", {{"contact", contact}},
+                 {{"stiffening", s, "1"}, {"reference_penetration", d_ref, "m"}, {"power", power, "1"}});
+}
+}  // namespace
+
+// A ringing part (attached_oscillator): a share of the link's mass moves on its own
+// spring, so the leg weighs as filed; its ring shows in the foot's acceleration; the
+// balance closes (its spring's energy stored, its damper's dissipated); a link the model
+// lacks is refused by name.
+TEST(FamilyElements, AnAttachedOscillatorKeepsTheLegsMassRingsAndKeepsTheBalance) {
+    const Scenario ball = bundledScenario("ball3");
+    const ModelDescription m = readModelFile(sourcePath("models/thorlx_left.urdf"));
+    LegConfiguration cfg = ball.leg;
+    const double mass = Leg(m, cfg).calcLegMass();
+    cfg.extra_forces = {oscillator("foot", "z", 0.2, 250, 0.05)};
+    EXPECT_NEAR(Leg(m, cfg).calcLegMass(), mass, 1e-12 * mass);
+    const RunResult base = runWith(ball, {}, 0.04), r = runWith(ball, {oscillator("foot", "z", 0.2, 250, 0.05)}, 0.04);
+    EXPECT_FALSE(bitIdentical(base, r));
+    EXPECT_LT(r.energy_error, 1e-4);
+    double d = 0, peak = 0;
+    for (std::size_t k = 0; k < base.channels.channels.size(); ++k)
+        if (base.channels.channels[k].iso_code.find("FOOT") != std::string::npos &&
+            base.channels.channels[k].iso_code.find("ACZ") != std::string::npos)
+            for (std::size_t i = 0; i < base.channels.channels[k].values.size(); ++i) {
+                d = std::max(d, std::abs(r.channels.channels[k].values[i] - base.channels.channels[k].values[i]));
+                peak = std::max(peak, std::abs(base.channels.channels[k].values[i]));
+            }
+    EXPECT_GT(d, 0.02 * peak) << "a fifth of the foot's mass ringing at 250 Hz barely shows in its Az";
+    try {
+        runWith(ball, {oscillator("no_such_link", "z", 0.2, 250, 0.05)});
+        ADD_FAILURE() << "an oscillator on a link the model lacks was built";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("no_such_link"), std::string::npos) << e.what();
+    }
+    try {
+        runWith(ball, {oscillator("foot", "w", 0.2, 250, 0.05)});
+        ADD_FAILURE() << "an oscillator along axis w was built";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("axis"), std::string::npos) << e.what();
+    }
+}
+
+// A contact stiffening with compression (contact_stiffening): the pad pushes harder at
+// the same speed, the balance closes (its energy stored as the integral of its force),
+// and a softening (a negative stiffening, which would make the force negative deep in)
+// is refused by name.
+TEST(FamilyElements, AContactStiffeningPushesHarderAndKeepsTheBalance) {
+    const Scenario ball = bundledScenario("ball3");
+    const RunResult base = runWith(ball, {}, 0.04), r = runWith(ball, {stiffening("ball_of_foot_skin", 0.5, 0.005, 1.5)}, 0.04);
+    EXPECT_FALSE(bitIdentical(base, r));
+    EXPECT_LT(r.energy_error, 1e-4);
+    double fb = 0, fs = 0;
+    for (std::size_t k = 0; k < base.channels.channels.size(); ++k)
+        if (base.channels.channels[k].iso_code.find("LOTHFOZ") != std::string::npos)
+            for (std::size_t i = 0; i < base.channels.channels[k].values.size(); ++i) {
+                fb = std::max(fb, std::abs(base.channels.channels[k].values[i]));
+                fs = std::max(fs, std::abs(r.channels.channels[k].values[i]));
+            }
+    EXPECT_GT(fs, 1.01 * fb) << "a stiffer skin left the peak lower-tibia force at " << fs << " N (" << fb << " N without)";
+    try {
+        runWith(ball, {stiffening("ball_of_foot_skin", -0.5, 0.005, 1.5)});
+        ADD_FAILURE() << "a negative stiffening was built";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("stiffening"), std::string::npos) << e.what();
+    }
+    try {
+        runWith(ball, {stiffening("tibia_skin", 0.5, 0.005, 1.5)});
+        ADD_FAILURE() << "a stiffening of an element that is no pad_contact was built";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("pad_contact"), std::string::npos) << e.what();
+    }
 }

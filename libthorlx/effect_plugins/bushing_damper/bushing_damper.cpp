@@ -25,6 +25,12 @@
 // about a Ground axis through the mount, moment -k q - c dq/dt (q in rad, reported as
 // "<name>.displacement").
 //
+// A sixth, pad_bottoming, is a contact law of its own: a foot pad that stiffens as it is
+// compressed (its foam bottoming out), a force f_ref (d / d_ref)^n beside the pad's
+// Hertz contact, d the pad sphere's penetration of the impactor's face plane (the pad's
+// radius from its pad_contact element, its site named as there), along the face normal; stored
+// f_ref d_ref (d / d_ref)^(n+1) / (n+1). f_ref = 0 is no element.
+//
 // Built as libthorlx_bushing_damper.so; a model file uses it with
 //   <thorlx:plugin name="bushing" library="thorlx_bushing_damper" source="..."/>
 //   <thorlx:force type="bushing_damper" name="tibia_bushing_damper" joint="tibia_slider">
@@ -90,9 +96,67 @@ private:
     double k_, c_;
 };
 
+class PadBottoming : public thorlx::ForceElement {
+public:
+    PadBottoming(std::string name, const MobilizedBody& pad, const Vec3& p_BC, double radius, const MobilizedBody& impactor,
+                 double f_ref, double d_ref, double n)
+        : ForceElement(std::move(name)), pad_(pad), impactor_(impactor), p_BC_(p_BC), r_(radius), f_(f_ref), d_(d_ref), n_(n) {}
+
+    // The penetration of the face plane (the impactor's x = 0 plane, normal +x) and the
+    // contact point on the face.
+    Real penetration(const State& s, Vec3& p_G, Vec3& n_G) const {
+        n_G = impactor_.getBodyRotation(s) * Vec3(1, 0, 0);
+        const Vec3 c_G = pad_.findStationLocationInGround(s, p_BC_);
+        const Real h = ~(c_G - impactor_.getBodyOriginLocation(s)) * n_G;
+        p_G = c_G - h * n_G;
+        return r_ - h;
+    }
+    void calcForce(const State& s, Vector_<SpatialVec>& bodyForces, Vector_<Vec3>&, Vector&) const override {
+        Vec3 p_G, n_G;
+        const Real d = penetration(s, p_G, n_G);
+        if (d <= 0) return;
+        const Vec3 F = f_ * std::pow(d / d_, n_) * n_G;  // on the pad, away from the face
+        pad_.applyForceToBodyPoint(s, pad_.findStationAtGroundPoint(s, p_G), F, bodyForces);
+        impactor_.applyForceToBodyPoint(s, impactor_.findStationAtGroundPoint(s, p_G), -F, bodyForces);
+    }
+    Real calcPotentialEnergy(const State& s) const override {
+        Vec3 p_G, n_G;
+        const Real d = penetration(s, p_G, n_G);
+        return d <= 0 ? 0 : f_ * d_ * std::pow(d / d_, n_ + 1) / (n_ + 1);
+    }
+
+private:
+    MobilizedBody pad_, impactor_;
+    Vec3 p_BC_;
+    double r_, f_, d_, n_;
+};
+
 }  // namespace
 
 THORLX_EFFECT_PLUGIN(registry) {
+    thorlx::ElementType bottoming;
+    bottoming.type = "pad_bottoming";
+    bottoming.description = "a foot pad stiffening as it is compressed: f_ref (d / d_ref)^n beside its contact";
+    bottoming.parameters = {{"force_at_reference", "N"}, {"reference_penetration", "m"}, {"exponent", "1"}};
+    bottoming.attributes = {"contact", "site"};
+    bottoming.build = [](const thorlx::ElementBuildContext& c) -> thorlx::ForceElement* {
+        const double f = c.parameter("force_at_reference", 0), d = c.parameter("reference_penetration", 1e-6, 0.1),
+                     n = c.parameter("exponent", 1, 10);
+        const thorlx::ForceElementDescription* pad = c.model().findForce(c.element().ref("contact"));
+        if (!pad || pad->type != "pad_contact")
+            c.fail("attribute 'contact': '" + c.element().ref("contact") + "' is not a pad_contact of this model");
+        const MobilizedBody* impactor = c.impactorBody();
+        if (f == 0 || !impactor) return nullptr;
+        // The pad's sphere: at its site (the pad_contact's site), of its radius.
+        if (c.element().ref("site") != pad->ref("site"))
+            c.fail("attribute 'site': '" + c.element().ref("site") + "' is not the site of contact '" + pad->name + "' (" +
+                   pad->ref("site") + ")");
+        Transform X_BS;
+        const MobilizedBody& body = c.siteBody("site", X_BS);
+        return new PadBottoming(c.element().name, body, X_BS.p(), pad->value("radius"), *impactor, f, d, n);
+    };
+    registry.add(bottoming);
+
     thorlx::ElementType fixture;
     fixture.type = "knee_fixture";
     fixture.description = "a compliant knee fixture: the knee slides along a Ground axis on a spring-damper";

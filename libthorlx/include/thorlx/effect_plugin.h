@@ -44,7 +44,7 @@
 #include "thorlx/element_type.h"
 
 /// Changes whenever this header or thorlx/element_type.h changes incompatibly.
-#define THORLX_EFFECT_PLUGIN_ABI_VERSION 4  // 4: ElementType gained joint_axis, inertia_scale and root_pivot
+#define THORLX_EFFECT_PLUGIN_ABI_VERSION 5  // 5: attached_body (ElementType) and attachedBody (ElementBuildContext); 4: joint_axis, inertia_scale, root_pivot
 
 /// Defines a plugin's two entry points; the body registers its types:
 ///   THORLX_EFFECT_PLUGIN(registry) { registry.add({...}); }

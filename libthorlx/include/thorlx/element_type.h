@@ -16,6 +16,8 @@
 ///   root_pivot  or turns about this Ground axis through the mount's origin
 ///   joint_axis  a rotation of a moving joint's axis in its joint frame (the axis
 ///               as built, a few degrees off its drawing)
+///   attached_body  a part of a link's mass on a slider of its own (a loose part,
+///               a ringing bracket): a body the leg adds, moved by `build`'s element
 ///   build       the force element, or none (nullptr)
 ///   sensor_law  a linear instrument error on the reading of a quantity
 ///   reading     a causal filter of the recorded reading of a quantity, per run
@@ -77,6 +79,9 @@ public:
     /// The root body (the knee clevis). Its mobilizer is a weld to Ground, or,
     /// when an element's root_axis is set, a slider along that axis (one q, m).
     virtual const SimTK::MobilizedBody& rootBody() const = 0;
+    /// The body the element's attached_body hook added (a slider on its link, one q in m),
+    /// nullptr when it added none (zero strength, or the type has no such hook).
+    virtual const SimTK::MobilizedBody* attachedBody() const = 0;
     /// The impactor's body (a slider along its travel), nullptr when the test has none.
     virtual const SimTK::MobilizedBody* impactorBody() const = 0;
     /// An element built before this one (model-file order), nullptr if none of
@@ -111,6 +116,15 @@ struct SensorLaw {
     std::string source;
     double cross_talk = 0;      ///< quantity's unit per source's unit
     bool isIdentity() const { return gain == 1 && offset == 0 && cross_talk == 0; }
+};
+
+/// A part of a link's mass that moves on its own (ElementType::attached_body): a point
+/// mass on a slider at the link's centre of mass along `axis` (the link's frame); the
+/// link keeps the rest of its mass, its inertia as filed, so the leg's mass is unchanged.
+struct AttachedBody {
+    std::string link;
+    double mass_fraction = 0;  ///< of the link's mass, in [0, 0.9]; 0 is none
+    SimTK::Vec3 axis{1, 0, 0};
 };
 
 /// A force element type: what a model file's type="..." means.
@@ -156,6 +170,9 @@ struct ElementType {
     std::function<SimTK::Rotation(const ElementContext&, const JointDescription& joint)> joint_axis;
     /// A linear instrument error on the quantity its attribute "quantity" names.
     std::function<SensorLaw(const ElementContext&)> sensor_law;
+    /// A part of a link's mass on a slider of its own (mass_fraction 0: none, the link as
+    /// filed, bit for bit); `build` then acts on attachedBody().
+    std::function<AttachedBody(const ElementContext&)> attached_body;
 };
 
 /// A set of element types: the library's built-ins, or what one plugin registers.

@@ -74,15 +74,17 @@ calibrate::CalibrationParameter strengthParameter(const CandidateEffect& e, doub
 std::vector<calibrate::CalibrationParameter> effectParameters(CandidateEffect& e, double screened) {
     if (e.refit_parameters.empty()) return {strengthParameter(e, screened)};
     std::vector<calibrate::CalibrationParameter> out;
+    const bool strength_refitted = std::any_of(e.refit_parameters.begin(), e.refit_parameters.end(),
+                                               [&](const CandidateEffect::RefitParameter& rp) { return rp.path == e.strength; });
     for (auto& fe : e.adds)
         for (auto& [name, prm] : fe.params)
-            if (ParameterPath{fe.name, name}.str() == e.strength) prm.value = prm.file_value = 1;
+            if (!strength_refitted && ParameterPath{fe.name, name}.str() == e.strength) prm.value = prm.file_value = 1;
     for (const auto& rp : e.refit_parameters) {
         calibrate::CalibrationParameter p;
         p.path = rp.path;
         p.lower = rp.lower;
         p.upper = rp.upper;
-        p.start = std::clamp(rp.value * screened, rp.lower, rp.upper);
+        p.start = std::clamp(rp.absolute ? rp.value : rp.value * screened, rp.lower, rp.upper);
         p.scale = std::max(std::abs(p.start), 1e-3 * std::max(std::abs(rp.lower), std::abs(rp.upper)));
         out.push_back(p);
     }
@@ -263,13 +265,25 @@ public:
                 c.strength = rf.params.back().value;
                 c.strength_stderr = rf.params.back().stderr_si;
                 c.strength_identifiable = rf.params.back().identifiable;
-            } else {  // a learned law: its terms moved, its scale is 1
+            } else {  // a learned law: its terms moved, its scale is 1; or a form's strength and shape
+                bool strength_refitted = false;
                 for (std::size_t k = base_.size(); k < rf.params.size(); ++k)
                     for (auto& rp : c.effect.refit_parameters)
-                        if (rp.path == rf.params[k].parameter.path) rp.value = rf.params[k].value;
-                c.strength = 1;
-                c.strength_stderr = lawScaleStderr(rf, base_.size());
-                c.strength_identifiable = c.strength_stderr <= o_.fit.max_relative_stderr;
+                        if (rp.path == rf.params[k].parameter.path) {
+                            rp.value = rf.params[k].value;
+                            rp.absolute = true;  // what it is now, wherever it is used again
+                            if (rp.path == c.effect.strength) {
+                                strength_refitted = true;
+                                c.strength = rf.params[k].value;
+                                c.strength_stderr = rf.params[k].stderr_si;
+                                c.strength_identifiable = rf.params[k].identifiable;
+                            }
+                        }
+                if (!strength_refitted) {
+                    c.strength = 1;
+                    c.strength_stderr = lawScaleStderr(rf, base_.size());
+                    c.strength_identifiable = c.strength_stderr <= o_.fit.max_relative_stderr;
+                }
             }
             c.held_out_improves = heldOutImproves(c, params, blocks);
             const bool drop = rf.cost_after < (1 - o_.min_error_drop) * cost_base;

@@ -154,6 +154,29 @@ std::vector<CandidateEffect> discrepancyFamilies(const ModelDescription& model,
             "mass_fraction", 0.05, -0.5, 1, "inertia", "link " + l.name);
     }
 
+    // Bodies that ring: a share of a link's mass on a spring-damper of its own along each
+    // of the link's axes (a loose part, a bracket on a flexible arm), in two bands of
+    // frequency (a resonance far from linear in its frequency: the refit moves the
+    // frequency and the damping from the band's, the screened share the start of the mass).
+    for (const LinkDescription& l : model.links) {
+        if (!(l.mass >= 0.05)) continue;  // a part of a few grams does not ring in these channels
+        for (const char* axis : {"x", "y", "z"})
+            for (const double band : {120.0, 400.0}) {
+                const std::string id = l.name + "_" + axis + "_" + std::to_string(int(band)) + "hz";
+                const ForceElementDescription fe =
+                    element("attached_oscillator", "family_" + id + "_oscillator", {{"link", l.name}, {"axis", axis}},
+                            {siParameter("mass_fraction", 0, "1"), siParameter("frequency", band, "1/s"),
+                             siParameter("damping_ratio", 0.1, "1")});
+                add("attached_oscillator", id,
+                    "a part of link " + l.name + " ringing along its " + axis + " axis (about " + std::to_string(int(band)) + " Hz)",
+                    fe, "mass_fraction", 0.05, 0, 0.9, "oscillator", "link " + l.name + " (" + axis + ")");
+                out.back().refit_parameters = {
+                    {ParameterPath{fe.name, "mass_fraction"}.str(), 1, 0, 0.9, false},
+                    {ParameterPath{fe.name, "frequency"}.str(), band, band / 3, band * 3, true},
+                    {ParameterPath{fe.name, "damping_ratio"}.str(), 0.1, 0.005, 1, true}};
+            }
+    }
+
     // Contacts: the stiffness scale and the damping of every pad.
     for (const ForceElementDescription& fe : model.forces) {
         if (fe.type != "pad_contact") continue;
@@ -165,6 +188,14 @@ std::vector<CandidateEffect> discrepancyFamilies(const ModelDescription& model,
             "stiffness_scale_error", 0.05, -0.8, 4, "stiffness", "contact " + fe.name);
         add("contact_damping", fe.name, "the damping of contact " + fe.name + " off", deviation("damping"), "damping_error",
             0.02, -0.5, 2, "damping", "contact " + fe.name);
+        // A law of compression stiffer than Hertz's: a term in d^3 beside k d^1.5 (a pad
+        // that bottoms out, a rubber's hyperelastic stiffening), its strength the force's
+        // increase at 5 mm, where the bundled tests' pads are compressed most.
+        add("contact_stiffening", fe.name, "contact " + fe.name + " stiffening with its compression (a d^3 term)",
+            element("contact_stiffening", "family_" + fe.name + "_stiffening", {{"contact", fe.name}},
+                    {siParameter("stiffening", 0, "1"), siParameter("reference_penetration", 0.005, "m"),
+                     siParameter("power", 1.5, "1")}),
+            "stiffening", 0.05, 0, 20, "stiffening", "contact " + fe.name);
     }
 
     // The test set-up: the impactor's mass and speed. (Not the impact point: the face is

@@ -15,6 +15,18 @@ PadContact::PadContact(std::string name, const MobilizedBody& pad, const Vec3& p
     if (!o.dissipation) { p_.damping = 0; p_.friction = 0; p_.rate_stiffening = 0; }
 }
 
+Real PadContact::Parameters::elasticForce(Real d) const {
+    const Real hertz = stiffness * std::pow(d, 1.5);
+    return stiffening == 0 ? hertz : hertz * (1 + stiffening * std::pow(d / stiffening_penetration, stiffening_power));
+}
+
+Real PadContact::Parameters::storedEnergy(Real d) const {
+    const Real e = stiffness * std::pow(d, 2.5) / 2.5;
+    if (stiffening == 0) return e;
+    const Real q = 2.5 + stiffening_power;
+    return e + stiffness * stiffening * std::pow(d, q) / (q * std::pow(stiffening_penetration, stiffening_power));
+}
+
 PadContact::Contact PadContact::evaluate(const State& s) const {
     Contact c;
     const Vec3 c_G = pad_.findStationLocationInGround(s, p_BC_);
@@ -44,7 +56,7 @@ PadContact::Contact PadContact::evaluate(const State& s) const {
     const Vec3 v_rel = pad_.findStationVelocityInGround(s, pad_.findStationAtGroundPoint(s, c.p_G)) -
                        impactor_.findStationVelocityInGround(s, impactor_.findStationAtGroundPoint(s, c.p_G));
     c.ddot = -(~v_rel * normal);
-    const Real fe = p_.stiffness * std::pow(c.d, 1.5);
+    const Real fe = p_.elasticForce(c.d);
     const Real rate = p_.rate_stiffening == 0 || c.ddot <= 0
                           ? 0
                           : p_.rate_stiffening * std::tanh(c.ddot / p_.rate_reference_velocity);
@@ -69,13 +81,13 @@ void PadContact::calcForce(const State& s, Vector_<SpatialVec>& bodyForces, Vect
 
 Real PadContact::calcPotentialEnergy(const State& s) const {
     const Contact c = evaluate(s);
-    return c.active ? p_.stiffness * std::pow(c.d, 2.5) / 2.5 : 0;
+    return c.active ? p_.storedEnergy(c.d) : 0;
 }
 
 Real PadContact::calcDissipatedPower(const State& s) const {
     const Contact c = evaluate(s);
     if (!c.active) return 0;
-    return (c.fn - p_.stiffness * std::pow(c.d, 1.5)) * c.ddot - ~c.ft_G * c.vt_G;
+    return (c.fn - p_.elasticForce(c.d)) * c.ddot - ~c.ft_G * c.vt_G;
 }
 
 }  // namespace thorlx

@@ -238,6 +238,46 @@ ElementType mountPivotCompliance() {
     return t;
 }
 
+// A part of a link that rings (a loose mass, a bracket on a flexible arm): a share of the
+// link's mass on a slider of its own through the link's centre of mass along one of the
+// link's axes, held by a spring-damper tuned to a frequency: k = m (2 pi f)^2,
+// c = 2 zeta m (2 pi f), m that share's mass (the link keeps the rest, so the leg weighs
+// as filed). Stored k x^2 / 2, dissipated c (dx/dt)^2. mass_fraction 0: no body, the link
+// as filed, bit for bit.
+ElementType attachedOscillator() {
+    ElementType t;
+    t.type = "attached_oscillator";
+    t.description = "a share of a link's mass on a spring-damper of its own along one of the link's axes (a ringing part)";
+    t.parameters = {{"mass_fraction", "1"}, {"frequency", "1/s"}, {"damping_ratio", "1"}};
+    t.attributes = {"link", "axis"};
+    auto axisOf = [](const ElementContext& c) -> Vec3 {
+        const std::string& axis = c.element().ref("axis");
+        if (axis != "x" && axis != "y" && axis != "z")
+            c.fail("attribute 'axis' must be x, y or z (the link's axis the part moves along), got '" + axis + "'");
+        return axis == "x" ? Vec3(1, 0, 0) : axis == "y" ? Vec3(0, 1, 0) : Vec3(0, 0, 1);
+    };
+    t.attached_body = [axisOf](const ElementContext& c) {
+        AttachedBody a;
+        a.link = c.element().ref("link");
+        a.mass_fraction = c.parameter("mass_fraction", 0, 0.9);
+        if (a.mass_fraction > 0) a.axis = axisOf(c);
+        return a;
+    };
+    t.build = [axisOf](const ElementBuildContext& c) -> ForceElement* {
+        const double fraction = c.parameter("mass_fraction", 0, 0.9), f = c.parameter("frequency", 1, 1e5),
+                     zeta = c.parameter("damping_ratio", 0, 10);
+        axisOf(c);
+        if (!c.model().findLink(c.element().ref("link")))
+            c.fail("attribute 'link': no link '" + c.element().ref("link") + "' in this model");
+        const MobilizedBody* part = c.attachedBody();
+        if (fraction == 0 || !part) return nullptr;
+        const double m = part->getBody().getDefaultRigidBodyMassProperties().getMass(), w = 2 * Pi * f;
+        JointSpring::Parameters p{m * w * w, 2 * zeta * m * w};
+        return new JointSpring(c.element().name, *part, p, c.options());
+    };
+    return t;
+}
+
 ElementType linkMassError() {
     ElementType t;
     t.type = "link_mass_error";
@@ -287,6 +327,25 @@ ElementType contactDeviation() {
     t.build = [](const ElementBuildContext& c) -> ForceElement* {  // the pad_contact applies it where it is built
         c.parameter("stiffness_scale_error", -0.95, 10);
         c.parameter("damping_error", -10, 10);
+        const ForceElementDescription* pad = c.model().findForce(c.element().ref("contact"));
+        if (!pad || pad->type != "pad_contact")
+            c.fail("attribute 'contact': '" + c.element().ref("contact") + "' is not a pad_contact of this model");
+        return nullptr;
+    };
+    return t;
+}
+
+ElementType contactStiffening() {
+    ElementType t;
+    t.type = "contact_stiffening";
+    t.description = "a pad contact stiffening with its compression: the elastic force k d^1.5 (1 + stiffening "
+                    "(d / reference_penetration)^power) (thorlx/forces/pad_contact.h)";
+    t.parameters = {{"stiffening", "1"}, {"reference_penetration", "m"}, {"power", "1"}};
+    t.attributes = {"contact"};
+    t.build = [](const ElementBuildContext& c) -> ForceElement* {  // the pad_contact applies it where it is built
+        c.parameter("stiffening", 0, 100);
+        c.parameter("reference_penetration", 1e-5, 0.1);
+        c.parameter("power", 0.25, 6);
         const ForceElementDescription* pad = c.model().findForce(c.element().ref("contact"));
         if (!pad || pad->type != "pad_contact")
             c.fail("attribute 'contact': '" + c.element().ref("contact") + "' is not a pad_contact of this model");
@@ -439,7 +498,9 @@ void addDiscrepancyTypes(ElementTypeRegistry& registry) {
     registry.add(mountPivotCompliance());
     registry.add(linkMassError());
     registry.add(linkPointMass());
+    registry.add(attachedOscillator());
     registry.add(contactDeviation());
+    registry.add(contactStiffening());
     registry.add(impactorDeviation());
     registry.add(impactorScaleError());
     registry.add(jointAxisTilt());

@@ -158,6 +158,17 @@ ElementType padContact() {
                 p.stiffness *= 1 + d.value("stiffness_scale_error");
                 p.damping += d.value("damping_error");
             }
+        // Its contact_stiffening element (one at most), checked by its own type.
+        for (const ForceElementDescription& d : c.model().forces)
+            if (d.type == "contact_stiffening" && c.isEnabled(d) && d.refs.count("contact") && d.refs.at("contact") == fe.name &&
+                d.params.count("stiffening") && d.params.count("reference_penetration") && d.params.count("power")) {
+                if (p.stiffening != 0 && d.value("stiffening") != 0)
+                    c.fail("two contact_stiffening elements act on it (one law of compression per contact)");
+                if (d.value("stiffening") == 0) continue;
+                p.stiffening = d.value("stiffening");
+                p.stiffening_penetration = d.value("reference_penetration");
+                p.stiffening_power = d.value("power");
+            }
         if (p.damping < 0)
             c.fail("its contact_deviation elements make the damping negative (" + std::to_string(p.damping) + " s/m)");
         p.friction = c.parameter("friction", 0, 5);

@@ -95,6 +95,11 @@ const MobilizedBody& LegElementContext::siteBody(const std::string& attribute, T
 
 const MobilizedBody& LegElementContext::rootBody() const { return leg_.matter.getMobilizedBody(leg_.knee_mount); }
 
+const MobilizedBody* LegElementContext::attachedBody() const {
+    const auto it = leg_.attached_bodies.find(fe_.name);
+    return it == leg_.attached_bodies.end() ? nullptr : &leg_.matter.getMobilizedBody(it->second);
+}
+
 const MobilizedBody* LegElementContext::impactorBody() const {
     return leg_.impactor.isValid() ? &leg_.matter.getMobilizedBody(leg_.impactor) : nullptr;
 }

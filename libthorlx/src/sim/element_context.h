@@ -46,6 +46,7 @@ public:
     const SimTK::MobilizedBody& siteBody(const std::string& attribute, SimTK::Transform& X_BS) const override;
     const SimTK::MobilizedBody& rootBody() const override;
     const SimTK::MobilizedBody* impactorBody() const override;
+    const SimTK::MobilizedBody* attachedBody() const override;
     const ForceElement* builtElement(const std::string& name) const override;
     double legMass() const override { return leg_.leg_mass; }
     SimTK::GeneralForceSubsystem& forces() const override { return const_cast<Leg::Impl&>(leg_).forces; }

@@ -147,6 +147,30 @@ void Leg::Impl::buildBodies() {
             fail("link '" + link + "': its inertia errors leave " + std::to_string(s.inertia) + " of its inertia (at least 5 % must remain)");
         return s;
     };
+    // Parts of links on sliders of their own (attached_body hooks; none: the links as filed).
+    struct Attached { const ForceElementDescription* element; AttachedBody body; };
+    std::map<std::string, std::vector<Attached>> attached;  // by link
+    for (const TypedElement& te : typed_elements) {
+        if (!te.type->attached_body) continue;
+        sim::LegElementContext context(*this, *te.element);
+        AttachedBody a = context.guarded(*te.type, "attached_body", [&] { return te.type->attached_body(context); });
+        if (a.mass_fraction == 0) continue;
+        if (!(a.mass_fraction > 0 && a.mass_fraction <= 0.9))
+            context.fail("its attached body takes " + std::to_string(a.mass_fraction) + " of the link's mass (expected (0, 0.9])");
+        const LinkDescription* ld = model.findLink(a.link);
+        if (!ld) context.fail("its attached body's link '" + a.link + "' is not a link of this model");
+        if (!linkPresent(a.link)) continue;  // a part switched off in this test (the skin): nothing rings there
+        if (!(ld->mass > 0)) context.fail("its attached body's link '" + a.link + "' has no mass");
+        if (!(a.axis.norm() > 0) || !std::isfinite(a.axis.norm())) context.fail("its attached body's axis is zero or not finite");
+        attached[a.link].push_back({te.element, a});
+    }
+    auto attachedShare = [&](const std::string& link) {
+        double f = 0;
+        if (attached.count(link))
+            for (const Attached& a : attached.at(link)) f += a.body.mass_fraction;
+        if (f > 0.9) fail("link '" + link + "': its attached bodies take " + std::to_string(f) + " of its mass (at most 0.9)");
+        return f;
+    };
     std::map<std::string, std::vector<const JointDescription*>> children;
     for (const auto& j : model.joints) children[j.parent].push_back(&j);
 
@@ -177,10 +201,11 @@ void Leg::Impl::buildBodies() {
             for (const auto& [link, X_BL] : members) {
                 const LinkDescription* ld = model.findLink(link);
                 const MassScale s = massScale(link);  // link_mass_error: alike; link_point_mass: the mass alone
+                const double kept = 1 - attachedShare(link);  // the rest moves on its attached bodies
                 Vec3 c_B;
-                I += inertiaAboutOrigin(s.inertia * ld->inertia, s.mass * ld->mass, X_BL, ld->com, c_B);
-                m += s.mass * ld->mass;
-                mc += s.mass * ld->mass * c_B;
+                I += inertiaAboutOrigin(s.inertia * ld->inertia, kept * s.mass * ld->mass, X_BL, ld->com, c_B);
+                m += kept * s.mass * ld->mass;
+                mc += kept * s.mass * ld->mass * c_B;
             }
             const Vec3 com = mc / m;
             const MassProperties mp(m, com, Inertia(I));
@@ -242,6 +267,21 @@ void Leg::Impl::buildBodies() {
                 }
             }
             for (const auto& [link, X_BL] : members) links[link] = {index, X_BL};
+            // Each attached part: a point mass (a 5 mm sphere's inertia) on a slider through
+            // its link's centre of mass, along its axis in the link's frame.
+            for (const auto& [link, X_BL] : members) {
+                if (!attached.count(link)) continue;
+                const LinkDescription* ld = model.findLink(link);
+                for (const Attached& a : attached.at(link)) {
+                    const double ma = a.body.mass_fraction * massScale(link).mass * ld->mass;
+                    const Rotation R_LX(UnitVec3(a.body.axis), XAxis);  // Slider moves along X
+                    const Transform X_BF = X_BL * Transform(R_LX, ld->com);
+                    Body::Rigid part(MassProperties(ma, Vec3(0), ma * UnitInertia::sphere(0.005)));
+                    MobilizedBody::Slider mb(matter.updMobilizedBody(index), X_BF, part, Transform());
+                    attached_bodies[a.element->name] = mb.getMobilizedBodyIndex();
+                    leg_mass += ma;
+                }
+            }
             for (const Pending& p : outgoing) addBody(p.joint->child, &matter.getMobilizedBody(index), p.joint);
         };
     addBody(model.root_link, nullptr, nullptr);

@@ -53,6 +53,7 @@ struct Leg::Impl {
     const HostLoads* host_loads = nullptr;             // with config.host_loads (owned by Simbody)
     SimTK::Vec3 impactor_line_origin{0};               // a point of the impactor's guide line, Ground
     double leg_mass = 0;
+    std::map<std::string, SimTK::MobilizedBodyIndex> attached_bodies;  // element name -> its attached_body's body
 
     // The model's enabled force element entries with their types (built-in or a
     // plugin's), in file order, each checked against its type's declaration.

@@ -37,6 +37,9 @@ struct CandidateEffect {
     struct RefitParameter {
         std::string path;
         double value = 0, lower = 0, upper = 0;
+        /// The refit starts at value itself, not times the screened strength (a frequency,
+        /// a damping ratio: the form's shape, where the strength is its size).
+        bool absolute = false;
     };
     std::vector<RefitParameter> refit_parameters;
     /// Strengths (SI, within [lower, upper]) screened beside the probe, for an effect

@@ -8,13 +8,16 @@
 /// impactor); beyond the face radius it is measured to the rim, and the normal
 /// turns toward the rim point, so a pad sliding off the edge keeps the contact
 /// conservative. Contact while d > 0. Hunt-Crossley normal force
-///   fn = max(0, k d^1.5 (1 + 1.5 cd dd/dt)),
+///   fn = max(0, fe (1 + 1.5 cd dd/dt)),  fe = k d^1.5 (1 + s (d / d_s)^p),
+/// the elastic part Hertz's with a stiffening term (s = 0, the default, is Hertz
+/// alone, bit for bit: the model file's contact_stiffening element sets it),
 /// regularised Coulomb friction ft = -mu fn tanh(|vt|/v_eps) vt/|vt| on the slip
-/// velocity vt. Stored energy k d^2.5 / 2.5; dissipated power
-/// (fn - k d^1.5) dd/dt - ft.vt >= 0. The impactor is guided (it translates),
+/// velocity vt. Stored energy k (d^2.5 / 2.5 + s d^(2.5+p) / ((2.5+p) d_s^p)), the
+/// integral of fe; dissipated power (fn - fe) dd/dt - ft.vt >= 0. The impactor is guided (it translates),
 /// so the face normal is constant and dd/dt is exact.
 /// Parameters: radius R (m), stiffness k (N/m^1.5), damping cd (s/m), friction mu (-),
-/// slip_velocity v_eps (m/s).
+/// slip_velocity v_eps (m/s); stiffening s (-, >= 0: fe stays >= 0 and the energy its
+/// integral), its reference penetration d_s (m) and power p (-, > 0).
 
 #include "thorlx/forces/force_element.h"
 
@@ -32,6 +35,12 @@ public:
         /// k d^1.5 (1 + beta tanh(max(0, dd/dt) / v_r)); beta = 0 (default) is none.
         double rate_stiffening = 0;          ///< beta, -
         double rate_reference_velocity = 1;  ///< v_r, m/s
+        double stiffening = 0;               ///< s, -: the elastic force (1 + s) times Hertz's at d = d_s
+        double stiffening_penetration = 0.005;  ///< d_s, m
+        double stiffening_power = 1.5;       ///< p, -: 1.5 is a cubic term beside Hertz
+        /// The elastic force fe(d) and its integral, the stored energy (d > 0).
+        SimTK::Real elasticForce(SimTK::Real d) const;
+        SimTK::Real storedEnergy(SimTK::Real d) const;
     };
     /// The pad: sphere centre p_BC on body pad. The face: centre p_IF and normal
     /// n_I on the impactor body, face_radius in m.
