@@ -507,11 +507,11 @@ def cases(rng):
     # A contact stiffer than Hertz's (the example plugin's pad_bottoming: a power law of
     # the pad's own penetration beside the contact), and a part that rings (URDF structure:
     # a component on a spring of its own, off its link's centre of mass).
-    f_ref, n = u(150, 400), rng.choice([2.5, 3, 4])
+    f_ref, n = u(40, 150), rng.choice([2.5, 3, 4])
     case("stiffening_heel", "contact law", HEEL, "contact heel_pad", {"stiffening"}, None, "contact_stiffening",
          model=model_with(bottoming("heel_pad", "heel_pad", f_ref, 5, n)),
          note=f"plugin pad_bottoming {f_ref:.0f} N (d / 5 mm)^{n} beside the heel pad")
-    f_ref, n = u(100, 300), rng.choice([2.5, 3, 4])
+    f_ref, n = u(30, 100), rng.choice([2.5, 3, 4])
     case("stiffening_ball", "contact law", ["ball1", "ball2", "ball3"], "contact ball_of_foot_skin", {"stiffening"}, None,
          "contact_stiffening", model=model_with(bottoming("ball_of_foot_skin", "ball_of_foot", f_ref, 5, n)),
          note=f"plugin pad_bottoming {f_ref:.0f} N (d / 5 mm)^{n} beside the ball-of-foot skin")

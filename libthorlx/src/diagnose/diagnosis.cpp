@@ -84,7 +84,7 @@ std::vector<calibrate::CalibrationParameter> effectParameters(CandidateEffect& e
         p.path = rp.path;
         p.lower = rp.lower;
         p.upper = rp.upper;
-        p.start = std::clamp(rp.absolute ? rp.value : rp.value * screened, rp.lower, rp.upper);
+        p.start = std::clamp(rp.shape ? rp.value : rp.value * screened, rp.lower, rp.upper);
         p.scale = std::max(std::abs(p.start), 1e-3 * std::max(std::abs(rp.lower), std::abs(rp.upper)));
         out.push_back(p);
     }
@@ -228,6 +228,89 @@ public:
         return screened;
     }
 
+    // Where a deep scan's base fits start: the base parameters as filed (the first of
+    // base_; an accepted effect's at its fitted value). The base fit has taken part of the
+    // effect up (a turning fixture's give in the tibia spring and the heel pad), so a fit
+    // from there, with the effect added, starts far from where the data are.
+    void setDeepStarts(const std::vector<double>& as_filed) {
+        deep_base_ = base_;
+        for (std::size_t i = 0; i < std::min(as_filed.size(), deep_base_.size()); ++i) deep_base_[i].start = as_filed[i];
+    }
+
+    // A deep screening (CandidateEffect::scan_refits): at each scanned strength the base
+    // refitted with the effect held there, from the base as filed; the strength that
+    // leaves the least cost is the screened one, its share the cost it takes off the
+    // base's. A strength where the leg cannot run is skipped.
+    std::vector<CandidateResult> deepScreen(const std::vector<const CandidateEffect*>& group, int round,
+                                            const std::function<void(const std::string&)>& say) {
+        std::vector<CandidateResult> screened;
+        const double cost_base = halfSquares(r0_);
+        calibrate::CalibrationOptions fo = refitOptions();
+        fo.progress = nullptr;
+        fo.max_iterations = std::min(fo.max_iterations, 8);  // a scan point's fit ranks it; the refit converges
+        for (const CandidateEffect* e : group) {
+            CandidateResult c;
+            c.effect = *e;
+            c.round = round;
+            c.error_after_refit = c.delta_ic = kNaN;
+            double best = cost_base;
+            auto heldAt = [&](double s) {
+                Blocks held;
+                for (const auto& b : blocks_) {
+                    Scenario sc = withEffect(b->scenario(), *e);
+                    sc.leg.parameters[e->strength] = s;
+                    held.push_back(b->withParameters(deep_base_, sc));
+                }
+                return held;
+            };
+            // Unseen: at the largest scanned strength the residual moves by less than one
+            // sample's noise (the tests do not excite it; no base fit is spent on it).
+            try {
+                double largest = 0;
+                for (double s : e->scan) largest = std::abs(s) > std::abs(largest) ? s : largest;
+                const std::vector<double> rs = stacked(heldAt(largest), values_, d_.simulations, o_.fit.threads);  // at the base fit
+                double moved = 0;
+                for (std::size_t i = 0; i < rs.size(); ++i) moved += (rs[i] - r0_[i]) * (rs[i] - r0_[i]);
+                c.unseen = moved < sample_variance_;
+            } catch (const std::exception&) {
+            }
+            if (c.unseen) {
+                say("    deep scan " + e->name + ": these tests do not excite it");
+                screened.push_back(c);
+                continue;
+            }
+            for (double s : e->scan) {
+                if (s < e->lower || s > e->upper || s == 0) continue;
+                const Blocks held = heldAt(s);
+                try {
+                    const calibrate::CalibrationResult f = calibrate::fitParameters(deep_base_, view(held), fo);
+                    d_.simulations += f.evaluations;
+                    say("    deep scan " + e->name + " at " + fixed(s, 5) + ": the base refitted leaves " +
+                        fixed(100 * f.cost_after / cost_base, 1) + " % of its cost");
+                    if (f.cost_after < best) {
+                        best = f.cost_after;
+                        c.strength = s;
+                        std::vector<double>& starts = deep_fitted_[e->name];  // where its refit starts
+                        starts.clear();
+                        for (const auto& fp : f.params) starts.push_back(fp.value);
+                    }
+                } catch (const std::exception& ex) {
+                    say("    deep scan " + e->name + " at " + fixed(s, 5) + ": the leg cannot run there (" + ex.what() + ")");
+                }
+            }
+            c.explained_share = cost_base > 0 ? 1 - best / cost_base : 0;
+            c.scanned = true;
+            if (!(c.explained_share > 0)) {
+                c.verdict = Verdict::kExplainsTooLittle;
+                c.verdict_detail = "no scanned strength leaves less than the base";
+            }
+            screened.push_back(c);
+        }
+        std::stable_sort(screened.begin(), screened.end(),
+                         [](const CandidateResult& a, const CandidateResult& b) { return a.explained_share > b.explained_share; });
+        return screened;
+    }
+
     // Refits the most promising; returns the index of the accepted one with the lowest
     // cost (or -1), its fit in `winner_fit`. Fills every screened result's verdict.
     // max_refits < 0: the options' refit_count; 0: verdicts only.
@@ -238,12 +321,17 @@ public:
         if (max_refits < 0) max_refits = o_.refit_count;
         for (std::size_t i = 0; i < screened.size(); ++i) {
             CandidateResult& c = screened[i];
-            if (refitted >= max_refits) break;
+            // When none of the first max_refits passes, as many more are tried: a candidate
+            // whose linear read-out ranks it lower (a stiffening beside scanned fixtures) may
+            // be the one that closes the residual.
+            if (refitted >= max_refits && (winner >= 0 || refitted >= 2 * max_refits)) break;
             if (c.unseen || c.unphysical_sign || c.confounded || c.explained_share < o_.min_share || c.verdict != Verdict::kPending)
                 continue;
             ++refitted;
             c.refitted = true;
             std::vector<calibrate::CalibrationParameter> params = base_;
+            if (deep_fitted_.count(c.effect.name))  // a deep scan's: from its best scanned fit
+                for (std::size_t k = 0; k < params.size(); ++k) params[k].start = deep_fitted_.at(c.effect.name)[k];
             const std::vector<calibrate::CalibrationParameter> own =
                 effectParameters(c.effect, c.strength != 0 ? c.strength : c.effect.probe);
             params.insert(params.end(), own.begin(), own.end());
@@ -271,8 +359,8 @@ public:
                     for (auto& rp : c.effect.refit_parameters)
                         if (rp.path == rf.params[k].parameter.path) {
                             rp.value = rf.params[k].value;
-                            rp.absolute = true;  // what it is now, wherever it is used again
                             if (rp.path == c.effect.strength) {
+                                rp.value = 1;  // it starts at 1 times the strength, the fitted one
                                 strength_refitted = true;
                                 c.strength = rf.params[k].value;
                                 c.strength_stderr = rf.params[k].stderr_si;
@@ -429,10 +517,12 @@ private:
             if (blocks[k]->name() == c.held_out_test) h = k;
         Blocks others;
         const std::vector<calibrate::CalibrationParameter> strength_only(params.begin() + long(base_.size()), params.end());
+        // (A deep scan's effect: the base as filed, since the base fit took part of the effect up.)
+        const auto& held_base = deep_fitted_.count(c.effect.name) ? deep_base_ : base_;
         for (std::size_t k = 0; k < blocks.size(); ++k)
             if (k != h) {
                 Scenario sc = blocks[k]->scenario();
-                for (const auto& b : base_) sc.leg.parameters[b.path] = b.start;
+                for (const auto& b : held_base) sc.leg.parameters[b.path] = b.start;
                 others.push_back(blocks[k]->withParameters(strength_only, sc));
             }
         calibrate::CalibrationOptions ho = refitOptions();
@@ -443,9 +533,11 @@ private:
         ho.iteration_differences = calibrate::Differences::kCentral;
         const calibrate::CalibrationResult hf = calibrate::fitParameters(strength_only, view(others), ho);
         d_.simulations += hf.evaluations;
-        std::vector<double> vb = values_, vh = values_;
-        for (const auto& fp : hf.params) {
-            vb.push_back(0.0);
+        std::vector<double> vb = startValues(held_base), vh = vb;
+        for (const auto& fp : hf.params) {  // the effect taken away: its size 0, its shape as fitted
+            bool shape = false;
+            for (const auto& rp : c.effect.refit_parameters) shape = shape || (rp.path == fp.parameter.path && rp.shape);
+            vb.push_back(shape ? fp.value : 0.0);
             vh.push_back(fp.value);
         }
         Blocks one;
@@ -463,6 +555,8 @@ private:
     Eigen::MatrixXd Q_;
     double sample_variance_;  // the mean noise variance of one residual sample
     std::vector<double> values_;
+    std::vector<calibrate::CalibrationParameter> deep_base_;  // setDeepStarts
+    std::map<std::string, std::vector<double>> deep_fitted_;  // a deep scan's best base fit, by effect
 };
 
 // The cost the fitted parameters' uncertainty leaves: 1/2 trace(J C J^T), C = D R D from
@@ -642,6 +736,9 @@ Diagnosis diagnose(const ModelDescription& model, const std::vector<calibrate::M
     Diagnosis d;
 
     std::vector<calibrate::CalibrationParameter> base = calibrate::makeParameters(model, o.base_parameters, {}, "base parameters");
+    // The base parameters as filed: where a deep scan's fits start (Round::deepScreen).
+    std::vector<double> as_filed;
+    for (const auto& p : base) as_filed.push_back(p.start);
 
     // Every candidate reuses the base blocks' layout (channels, time zero, weights),
     // so residual vectors compare entry by entry.
@@ -690,9 +787,9 @@ Diagnosis diagnose(const ModelDescription& model, const std::vector<calibrate::M
         }
         families = discrepancyFamilies(model, measuredQuantities(base_blocks, table, model.side), fo);
     }
-    std::vector<const CandidateEffect*> named, generic;
+    std::vector<const CandidateEffect*> named, generic, deep;
     for (const auto& e : catalogue) named.push_back(&e);
-    for (const auto& e : families) generic.push_back(&e);
+    for (const auto& e : families) (e.scan_refits ? deep : generic).push_back(&e);
     std::map<std::string, CandidateResult> last;
     std::vector<CandidateResult> final_screening;  // the families (and named) screened at the final base
     bool at_final_base = false;
@@ -707,6 +804,7 @@ Diagnosis diagnose(const ModelDescription& model, const std::vector<calibrate::M
             break;
         }
         Round r(base_blocks, base, fit, r0, o, d);
+        r.setDeepStarts(as_filed);
         std::vector<CandidateResult> screened;
         int winner = -1;
         calibrate::CalibrationResult winner_fit;
@@ -761,11 +859,41 @@ Diagnosis diagnose(const ModelDescription& model, const std::vector<calibrate::M
         // (discrepancy_locator.h, learnedLawEffect). It replaces the lists' winner only
         // when its refit leaves below replace_cost_ratio of that winner's cost (a free law
         // is a weaker claim than a named form: it must earn its place by far).
+        // When what the lists accept leaves the cost above the floor (or nothing passes):
+        // the deep scans (CandidateEffect::scan_refits), each scanned strength a base fit.
+        // Their winner replaces the lists' only when it leaves below replace_cost_ratio of
+        // that winner's cost.
+        std::vector<CandidateResult> gd;
+        calibrate::CalibrationResult fit_d;
+        int wd = -1;
+        {
+            const double cost_lists = wf >= 0 ? fit_f.cost_after : wn >= 0 ? fit_n.cost_after : kNaN;
+            if (!deep.empty() && !(cost_lists <= at_floor * d.noise_floor)) {
+                say("round " + std::to_string(round) + ": the lists leave the cost above the floor; deep scans of " +
+                    std::to_string(deep.size()) + " effects (the base refitted at each strength)");
+                gd = r.deepScreen(deep, round, say);
+                wd = r.refit(gd, fit_d, say);
+                if (wd >= 0 && std::isfinite(cost_lists) && !(fit_d.cost_after < o.replace_cost_ratio * cost_lists)) {
+                    gd[std::size_t(wd)].accepted = false;
+                    gd[std::size_t(wd)].verdict = Verdict::kOutranked;
+                    gd[std::size_t(wd)].verdict_detail = "a list's winner leaves nearly as little";
+                    wd = -1;
+                } else if (wd >= 0) {
+                    for (auto* g : {&gn, &gf})
+                        for (auto& c : *g)
+                            if (c.accepted) {
+                                c.accepted = false;
+                                c.verdict = Verdict::kOutranked;
+                                c.verdict_detail = "the deep scan's " + gd[std::size_t(wd)].effect.name + " explains far more";
+                            }
+                }
+            }
+        }
         std::vector<CandidateEffect> learned;
         std::vector<CandidateResult> gl;
         calibrate::CalibrationResult fit_l;
         int wl = -1;
-        const double list_cost = wf >= 0 ? fit_f.cost_after : wn >= 0 ? fit_n.cost_after : kNaN;
+        const double list_cost = wd >= 0 ? fit_d.cost_after : wf >= 0 ? fit_f.cost_after : wn >= 0 ? fit_n.cost_after : kNaN;
         const bool list_short = !(list_cost <= at_floor * d.noise_floor);  // NaN (no winner): short
         if (list_short && o.locate && o.learn_laws) {
             ResidualDescription worst;
@@ -786,13 +914,15 @@ Diagnosis diagnose(const ModelDescription& model, const std::vector<calibrate::M
                 wl = r.refit(gl = screenGroup(group, "learned laws"), fit_l, say);
             }
             if (wl >= 0 && std::isfinite(list_cost) && !(fit_l.cost_after < o.replace_cost_ratio * list_cost)) {
-                const std::string& list_winner = wf >= 0 ? gf[std::size_t(wf)].effect.name : gn[std::size_t(wn)].effect.name;
+                const std::string& list_winner = wd >= 0   ? gd[std::size_t(wd)].effect.name
+                                                 : wf >= 0 ? gf[std::size_t(wf)].effect.name
+                                                           : gn[std::size_t(wn)].effect.name;
                 gl[std::size_t(wl)].accepted = false;
                 gl[std::size_t(wl)].verdict = Verdict::kOutranked;
                 gl[std::size_t(wl)].verdict_detail = list_winner + " leaves nearly as little (a named form comes first)";
                 wl = -1;
             } else if (wl >= 0) {
-                for (auto* g : {&gn, &gf})
+                for (auto* g : {&gn, &gf, &gd})
                     for (auto& c : *g)
                         if (c.accepted) {
                             c.accepted = false;
@@ -804,13 +934,18 @@ Diagnosis diagnose(const ModelDescription& model, const std::vector<calibrate::M
         for (const auto& c : gn) last[c.effect.name] = c;
         for (const auto& c : gf) last[c.effect.name] = c;
         for (const auto& c : gl) last[c.effect.name] = c;
+        for (const auto& c : gd) last[c.effect.name] = c;
         screened = gn;
         screened.insert(screened.end(), gf.begin(), gf.end());
         screened.insert(screened.end(), gl.begin(), gl.end());
+        screened.insert(screened.end(), gd.begin(), gd.end());
         if (wl >= 0) {
             winner = int(gn.size() + gf.size()) + wl;
             winner_fit = fit_l;
             ++learned_count;
+        } else if (wd >= 0) {
+            winner = int(gn.size() + gf.size() + gl.size()) + wd;
+            winner_fit = fit_d;
         } else if (wf >= 0) {
             winner = int(gn.size()) + wf;
             winner_fit = fit_f;
@@ -848,6 +983,7 @@ Diagnosis diagnose(const ModelDescription& model, const std::vector<calibrate::M
         };
         drop(named);
         drop(generic);
+        drop(deep);
     }
     for (auto& e : d.accepted_effects)  // the fitted strengths (a learned law's terms) into the entries
         for (auto& fe : e.adds)

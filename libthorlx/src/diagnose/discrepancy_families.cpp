@@ -94,11 +94,14 @@ std::vector<CandidateEffect> discrepancyFamilies(const ModelDescription& model,
     }
 
     // (A joint's axis as built, joint_axis_tilt, is no family. Its residual is far from
-    // linear in the tilt, and rugged: for the dorsi axis 4.3 deg off, every scanned tilt
-    // of +-0.015, +-0.04 and +-0.1 rad about e1 and e2 left more residual than the base
-    // (the truth's own direction at 0.1 rad: 8 % more; the eversion and I/E pins, driven
-    // off their stops, ring out of phase), so only a scan finer than 0.01 rad near the
-    // truth would find it: about 1000 simulations a diagnosis. docs/diagnose.md, "Signs".)
+    // linear in the tilt and rugged: for the dorsi axis 4.3 deg off, every scanned tilt of
+    // +-0.015, +-0.04 and +-0.1 rad about e1 and e2 left more residual than the base, and
+    // even a deep scan (the base refitted at each tilt, fourteenth session) of +-0.03 and
+    // +-0.08 rad found 0.08 about e1 best at 70 % of the base cost, and the refit of both
+    // angles from there stopped at 21 % (1,025 times the floor, 0.0799 rad for a truth of
+    // 0.075): the eversion and I/E pins, driven off their stops by the tilt, ring out of
+    // phase with the data except within a few mrad of the truth. Nine such families cost
+    // 36 base fits, 4 minutes a diagnosis. docs/diagnose.md, "Generic discrepancy families".)
 
     // Series compliance of the knee fixture: a stiff spring (10 MN/m at the probe)
     // between Ground and the knee clevis along each axis, lightly damped.
@@ -114,13 +117,22 @@ std::vector<CandidateEffect> discrepancyFamilies(const ModelDescription& model,
             // at 2e-6 m/N with the leg's 4.3 kg): a response far from linear.
             out.back().scan = {3e-7, 1e-6, 3e-6};
         }
-    // (The same fixture giving in rotation, mount_pivot_compliance, is no family yet: its
-    // probe's linear read-out has the wrong sign at twice the probe (FamilySigns), and in
-    // the zoo's pivot_y (4,193 times the floor) every scanned compliance from 1e-5 to 3e-4
-    // rad/(N m) left 37 to 184 times the base residual, the truth's 2.5e-5 among them: the
-    // base fit had taken up the fixture's give in the tibia spring (+50 %) and the heel
-    // pad (-40 %), and a scan at the base's fitted values adds the give twice. A scan that
-    // refits the base at each strength would see it. docs/diagnose_zoo.md, pivot_y.)
+    // The same fixture giving in rotation (mount_pivot_compliance): the knee clevis turns
+    // about a Ground axis through the mount on a torsion spring, its damping 0.2 of the
+    // critical. A fit without it takes the give up in the tibia spring and the heel pad
+    // (+50 %, -40 % in the zoo's pivot_y), so a scan at the base's fitted values adds the
+    // give twice: a deep scan, the base refitted at each compliance.
+    if (o.knee_mount_welded)
+        for (const char* axis : {"x", "y", "z"}) {
+            const std::string a(axis);
+            add("pivot_compliance", "knee_mount_r" + a,
+                "a knee fixture turning about Ground " + a + " (a torsion spring-damper in series with the mount)",
+                element("mount_pivot_compliance", "family_knee_mount_r" + a, {{"axis", a}},
+                        {siParameter("compliance", 0, "rad/(N*m)"), siParameter("damping_ratio", 0.2, "1")}),
+                "compliance", 1e-5, 0, 1e-3, "series stiffness", "knee mount (r" + a + ")");
+            out.back().scan = {1e-5, 3e-5, 1e-4};
+            out.back().scan_refits = true;
+        }
 
     // Ankle stops: free play, a shift of the curve, each side's scale.
     for (const ForceElementDescription& fe : model.forces) {
@@ -170,8 +182,11 @@ std::vector<CandidateEffect> discrepancyFamilies(const ModelDescription& model,
                 add("attached_oscillator", id,
                     "a part of link " + l.name + " ringing along its " + axis + " axis (about " + std::to_string(int(band)) + " Hz)",
                     fe, "mass_fraction", 0.05, 0, 0.9, "oscillator", "link " + l.name + " (" + axis + ")");
+                // Away from the band the linear read-out of the share overshoots (a share
+                // of 3.9 for a true 0.27 at 169 Hz in the 400 Hz band): two shares scanned.
+                out.back().scan = {0.1, 0.3};
                 out.back().refit_parameters = {
-                    {ParameterPath{fe.name, "mass_fraction"}.str(), 1, 0, 0.9, false},
+                    {ParameterPath{fe.name, "mass_fraction"}.str(), 1, 0, 0.9, false},  // the size
                     {ParameterPath{fe.name, "frequency"}.str(), band, band / 3, band * 3, true},
                     {ParameterPath{fe.name, "damping_ratio"}.str(), 0.1, 0.005, 1, true}};
             }

@@ -37,9 +37,10 @@ struct CandidateEffect {
     struct RefitParameter {
         std::string path;
         double value = 0, lower = 0, upper = 0;
-        /// The refit starts at value itself, not times the screened strength (a frequency,
-        /// a damping ratio: the form's shape, where the strength is its size).
-        bool absolute = false;
+        /// A shape parameter (a frequency, a damping ratio, where the strength is the form's
+        /// size): the refit starts at value itself, not times the screened strength, and
+        /// where the effect is taken away (its strength 0) it keeps its value.
+        bool shape = false;
     };
     std::vector<RefitParameter> refit_parameters;
     /// Strengths (SI, within [lower, upper]) screened beside the probe, for an effect
@@ -49,6 +50,13 @@ struct CandidateEffect {
     /// base parameters absorb seeds the refit when it explains more than the probe's
     /// linear read-out. Empty: the probe alone.
     std::vector<double> scan;
+    /// A deep scan: the base is refitted at each scanned strength (the effect's give taken
+    /// up by the base parameters far from linearly, e.g. a fixture turning, which a fit
+    /// without it puts into the tibia spring and the heel pad; a tilted axis, whose
+    /// residual is rugged in the tilt). Each scanned strength costs a base fit, so such an
+    /// effect is screened only where the catalogue and the other families leave the cost
+    /// above the noise floor.
+    bool scan_refits = false;
 };
 
 /// The leg configuration with the effect present: its model option on and the
