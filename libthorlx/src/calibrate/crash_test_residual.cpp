@@ -119,6 +119,25 @@ std::vector<CrashTestResidual::ChannelLayout> CrashTestResidual::channelLayout()
 
 compare::CrashTestComparison CrashTestResidual::compareAt(const std::vector<double>& values) const { return run(values, true); }
 
+double CrashTestResidual::settleStep(const std::vector<double>& values, double tolerance, int max_halvings) {
+    std::vector<double> a(static_cast<std::size_t>(size_)), b(a.size());
+    if (!evaluate(values, a.data())) throw Error("test " + scenario_.name + ": a residual could not be evaluated");
+    for (int k = 0; k < max_halvings && options_.solver.fixed_step > 0; ++k) {
+        const double h = options_.solver.fixed_step;
+        scenario_.solver.fixed_step = h / 2;
+        if (!evaluate(values, b.data())) throw Error("test " + scenario_.name + ": a residual could not be evaluated");
+        double worst = 0;
+        for (std::size_t i = 0; i < a.size(); ++i) worst = std::max(worst, std::abs(a[i] - b[i]));
+        if (worst <= tolerance) {
+            scenario_.solver.fixed_step = h;  // h was fine already
+            break;
+        }
+        options_.solver.fixed_step = h / 2;
+        a.swap(b);
+    }
+    return options_.solver.fixed_step;
+}
+
 bool CrashTestResidual::evaluate(const std::vector<double>& values, double* residuals) const {
     const RunResult r = simulateAt(values, sim_codes_);
     const ChannelSet& S = r.channels;

@@ -254,21 +254,28 @@ public:
             c.round = round;
             c.error_after_refit = c.delta_ic = kNaN;
             double best = cost_base;
-            auto heldAt = [&](double s) {
-                Blocks held;
-                for (const auto& b : blocks_) {
-                    Scenario sc = withEffect(b->scenario(), *e);
-                    sc.leg.parameters[e->strength] = s;
-                    held.push_back(b->withParameters(deep_base_, sc));
+            // Fitted at each strength: the base, and the effect's shape (a damping ratio)
+            // where it has one; its size held at the scanned strength.
+            std::vector<calibrate::CalibrationParameter> fitted = deep_base_;
+            for (const auto& rp : e->refit_parameters)
+                if (rp.shape) {
+                    calibrate::CalibrationParameter p;
+                    p.path = rp.path;
+                    p.lower = rp.lower;
+                    p.upper = rp.upper;
+                    p.start = std::clamp(rp.value, rp.lower, rp.upper);
+                    p.scale = std::max(std::abs(p.start), 1e-3 * std::max(std::abs(rp.lower), std::abs(rp.upper)));
+                    fitted.push_back(p);
                 }
-                return held;
-            };
+            auto heldAt = [&](double s) { return withParameters(fitted, *e, {{e->strength, s}}); };
             // Unseen: at the largest scanned strength the residual moves by less than one
             // sample's noise (the tests do not excite it; no base fit is spent on it).
             try {
                 double largest = 0;
                 for (double s : e->scan) largest = std::abs(s) > std::abs(largest) ? s : largest;
-                const std::vector<double> rs = stacked(heldAt(largest), values_, d_.simulations, o_.fit.threads);  // at the base fit
+                std::vector<double> v = values_;  // at the base fit, the shape as it starts
+                for (std::size_t k = deep_base_.size(); k < fitted.size(); ++k) v.push_back(fitted[k].start);
+                const std::vector<double> rs = stacked(heldAt(largest), v, d_.simulations, o_.fit.threads);
                 double moved = 0;
                 for (std::size_t i = 0; i < rs.size(); ++i) moved += (rs[i] - r0_[i]) * (rs[i] - r0_[i]);
                 c.unseen = moved < sample_variance_;
@@ -283,7 +290,7 @@ public:
                 if (s < e->lower || s > e->upper || s == 0) continue;
                 const Blocks held = heldAt(s);
                 try {
-                    const calibrate::CalibrationResult f = calibrate::fitParameters(deep_base_, view(held), fo);
+                    const calibrate::CalibrationResult f = calibrate::fitParameters(fitted, view(held), fo);
                     d_.simulations += f.evaluations;
                     say("    deep scan " + e->name + " at " + fixed(s, 5) + ": the base refitted leaves " +
                         fixed(100 * f.cost_after / cost_base, 1) + " % of its cost");
@@ -292,7 +299,10 @@ public:
                         c.strength = s;
                         std::vector<double>& starts = deep_fitted_[e->name];  // where its refit starts
                         starts.clear();
-                        for (const auto& fp : f.params) starts.push_back(fp.value);
+                        for (std::size_t k = 0; k < deep_base_.size(); ++k) starts.push_back(f.params[k].value);
+                        for (std::size_t k = deep_base_.size(); k < f.params.size(); ++k)
+                            for (auto& rp : c.effect.refit_parameters)
+                                if (rp.path == f.params[k].parameter.path) rp.value = f.params[k].value;
                     }
                 } catch (const std::exception& ex) {
                     say("    deep scan " + e->name + " at " + fixed(s, 5) + ": the leg cannot run there (" + ex.what() + ")");
@@ -427,10 +437,17 @@ public:
         return std::sqrt(2 * rf.cost_after / dof / js.squaredNorm());
     }
 
-    // The base blocks with the effect on at this strength parameter list.
-    Blocks withParameters(const std::vector<calibrate::CalibrationParameter>& params, const CandidateEffect& e) const {
+    // The base blocks with the effect on at this strength parameter list (a fast degree of
+    // freedom's at a step that follows it: CandidateEffect::check_step, at the params' starts).
+    Blocks withParameters(const std::vector<calibrate::CalibrationParameter>& params, const CandidateEffect& e,
+                          const std::map<std::string, double>& held = {}) const {
         Blocks out;
-        for (const auto& b : blocks_) out.push_back(b->withParameters(params, withEffect(b->scenario(), e)));
+        for (const auto& b : blocks_) {
+            Scenario sc = withEffect(b->scenario(), e);
+            for (const auto& [path, v] : held) sc.leg.parameters[path] = v;
+            out.push_back(b->withParameters(params, sc));
+            if (e.check_step) out.back()->settleStep(startValues(params));
+        }
         return out;
     }
 
@@ -853,12 +870,6 @@ Diagnosis diagnose(const ModelDescription& model, const std::vector<calibrate::M
                 gn[std::size_t(wn)].verdict_detail = "family " + gf[std::size_t(wf)].effect.name + " explains far more";
             }
         }
-        // When nothing of either list passes, or what passes leaves the cost above the
-        // floor: learn a law where the locator finds the missing force (the worst test's
-        // free joints), as a model entry screened and refitted the same way
-        // (discrepancy_locator.h, learnedLawEffect). It replaces the lists' winner only
-        // when its refit leaves below replace_cost_ratio of that winner's cost (a free law
-        // is a weaker claim than a named form: it must earn its place by far).
         // When what the lists accept leaves the cost above the floor (or nothing passes):
         // the deep scans (CandidateEffect::scan_refits), each scanned strength a base fit.
         // Their winner replaces the lists' only when it leaves below replace_cost_ratio of
@@ -889,6 +900,12 @@ Diagnosis diagnose(const ModelDescription& model, const std::vector<calibrate::M
                 }
             }
         }
+        // When nothing of either list passes, or what passes leaves the cost above the
+        // floor: learn a law where the locator finds the missing force (the worst test's
+        // free joints), as a model entry screened and refitted the same way
+        // (discrepancy_locator.h, learnedLawEffect). It replaces the lists' winner only
+        // when its refit leaves below replace_cost_ratio of that winner's cost (a free law
+        // is a weaker claim than a named form: it must earn its place by far).
         std::vector<CandidateEffect> learned;
         std::vector<CandidateResult> gl;
         calibrate::CalibrationResult fit_l;

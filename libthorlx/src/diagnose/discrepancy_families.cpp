@@ -116,6 +116,7 @@ std::vector<CandidateEffect> discrepancyFamilies(const ModelDescription& model,
             // The fixture's mode moves with its compliance (about 240 Hz at the probe, 55 Hz
             // at 2e-6 m/N with the leg's 4.3 kg): a response far from linear.
             out.back().scan = {3e-7, 1e-6, 3e-6};
+            out.back().check_step = true;
         }
     // The same fixture giving in rotation (mount_pivot_compliance): the knee clevis turns
     // about a Ground axis through the mount on a torsion spring, its damping 0.2 of the
@@ -132,6 +133,12 @@ std::vector<CandidateEffect> discrepancyFamilies(const ModelDescription& model,
                 "compliance", 1e-5, 0, 1e-3, "series stiffness", "knee mount (r" + a + ")");
             out.back().scan = {1e-5, 3e-5, 1e-4};
             out.back().scan_refits = true;
+            out.back().check_step = true;
+            // Its damping ratio a shape parameter (a clamp's losses are not known): fitted at
+            // each scanned compliance and in the refit.
+            const std::string name = "family_knee_mount_r" + a;
+            out.back().refit_parameters = {{ParameterPath{name, "compliance"}.str(), 1, 0, 1e-3, false},
+                                           {ParameterPath{name, "damping_ratio"}.str(), 0.2, 0.01, 2, true}};
         }
 
     // Ankle stops: free play, a shift of the curve, each side's scale.
@@ -206,11 +213,16 @@ std::vector<CandidateEffect> discrepancyFamilies(const ModelDescription& model,
         // A law of compression stiffer than Hertz's: a term in d^3 beside k d^1.5 (a pad
         // that bottoms out, a rubber's hyperelastic stiffening), its strength the force's
         // increase at 5 mm, where the bundled tests' pads are compressed most.
-        add("contact_stiffening", fe.name, "contact " + fe.name + " stiffening with its compression (a d^3 term)",
-            element("contact_stiffening", "family_" + fe.name + "_stiffening", {{"contact", fe.name}},
+        // The refit moves the power too (from 1.5, a d^3 term, within 0.5 ... 4: d^2 ... d^5.5):
+        // a law of compression, not one form of it.
+        const std::string sname = "family_" + fe.name + "_stiffening";
+        add("contact_stiffening", fe.name, "contact " + fe.name + " stiffening with its compression (a d^(1.5+p) term)",
+            element("contact_stiffening", sname, {{"contact", fe.name}},
                     {siParameter("stiffening", 0, "1"), siParameter("reference_penetration", 0.005, "m"),
                      siParameter("power", 1.5, "1")}),
             "stiffening", 0.05, 0, 20, "stiffening", "contact " + fe.name);
+        out.back().refit_parameters = {{ParameterPath{sname, "stiffening"}.str(), 1, 0, 20, false},
+                                       {ParameterPath{sname, "power"}.str(), 1.5, 0.5, 4, true}};
     }
 
     // The test set-up: the impactor's mass and speed. (Not the impact point: the face is

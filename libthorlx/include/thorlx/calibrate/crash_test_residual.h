@@ -98,6 +98,15 @@ public:
     /// kept from the baseline but time zero): what evaluate() must equal bit for bit.
     bool evaluateByFullComparison(const std::vector<double>& values_si, double* residuals) const;
 
+    /// Halves the fixed step of this block's solver (and of the blocks made from it) until
+    /// a run at half of it changes the residual at these values by at most `tolerance` of
+    /// the channels' peaks (residual units), at most `max_halvings` times: for a model whose
+    /// own dynamics the default 0.1 ms RK3 step cannot follow (a knee fixture that turns:
+    /// foot Ax 420 times its peak off in Heel 1, and only 9.4e-3 of the impact energy
+    /// unbalanced, so the energy check does not see it). Returns the step. Throws as
+    /// evaluate() fails.
+    double settleStep(const std::vector<double>& values_si, double tolerance = 1e-3, int max_halvings = 3);
+
     /// The test simulated at these values, recording only these channels (simulation
     /// codes; all when empty), on the simulation's own clock. Throws when it fails.
     RunResult simulateAt(const std::vector<double>& values_si, const std::vector<std::string>& only_channels) const;

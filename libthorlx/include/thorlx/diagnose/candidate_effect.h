@@ -57,6 +57,9 @@ struct CandidateEffect {
     /// effect is screened only where the catalogue and the other families leave the cost
     /// above the noise floor.
     bool scan_refits = false;
+    /// The effect adds a fast degree of freedom (the knee fixture's): its residuals' fixed
+    /// step is halved where half of it changes them (CrashTestResidual::settleStep).
+    bool check_step = false;
 };
 
 /// The leg configuration with the effect present: its model option on and the
