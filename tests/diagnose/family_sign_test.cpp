@@ -57,7 +57,8 @@ Read readBack(const ModelDescription& model, const ChannelTable& table, const di
     p.scale = f.probe;
     p.lower = f.lower;
     p.upper = f.upper;
-    const calibrate::CrashTestResidual block(model, sc, compare::readMeasurementSet((dir / test).string()), {p}, table);
+    calibrate::CrashTestResidual block(model, sc, compare::readMeasurementSet((dir / test).string()), {p}, table);
+    if (f.check_step) block.settleStep({f.probe});  // as the diagnosis builds its blocks (a fast degree of freedom)
     std::vector<double> r0(std::size_t(block.size())), rp(r0.size());
     if (!block.evaluate({0.0}, r0.data()) || !block.evaluate({f.probe}, rp.data()))
         throw Error(f.name + " in " + test + ": a residual could not be evaluated");

@@ -36,3 +36,5 @@ thorlx_add_matrix_test(test_diagnose_families diagnose/family_effect_test.cpp
                        "compliant_knee_fixture,lower_cell_fz_lag,heavier_foot")
 # The diagnosis as a section of the HTML report.
 thorlx_add_test(test_diagnose_report diagnose/diagnosis_report_test.cpp)
+# The residual's fixed step settled for a fast degree of freedom (a turning knee fixture).
+thorlx_add_test(test_diagnose_settle_step diagnose/settle_step_test.cpp)

@@ -247,7 +247,7 @@ public:
         const double cost_base = halfSquares(r0_);
         calibrate::CalibrationOptions fo = refitOptions();
         fo.progress = nullptr;
-        fo.max_iterations = std::min(fo.max_iterations, 8);  // a scan point's fit ranks it; the refit converges
+        fo.max_iterations = std::min(fo.max_iterations, 4);  // a scan point's fit ranks it; the refit converges
         for (const CandidateEffect* e : group) {
             CandidateResult c;
             c.effect = *e;
@@ -331,10 +331,7 @@ public:
         if (max_refits < 0) max_refits = o_.refit_count;
         for (std::size_t i = 0; i < screened.size(); ++i) {
             CandidateResult& c = screened[i];
-            // When none of the first max_refits passes, as many more are tried: a candidate
-            // whose linear read-out ranks it lower (a stiffening beside scanned fixtures) may
-            // be the one that closes the residual.
-            if (refitted >= max_refits && (winner >= 0 || refitted >= 2 * max_refits)) break;
+            if (refitted >= max_refits) break;
             if (c.unseen || c.unphysical_sign || c.confounded || c.explained_share < o_.min_share || c.verdict != Verdict::kPending)
                 continue;
             ++refitted;

@@ -52,7 +52,7 @@ std::vector<std::string> defaultBaseParameters();
 
 struct DiagnosisOptions {
     std::vector<std::string> base_parameters;  ///< paths fitted as the base model
-    int refit_count = 3;                 ///< candidates refitted in full per round (as many more when none of them passes)
+    int refit_count = 3;                 ///< candidates refitted in full per round
     double min_share = 0.05;             ///< screening: share of the residual a candidate must explain to be refitted
     double min_error_drop = 0.2;         ///< accept: cost must fall by at least this fraction
     double min_delta_ic = 10;            ///< accept: the information criterion must fall by at least this
