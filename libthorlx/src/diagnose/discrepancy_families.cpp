@@ -119,10 +119,10 @@ std::vector<CandidateEffect> discrepancyFamilies(const ModelDescription& model,
             out.back().check_step = true;
         }
     // The same fixture giving in rotation (mount_pivot_compliance): the knee clevis turns
-    // about a Ground axis through the mount on a torsion spring, its damping 0.2 of the
-    // critical. A fit without it takes the give up in the tibia spring and the heel pad
-    // (+50 %, -40 % in the zoo's pivot_y), so a scan at the base's fitted values adds the
-    // give twice: a deep scan, the base refitted at each compliance.
+    // about a Ground axis through the mount on a torsion spring. A fit without it takes
+    // the give up in the tibia spring and the heel pad (+50 %, -40 % in the zoo's pivot_y):
+    // a deep scan, the base refitted at each compliance; and the 0.1 ms RK3 step of the
+    // residuals cannot follow it (check_step: CrashTestResidual::settleStep).
     if (o.knee_mount_welded)
         for (const char* axis : {"x", "y", "z"}) {
             const std::string a(axis);
