@@ -40,6 +40,7 @@ struct HiddenCase {
     std::vector<ForceElementDescription> truth_elements;
     bool families = true;  ///< the diagnosis may fall back on the generic families
     bool learn_laws = true;  ///< and learn a law where the locator finds the missing force
+    bool deep_scans = true;  ///< and deep-scan the turning fixture where the lists fall short
     double min_error_drop = diagnose::DiagnosisOptions().min_error_drop;
     /// What the instruments did to the readings (a late amplifier, an analogue filter),
     /// written into the data, not into any model: applied to each test's noisy readings
@@ -187,6 +188,7 @@ inline diagnose::Diagnosis runHiddenCase(const HiddenCase& c, const std::string&
     o.max_effects = c.max_effects;
     o.families = c.families;
     o.learn_laws = c.learn_laws;
+    o.deep_scans = c.deep_scans;
     o.min_error_drop = c.min_error_drop;
     if (noise_floor) *noise_floor = noiseFloorCost(c, believed, tests, table);
     const diagnose::Diagnosis d = diagnose::diagnose(believed, tests, diagnose::catalogueFor(believed), table, o);

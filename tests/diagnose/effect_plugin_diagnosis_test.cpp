@@ -71,6 +71,7 @@ TEST(DiagnoseEffectPlugin, DescribesTheKindAndPlaceWhenTheFamilyIsNotAccepted) {
     // what remains is described by the family that explains most of it.
     HiddenCase c = bushingCase();
     c.min_error_drop = 0.9;
+    c.deep_scans = false;  // nothing can pass: the turning fixture's base fits would only cost time (125 -> 57 s)
     const diagnose::Diagnosis d = runHiddenCase(c, "plugin_described");
     EXPECT_TRUE(d.accepted.empty());
     EXPECT_EQ(d.residual_kind.kind, "damping-like") << d.residual_kind.where;

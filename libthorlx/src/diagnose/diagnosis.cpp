@@ -876,7 +876,7 @@ Diagnosis diagnose(const ModelDescription& model, const std::vector<calibrate::M
         int wd = -1;
         {
             const double cost_lists = wf >= 0 ? fit_f.cost_after : wn >= 0 ? fit_n.cost_after : kNaN;
-            if (!deep.empty() && !(cost_lists <= at_floor * d.noise_floor)) {
+            if (o.deep_scans && !deep.empty() && !(cost_lists <= at_floor * d.noise_floor)) {
                 say("round " + std::to_string(round) + ": the lists leave the cost above the floor; deep scans of " +
                     std::to_string(deep.size()) + " effects (the base refitted at each strength)");
                 gd = r.deepScreen(deep, round, say);

@@ -76,6 +76,10 @@ struct DiagnosisOptions {
     /// into a learned law (a learned_joint_law entry, discrepancy_locator.h), screened,
     /// refitted and accepted as a family is.
     bool learn_laws = true;
+    /// Where the lists leave the cost above the floor: screen the deep-scan families
+    /// (CandidateEffect::scan_refits: a base fit at each scanned strength, the most
+    /// expensive step of a diagnosis).
+    bool deep_scans = true;
     /// The catalogue's winner against the families (a family is refitted to challenge it):
     /// when the family's share is above `challenge_share_ratio` times the winner's and
     /// `challenge_share_margin` above it, or when the winner leaves more than
