@@ -89,22 +89,37 @@ TEST(FamilyElements, EveryFamilyAtItsProbeChangesSomethingAndKeepsTheBalance) {
     }
 }
 
-// A joint's axis as built (joint_axis_tilt): at zero the axis as drawn, bit for bit; a
-// degree off, the dorsi pin turns about another line and the balance still closes.
-static ForceElementDescription axisTilt(const std::string& joint, double a, double b) {
+namespace {
+ForceElementDescription entry(const std::string& type, const std::string& name, std::map<std::string, std::string> refs,
+                              const std::vector<std::tuple<const char*, double, const char*>>& params) {
     ForceElementDescription fe;
-    fe.type = "joint_axis_tilt";
-    fe.name = "tilt";
-    fe.refs["joint"] = joint;
-    for (const auto& [n, v] : {std::pair<const char*, double>{"tilt_a", a}, {"tilt_b", b}}) {
+    fe.type = type;
+    fe.name = name;
+    fe.refs = std::move(refs);
+    for (const auto& [n, v, unit] : params) {
         Parameter p;
         p.name = n;
         p.value = p.file_value = v;
-        p.unit = p.dimension = "rad";
+        p.unit = p.dimension = unit;
         p.source = "test";
         fe.params[n] = p;
     }
     return fe;
+}
+ForceElementDescription oscillator(const std::string& link, const std::string& axis, double fraction, double hz, double zeta) {
+    return entry("attached_oscillator", "osc", {{"link", link}, {"axis", axis}},
+                 {{"mass_fraction", fraction, "1"}, {"frequency", hz, "1/s"}, {"damping_ratio", zeta, "1"}});
+}
+ForceElementDescription stiffening(const std::string& contact, double s, double d_ref, double power) {
+    return entry("contact_stiffening", "stiff", {{"contact", contact}},
+                 {{"stiffening", s, "1"}, {"reference_penetration", d_ref, "m"}, {"power", power, "1"}});
+}
+}  // namespace
+
+// A joint's axis as built (joint_axis_tilt): at zero the axis as drawn, bit for bit; a
+// degree off, the dorsi pin turns about another line and the balance still closes.
+static ForceElementDescription axisTilt(const std::string& joint, double a, double b) {
+    return entry("joint_axis_tilt", "tilt", {{"joint", joint}}, {{"tilt_a", a, "rad"}, {"tilt_b", b, "rad"}});
 }
 
 TEST(FamilyElements, AnAxisTiltAtZeroIsTheAxisAsDrawnAndTurnedKeepsTheBalance) {
@@ -392,33 +407,6 @@ TEST(LearnedJointLaw, ALawThatFeedsEnergyInIsRefusedByName) {
     l.law_r2 = 0.9;
     EXPECT_FALSE(diagnose::learnedLawEffect(l, readModelFile(sourcePath("models/thorlx_left.urdf"))).has_value());
 }
-
-namespace {
-ForceElementDescription entry(const std::string& type, const std::string& name, std::map<std::string, std::string> refs,
-                              const std::vector<std::tuple<const char*, double, const char*>>& params) {
-    ForceElementDescription fe;
-    fe.type = type;
-    fe.name = name;
-    fe.refs = std::move(refs);
-    for (const auto& [n, v, unit] : params) {
-        Parameter p;
-        p.name = n;
-        p.value = p.file_value = v;
-        p.unit = p.dimension = unit;
-        p.source = "test";
-        fe.params[n] = p;
-    }
-    return fe;
-}
-ForceElementDescription oscillator(const std::string& link, const std::string& axis, double fraction, double hz, double zeta) {
-    return entry("attached_oscillator", "osc", {{"link", link}, {"axis", axis}},
-                 {{"mass_fraction", fraction, "1"}, {"frequency", hz, "1/s"}, {"damping_ratio", zeta, "1"}});
-}
-ForceElementDescription stiffening(const std::string& contact, double s, double d_ref, double power) {
-    return entry("contact_stiffening", "stiff", {{"contact", contact}},
-                 {{"stiffening", s, "1"}, {"reference_penetration", d_ref, "m"}, {"power", power, "1"}});
-}
-}  // namespace
 
 // A ringing part (attached_oscillator): a share of the link's mass moves on its own
 // spring, so the leg weighs as filed; its ring shows in the foot's acceleration; the

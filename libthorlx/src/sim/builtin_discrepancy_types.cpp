@@ -156,6 +156,14 @@ ElementType softStopDeviation() {
     return t;
 }
 
+/// The unit axis an element's attribute "axis" names (x, y or z); fails naming what it is for.
+Vec3 namedAxis(const ElementContext& c, const char* what) {
+    const std::string& axis = c.element().ref("axis");
+    if (axis != "x" && axis != "y" && axis != "z")
+        c.fail("attribute 'axis' must be x, y or z (" + std::string(what) + "), got '" + axis + "'");
+    return axis == "x" ? Vec3(1, 0, 0) : axis == "y" ? Vec3(0, 1, 0) : Vec3(0, 0, 1);
+}
+
 ElementType mountCompliance() {
     ElementType t;
     t.type = "mount_compliance";
@@ -164,10 +172,7 @@ ElementType mountCompliance() {
     t.attributes = {"axis"};
     t.root_axis = [](const ElementContext& c) -> Vec3 {
         if (c.parameter("compliance", 0) == 0) return Vec3(0);  // zero strength: the weld
-        const std::string& axis = c.element().ref("axis");
-        if (axis != "x" && axis != "y" && axis != "z")
-            c.fail("attribute 'axis' must be x, y or z (the Ground axis the fixture gives along), got '" + axis + "'");
-        return axis == "x" ? Vec3(1, 0, 0) : axis == "y" ? Vec3(0, 1, 0) : Vec3(0, 0, 1);
+        return namedAxis(c, "the Ground axis the fixture gives along");
     };
     t.build = [](const ElementBuildContext& c) -> ForceElement* {
         const double compliance = c.parameter("compliance", 0), zeta = c.parameter("damping_ratio", 0, 10);
@@ -218,12 +223,7 @@ ElementType mountPivotCompliance() {
                     "torsion spring-damper";
     t.parameters = {{"compliance", "rad/(N*m)"}, {"damping_ratio", "1"}};
     t.attributes = {"axis"};
-    auto axisOf = [](const ElementContext& c) -> Vec3 {
-        const std::string& axis = c.element().ref("axis");
-        if (axis != "x" && axis != "y" && axis != "z")
-            c.fail("attribute 'axis' must be x, y or z (the Ground axis the fixture turns about), got '" + axis + "'");
-        return axis == "x" ? Vec3(1, 0, 0) : axis == "y" ? Vec3(0, 1, 0) : Vec3(0, 0, 1);
-    };
+    auto axisOf = [](const ElementContext& c) { return namedAxis(c, "the Ground axis the fixture turns about"); };
     t.root_pivot = [axisOf](const ElementContext& c) -> Vec3 {
         if (c.parameter("compliance", 0, 1) == 0) return Vec3(0);  // zero strength: the weld
         return axisOf(c);
@@ -250,12 +250,7 @@ ElementType attachedOscillator() {
     t.description = "a share of a link's mass on a spring-damper of its own along one of the link's axes (a ringing part)";
     t.parameters = {{"mass_fraction", "1"}, {"frequency", "1/s"}, {"damping_ratio", "1"}};
     t.attributes = {"link", "axis"};
-    auto axisOf = [](const ElementContext& c) -> Vec3 {
-        const std::string& axis = c.element().ref("axis");
-        if (axis != "x" && axis != "y" && axis != "z")
-            c.fail("attribute 'axis' must be x, y or z (the link's axis the part moves along), got '" + axis + "'");
-        return axis == "x" ? Vec3(1, 0, 0) : axis == "y" ? Vec3(0, 1, 0) : Vec3(0, 0, 1);
-    };
+    auto axisOf = [](const ElementContext& c) { return namedAxis(c, "the link's axis the part moves along"); };
     t.attached_body = [axisOf](const ElementContext& c) {
         AttachedBody a;
         a.link = c.element().ref("link");
